@@ -1,0 +1,92 @@
+cmake_minimum_required(VERSION 3.21)
+project(qwell VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Certified analytics of a particle escaping a truncated quartic well")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+
+option(QWELL_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(QWELL_BUILD_BENCH "Build the benchmarks" ON)
+
+find_package(Boost 1.74 REQUIRED)
+find_package(GMP REQUIRED)
+find_package(MPFR REQUIRED)
+find_package(MPFI REQUIRED)
+find_package(GiNaC REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(fmt REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+
+# -Wno-restrict: GCC 12 reports false positives inside std::string at -O2/-O3
+# (GCC bug 105329).
+set(QWELL_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion -Wno-restrict)
+
+# ---- the library: the mathematics ----
+add_library(qwell
+  src/qwell/precision/working_precision.cpp
+  src/qwell/precision/interval_ops.cpp
+  src/qwell/precision/exact_decimal.cpp
+  src/qwell/precision/decimal_output.cpp
+  src/qwell/precision/certify.cpp
+  src/qwell/precision/certified_root.cpp
+  src/qwell/elliptic/agm.cpp
+  src/qwell/elliptic/theta3.cpp
+  src/qwell/elliptic/complete_k.cpp
+  src/qwell/elliptic/boost_estimates.cpp
+  src/qwell/elliptic/complex_interval.cpp
+  src/qwell/elliptic/nome.cpp
+  src/qwell/elliptic/nome_series.cpp
+  src/qwell/model/action_angle.cpp
+  src/qwell/model/action_integral_quadrature.cpp
+  src/qwell/model/mechanisms.cpp
+  src/qwell/model/special_points.cpp
+  src/qwell/model/constants.cpp
+  src/qwell/dynamics/free_orbit.cpp
+)
+add_library(qwell::qwell ALIAS qwell)
+target_include_directories(qwell PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/src>
+  $<INSTALL_INTERFACE:include>)
+target_compile_features(qwell PUBLIC cxx_std_20)
+target_link_libraries(qwell PUBLIC Boost::headers MPFI::MPFI MPFR::MPFR GMP::GMP)
+target_compile_options(qwell PRIVATE ${QWELL_WARNINGS})
+set_target_properties(qwell PROPERTIES EXPORT_NAME qwell POSITION_INDEPENDENT_CODE ON)
+
+# ---- the command line ----
+add_executable(qwell_cli
+  src/cli/main.cpp
+  src/cli/common.cpp
+  src/cli/constants_command.cpp
+)
+target_link_libraries(qwell_cli PRIVATE qwell::qwell CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
+target_compile_options(qwell_cli PRIVATE ${QWELL_WARNINGS})
+set_target_properties(qwell_cli PROPERTIES OUTPUT_NAME qwell)
+
+# ---- install and export ----
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+install(TARGETS qwell EXPORT qwellTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS qwell_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY src/qwell DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.hpp")
+install(EXPORT qwellTargets NAMESPACE qwell:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/qwell)
+configure_package_config_file(cmake/qwellConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/qwellConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/qwell)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/qwellConfigVersion.cmake COMPATIBILITY SameMajorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/qwellConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/qwellConfigVersion.cmake
+  cmake/FindQwellPkg.cmake cmake/FindGMP.cmake cmake/FindMPFR.cmake cmake/FindMPFI.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/qwell)
+
+if(QWELL_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(QWELL_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

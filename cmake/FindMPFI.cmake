@@ -1,0 +1,6 @@
+include(${CMAKE_CURRENT_LIST_DIR}/FindQwellPkg.cmake)
+find_package(MPFR REQUIRED)
+qwell_find_library(MPFI mpfi.h mpfi MPFI::MPFI)
+if(TARGET MPFI::MPFI)
+  set_property(TARGET MPFI::MPFI APPEND PROPERTY INTERFACE_LINK_LIBRARIES MPFR::MPFR)
+endif()

@@ -1,0 +1,6 @@
+include(${CMAKE_CURRENT_LIST_DIR}/FindQwellPkg.cmake)
+find_package(GMP REQUIRED)
+qwell_find_library(MPFR mpfr.h mpfr MPFR::MPFR)
+if(TARGET MPFR::MPFR)
+  set_property(TARGET MPFR::MPFR APPEND PROPERTY INTERFACE_LINK_LIBRARIES GMP::GMP)
+endif()

@@ -1,0 +1,25 @@
+#!/usr/bin/env bash
+# The one list of Debian packages qwell needs. README commands and .ci/run call this.
+# Installs only what is missing; runs `apt-get update` once, and only if something is missing.
+set -euo pipefail
+packages=(
+  build-essential cmake pkg-config
+  libboost-dev libmpfr-dev libmpfi-dev libgmp-dev
+  libginac-dev libcln-dev
+  libcli11-dev libfmt-dev nlohmann-json3-dev
+  libgtest-dev libgmock-dev libbenchmark-dev
+  python3 time
+)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "install-deps: installing ${missing[*]}"
+  sudo_cmd=()
+  [ "$(id -u)" -ne 0 ] && sudo_cmd=(sudo)
+  "${sudo_cmd[@]}" apt-get update
+  DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" apt-get install -y --no-install-recommends "${missing[@]}"
+else
+  echo "install-deps: all packages present"
+fi

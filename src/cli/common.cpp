@@ -1,0 +1,95 @@
+#include "common.hpp"
+
+#include <algorithm>
+#include <fstream>
+#include <system_error>
+
+#include <unistd.h>
+
+namespace qwell::cli {
+
+long parse_digits(const std::string& text, const std::string& option) {
+  const std::string expected = "expected a whole number from 1 to " + std::to_string(kMaxDigits);
+  if (text.empty() || text.size() > 8 || !std::all_of(text.begin(), text.end(), [](char c) { return c >= '0' && c <= '9'; }))
+    throw UsageError(option + ": " + expected + ", got '" + text + "'");
+  const long n = std::stol(text);
+  if (n < 1 || n > kMaxDigits) throw UsageError(option + ": " + expected + ", got " + text);
+  return n;
+}
+
+std::string format_name(Format f) {
+  switch (f) {
+    case Format::text: return "text";
+    case Format::csv: return "csv";
+    case Format::json: return "json";
+    case Format::markdown: return "markdown";
+    case Format::junit: return "junit";
+  }
+  return "text";
+}
+
+Format parse_format(const std::string& text, const std::vector<Format>& allowed) {
+  std::string names;
+  for (Format f : allowed) {
+    if (text == format_name(f)) return f;
+    names += (names.empty() ? "" : ", ") + format_name(f);
+  }
+  throw UsageError("--format: expected one of " + names + ", got '" + text + "'");
+}
+
+std::string csv_field(const std::string& s) {
+  if (s.find_first_of(",\"\n\r") == std::string::npos) return s;
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"') out += '"';
+    out += c;
+  }
+  return out + "\"";
+}
+
+void write_file_atomically(const std::filesystem::path& path, const std::string& content) {
+  const auto tmp = path.parent_path() / ("." + path.filename().string() + ".tmp" + std::to_string(::getpid()));
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) throw std::runtime_error("cannot write " + tmp.string());
+    out << content;
+    out.flush();
+    if (!out) {
+      std::error_code ec;
+      std::filesystem::remove(tmp, ec);
+      throw std::runtime_error("cannot write " + tmp.string());
+    }
+  }
+  std::filesystem::rename(tmp, path);
+}
+
+namespace {
+std::size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t up = row[j];
+      const bool same = std::tolower(static_cast<unsigned char>(a[i - 1])) ==
+                        std::tolower(static_cast<unsigned char>(b[j - 1]));
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (same ? 0 : 1)});
+      diagonal = up;
+    }
+  }
+  return row[b.size()];
+}
+}  // namespace
+
+std::vector<std::string> closest_names(const std::string& name, const std::vector<std::string>& known,
+                                       std::size_t how_many) {
+  std::vector<std::pair<std::size_t, std::string>> scored;
+  for (const auto& k : known) scored.emplace_back(edit_distance(name, k), k);
+  std::stable_sort(scored.begin(), scored.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+  std::vector<std::string> out;
+  for (std::size_t i = 0; i < scored.size() && i < how_many; ++i) out.push_back(scored[i].second);
+  return out;
+}
+
+}  // namespace qwell::cli

@@ -1,0 +1,42 @@
+// What every subcommand shares: exit codes, input validation, output helpers.
+#pragma once
+
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace qwell::cli {
+
+// Exit codes, the same for every subcommand (README).
+constexpr int kExitOk = 0;
+constexpr int kExitCheckFailed = 1;
+constexpr int kExitBadInput = 2;
+
+// Unusable input: the message names the input and what was expected.
+struct UsageError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+constexpr long kMaxDigits = 1000000;
+
+// "--digits N": a whole number from 1 to kMaxDigits.
+long parse_digits(const std::string& text, const std::string& option = "--digits");
+
+enum class Format { text, csv, json, markdown, junit };
+// Parses one of `allowed`; throws UsageError naming the option otherwise.
+Format parse_format(const std::string& text, const std::vector<Format>& allowed);
+std::string format_name(Format f);
+
+// RFC 4180 field quoting.
+std::string csv_field(const std::string& s);
+
+// Writes `content` to `path` through a temporary file and a rename, so a
+// reader never sees half a file.
+void write_file_atomically(const std::filesystem::path& path, const std::string& content);
+
+// The closest known names to `name` (edit distance), for "did you mean".
+std::vector<std::string> closest_names(const std::string& name, const std::vector<std::string>& known,
+                                       std::size_t how_many = 3);
+
+}  // namespace qwell::cli

@@ -1,0 +1,121 @@
+#include "constants_command.hpp"
+
+#include <fmt/format.h>
+
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "common.hpp"
+#include "qwell/model/constants.hpp"
+
+namespace qwell::cli {
+
+void setup_constants(CLI::App& app, ConstantsOptions& options) {
+  app.add_option("--digits", options.digits, "significant digits, 1 to 1000000 (default 50)");
+  app.add_option("--format", options.format, "text, csv or json (default text)");
+  app.add_option("--only", options.only, "constant names to print (default: all)");
+}
+
+namespace {
+
+std::string route_summary(const RouteReport& r) {
+  const std::string kind = r.spec->kind == RouteKind::estimate ? " (estimate)" : "";
+  if (!r.ran)
+    return fmt::format("{}{}: not run (runs up to {} digits)", r.spec->id, kind, r.spec->max_digits);
+  if (r.spec->kind == RouteKind::estimate)
+    return fmt::format("{}{}: agrees to {} digits", r.spec->id, kind, r.digits);
+  return fmt::format("{}: {} digits{}", r.spec->id, r.digits, r.consistent ? "" : " DISAGREES");
+}
+
+nlohmann::ordered_json route_json(const RouteReport& r) {
+  nlohmann::ordered_json j;
+  j["id"] = r.spec->id;
+  j["formula"] = r.spec->formula;
+  j["kind"] = r.spec->kind == RouteKind::estimate ? "estimate" : "certified";
+  j["ran"] = r.ran;
+  j["max_digits"] = r.spec->max_digits == 0 ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(r.spec->max_digits);
+  if (r.ran) {
+    if (r.spec->kind == RouteKind::estimate) {
+      j["agreement_digits"] = r.digits;
+      j["estimate"] = r.value;
+    } else {
+      j["certified_digits"] = r.digits;
+      j["consistent"] = r.consistent;
+    }
+  }
+  return j;
+}
+
+}  // namespace
+
+int run_constants(const ConstantsOptions& options) {
+  const long digits = parse_digits(options.digits);
+  const Format format = parse_format(options.format, {Format::text, Format::csv, Format::json});
+  std::vector<const ConstantSpec*> selected;
+  if (options.only.empty()) {
+    for (const auto& s : constant_specs()) selected.push_back(&s);
+  } else {
+    std::vector<std::string> known;
+    for (const auto& s : constant_specs()) known.push_back(s.name);
+    for (const auto& name : options.only) {
+      const ConstantSpec* s = find_constant(name);
+      if (!s) {
+        auto near = closest_names(name, known);
+        throw UsageError(fmt::format("--only: unknown constant '{}'; closest: {}; all: {}", name,
+                                     fmt::join(near, ", "), fmt::join(known, ", ")));
+      }
+      selected.push_back(s);
+    }
+  }
+
+  ConstantEngine engine(digits);
+  std::vector<ConstantReport> reports;
+  bool ok = true;
+  for (const ConstantSpec* s : selected) {
+    reports.push_back(engine.evaluate(*s));
+    const auto& r = reports.back();
+    ok = ok && r.value.certified && r.consistent && r.certified_routes_run >= 2;
+  }
+
+  std::string out;
+  if (format == Format::json) {
+    nlohmann::ordered_json arr = nlohmann::ordered_json::array();
+    for (const auto& r : reports) {
+      nlohmann::ordered_json j;
+      j["name"] = r.spec->name;
+      j["symbol"] = r.spec->symbol;
+      j["equation"] = r.spec->equation;
+      j["digits"] = digits;
+      j["value"] = r.value.value;
+      j["radius"] = r.value.radius;
+      j["certified"] = r.value.certified;
+      j["certified_routes"] = r.certified_routes_run;
+      j["routes"] = nlohmann::ordered_json::array();
+      for (const auto& route : r.routes) j["routes"].push_back(route_json(route));
+      arr.push_back(j);
+    }
+    out = arr.dump(2) + "\n";
+  } else if (format == Format::csv) {
+    out = "name,symbol,equation,digits,value,radius,certified,routes\n";
+    for (const auto& r : reports) {
+      std::vector<std::string> parts;
+      for (const auto& route : r.routes) parts.push_back(route_summary(route));
+      out += fmt::format("{},{},{},{},{},{},{},{}\n", csv_field(r.spec->name), csv_field(r.spec->symbol),
+                         csv_field(r.spec->equation), digits, r.value.value, r.value.radius,
+                         r.value.certified ? "true" : "false", csv_field(fmt::format("{}", fmt::join(parts, "; "))));
+    }
+  } else {
+    for (const auto& r : reports) {
+      out += fmt::format("{}  {}  {}  {}\n", r.spec->name, r.spec->symbol, r.spec->equation, r.spec->description);
+      out += fmt::format("  value   {}{}\n", r.value.value,
+                         r.value.certified ? "" : "   (NOT CERTIFIED: enclosure too wide for these digits)");
+      out += fmt::format("  radius  {}\n", r.value.radius);
+      for (const auto& route : r.routes) out += fmt::format("  route   {}\n", route_summary(route));
+      if (r.certified_routes_run < 2) out += "  WARNING fewer than two certified routes ran at these digits\n";
+    }
+  }
+  std::cout << out;
+  return ok ? kExitOk : kExitCheckFailed;
+}
+
+}  // namespace qwell::cli

@@ -1,0 +1,277 @@
+#include "qwell/model/constants.hpp"
+
+#include <algorithm>
+#include <map>
+#include <stdexcept>
+
+#include "qwell/dynamics/free_orbit.hpp"
+#include "qwell/elliptic/agm.hpp"
+#include "qwell/elliptic/complete_k.hpp"
+#include "qwell/elliptic/nome.hpp"
+#include "qwell/elliptic/nome_series.hpp"
+#include "qwell/model/action_angle.hpp"
+#include "qwell/model/mechanisms.hpp"
+#include "qwell/model/special_points.hpp"
+#include "qwell/precision/decimal_output.hpp"
+#include "qwell/precision/interval_ops.hpp"
+#include "qwell/precision/working_precision.hpp"
+
+namespace qwell {
+
+namespace {
+
+// Digit limits of the routes whose cost grows fastest (measured on the
+// project's 2-core machine; see bench/).
+constexpr long kGammaMaxDigits = 3000;       // mpfr_gamma: ~40 s at 10^4 digits
+constexpr long kThetaMaxDigits = 200000;     // ~sqrt(N) full products
+constexpr long kComplexNomeMaxDigits = 200000;  // needs cos and sin at full precision
+
+RouteSpec certified(std::string id, std::string formula, std::function<Interval(ConstantEngine&)> f,
+                    long max_digits = 0) {
+  RouteSpec r;
+  r.id = std::move(id);
+  r.formula = std::move(formula);
+  r.kind = RouteKind::certified;
+  r.max_digits = max_digits;
+  r.enclose = std::move(f);
+  return r;
+}
+
+RouteSpec estimate(std::string id, std::string formula, std::function<Real(long)> f, long digits) {
+  RouteSpec r;
+  r.id = std::move(id);
+  r.formula = std::move(formula);
+  r.kind = RouteKind::estimate;
+  r.max_digits = 0;
+  r.estimate = std::move(f);
+  r.estimate_digits = digits;
+  return r;
+}
+
+Interval sqrt2() { return sqrt(Interval(2)); }
+
+std::vector<ConstantSpec> build_specs() {
+  std::vector<ConstantSpec> specs;
+  specs.push_back(
+      {"K_inv_sqrt2", "K(1/sqrt2)", "Eq. (12)",
+       "complete elliptic integral of the first kind at modulus 1/sqrt2",
+       {certified("agm", "pi / (2 AGM(1, 1/sqrt2))",
+                  [](ConstantEngine&) { return complete_k_agm(rational(1, 2)); }),
+        certified("agm_sqrt2", "sqrt2 pi / (2 AGM(1, sqrt2)) (AGM homogeneity)",
+                  [](ConstantEngine&) { return sqrt2() * pi_interval() / (2 * agm(Interval(1), sqrt2())); }),
+        certified("gamma", "Gamma(1/4)^2 / (4 sqrt(pi))",
+                  [](ConstantEngine&) { return complete_k_inv_sqrt2_gamma(); }, kGammaMaxDigits),
+        certified("theta", "(pi/2) theta_3(e^-pi)^2, tail bounded",
+                  [](ConstantEngine&) { return complete_k_inv_sqrt2_theta(); }, kThetaMaxDigits),
+        estimate("boost_ellint_1", "Boost.Math ellint_1(1/sqrt2), 110-digit type",
+                 [](long) { return complete_k_inv_sqrt2_boost_estimate(); }, kBoostEstimateDigits)}});
+  specs.push_back(
+      {"K_i", "K(i)", "Eq. (16)", "complete elliptic integral at modulus i (parameter m = -1)",
+       {certified("agm", "pi / (2 AGM(1, sqrt2))",
+                  [](ConstantEngine&) { return complete_k_agm(Interval(-1)); }),
+        certified("imaginary_modulus", "K(1/sqrt2) / sqrt2 (DLMF 19.7.2), K(1/sqrt2) by AGM(1, 1/sqrt2)",
+                  [](ConstantEngine& e) { return complete_k_i_from_inv_sqrt2(e.route("K_inv_sqrt2", "agm")); }),
+        estimate("boost_carlson", "Boost.Math ellint_rf(0, 2, 1), 110-digit type",
+                 [](long) { return complete_k_i_boost_estimate(); }, kBoostEstimateDigits)}});
+  specs.push_back(
+      {"eta", "eta", "(A.7)", "sqrt(|Q(i)|), the modulus of the square root of the nome at k = i",
+       {certified("complex_nome", "sqrt(|exp(-pi K'(i)/K(i))|), K'(i) = K(sqrt2) complex (DLMF 19.7.3)",
+                  [](ConstantEngine& e) {
+                    return sqrt(abs(nome_power_imaginary_modulus(e.value("K_inv_sqrt2"), e.value("K_i"),
+                                                                 Interval(1))));
+                  },
+                  kComplexNomeMaxDigits),
+        certified("real_nome", "sqrt(q(1/sqrt2)), |Q(i)| = q(1/sqrt2) by the imaginary-modulus transformation",
+                  [](ConstantEngine& e) {
+                    Interval k = e.value("K_inv_sqrt2");
+                    Interval k_prime = e.route("K_inv_sqrt2", "agm_sqrt2");  // K(k'), k' = 1/sqrt2
+                    return sqrt(nome_inv_sqrt2(k, k_prime));
+                  }),
+        certified("exp", "exp(-pi/2)", [](ConstantEngine&) { return exp_ball(-pi_interval() / 2); })}});
+  specs.push_back(
+      {"beta", "beta", "Eq. (12)", "J(xi) = beta xi^(3/4)",
+       {certified("eq12", "4 K(1/sqrt2) / (3 pi)",
+                  [](ConstantEngine& e) { return beta_from_k(e.value("K_inv_sqrt2")); }),
+        certified("eq12_k_i", "4 sqrt2 K(i) / (3 pi)",
+                  [](ConstantEngine& e) { return beta_from_k(sqrt2() * e.route("K_i", "agm")); }),
+        estimate("action_integral", "(A.1): (2 sqrt2/pi) int_0^1 sqrt(1-u^4) du, tanh-sinh",
+                 [](long) { return beta_action_integral_estimate(); }, kQuadratureDigits)}});
+  specs.push_back(
+      {"omega_coef", "pi/K(1/sqrt2)", "Eq. (13)", "omega(xi) = omega_coef xi^(1/4)",
+       {certified("eq13", "pi / K(1/sqrt2)",
+                  [](ConstantEngine& e) { return omega_coefficient_from_k(e.value("K_inv_sqrt2")); }),
+        certified("dJ_dxi", "(dJ/dxi)^-1 at xi = 1: 4 / (3 beta)",
+                  [](ConstantEngine& e) { return response_frequency(Interval(1), e.value("beta")); }),
+        estimate("period", "2 pi / T, T the period of q'' = -4q^3 at energy 1 (Taylor integration)",
+                 [](long d) {
+                   FreeOrbitSpectrum s = free_orbit_spectrum(std::min(d + 5, kFreeOrbitMaxDigits), 1);
+                   PrecisionScope scope(bits_for_digits(s.digits + 15));
+                   return Real(2 * midpoint(pi_interval()) / s.period);
+                 },
+                 kFreeOrbitMaxDigits - 10)}});
+  specs.push_back(
+      {"alpha", "alpha", "Eq. (16)", "a_1(xi) = alpha xi^(1/4), first Fourier coefficient",
+       {certified("complex_nome", "(A.5) at k = i: Re[2 pi/(K(i) i) Q^(1/2)/(1 - Q)]",
+                  [](ConstantEngine& e) {
+                    return fourier_coefficient_complex_nome(0, e.value("K_inv_sqrt2"), e.value("K_i")).value;
+                  },
+                  kComplexNomeMaxDigits),
+        certified("sd_series", "sn(u,i) = sd(sqrt2 u, 1/sqrt2)/sqrt2: 2 sqrt2 pi q^(1/2) / (K (1 + q))",
+                  [](ConstantEngine& e) {
+                    Interval k = e.value("K_inv_sqrt2");
+                    Interval q = nome_inv_sqrt2(k, e.route("K_inv_sqrt2", "agm_sqrt2"));
+                    return fourier_coefficient_sd_series(0, k, q);
+                  }),
+        certified("eq16", "2 pi eta / (K(i) (1 + eta^2))",
+                  [](ConstantEngine& e) { return alpha_closed_form(e.value("K_i"), e.value("eta")); }),
+        estimate("dft", "trapezoidal DFT of the integrated free orbit (no elliptic functions)",
+                 [](long d) {
+                   return free_orbit_spectrum(std::min(d + 5, kFreeOrbitMaxDigits), 1).coefficients.at(0);
+                 },
+                 kFreeOrbitMaxDigits - 10)}});
+  specs.push_back(
+      {"Omega_hat", "Omega_hat", "Eq. (21)", "frequency at which the saddle point reaches xi = 1",
+       {certified("eq21", "3 / (2 beta)",
+                  [](ConstantEngine& e) { return saddle_vanishing_frequency(e.value("beta")); }),
+        certified("root", "certified root of xi_s(Omega) = 1, Eq. (20)",
+                  [](ConstantEngine& e) { return saddle_vanishing_frequency_root(e.value("beta")); })}});
+  specs.push_back(
+      {"f_hat", "f_hat", "Eq. (23)", "critical amplitude where the saddle mechanism ceases",
+       {certified("eq23", "1 / alpha", [](ConstantEngine& e) { return saddle_vanishing_amplitude(e.value("alpha")); }),
+        certified("f_s_at_Omega_hat", "f_s(Omega_hat), Eq. (22), Omega_hat by its root",
+                  [](ConstantEngine& e) {
+                    return critical_amplitude_saddle(e.route("Omega_hat", "root"), e.value("beta"),
+                                                     e.value("alpha"));
+                  })}});
+  specs.push_back(
+      {"Omega_star", "Omega*", "Eq. (31)", "frequency where MM0 and SM coexist",
+       {certified("cardano", "(3/beta)(c/2 - 1/(2c)), c = cbrt(1 + sqrt2)",
+                  [](ConstantEngine& e) { return coexistence_frequency(e.value("beta")); }),
+        certified("root", "certified root of f_m0(Omega) = f_s(Omega), Eqs. (29), (22)",
+                  [](ConstantEngine& e) { return coexistence_frequency_root(e.value("beta"), e.value("alpha")); })}});
+  specs.push_back(
+      {"f_star", "f*", "Eq. (32)", "critical amplitude where MM0 and SM coexist",
+       {certified("eq32", "(8/alpha)(c/2 - 1/(2c))^3",
+                  [](ConstantEngine& e) { return coexistence_amplitude(e.value("alpha")); }),
+        certified("f_s_at_Omega_star", "f_s(Omega*), Eq. (22), Omega* by its root",
+                  [](ConstantEngine& e) {
+                    return critical_amplitude_saddle(e.route("Omega_star", "root"), e.value("beta"),
+                                                     e.value("alpha"));
+                  })}});
+  return specs;
+}
+
+bool route_runs(const RouteSpec& r, long digits) { return r.max_digits == 0 || digits <= r.max_digits; }
+
+}  // namespace
+
+const std::vector<ConstantSpec>& constant_specs() {
+  static const std::vector<ConstantSpec> specs = build_specs();
+  return specs;
+}
+
+const ConstantSpec* find_constant(std::string_view name) {
+  for (const auto& s : constant_specs())
+    if (s.name == name) return &s;
+  return nullptr;
+}
+
+struct ConstantEngine::Level {
+  std::map<std::string, Interval> routes;  // "name/route"
+  std::map<std::string, Interval> values;  // "name"
+};
+
+ConstantEngine::ConstantEngine(long digits) : digits_(digits) {}
+ConstantEngine::~ConstantEngine() = default;
+
+ConstantEngine::Level& ConstantEngine::level() {
+  const long bits = current_bits();
+  for (auto& [b, l] : levels_)
+    if (b == bits) return *l;
+  levels_.emplace_back(bits, std::make_unique<Level>());
+  return *levels_.back().second;
+}
+
+Interval ConstantEngine::route(std::string_view name, std::string_view route_id) {
+  const std::string key = std::string(name) + "/" + std::string(route_id);
+  auto& memo = level().routes;
+  if (auto it = memo.find(key); it != memo.end()) return it->second;
+  const ConstantSpec* spec = find_constant(name);
+  if (!spec) throw std::logic_error("unknown constant " + std::string(name));
+  for (const auto& r : spec->routes) {
+    if (r.id == route_id && r.kind == RouteKind::certified) {
+      Interval v = r.enclose(*this);
+      level().routes.emplace(key, v);
+      return v;
+    }
+  }
+  throw std::logic_error("unknown certified route " + key);
+}
+
+Interval ConstantEngine::value(std::string_view name) {
+  auto& memo = level().values;
+  if (auto it = memo.find(std::string(name)); it != memo.end()) return it->second;
+  const ConstantSpec* spec = find_constant(name);
+  if (!spec) throw std::logic_error("unknown constant " + std::string(name));
+  bool have = false;
+  Interval v;
+  for (const auto& r : spec->routes) {
+    if (r.kind != RouteKind::certified || !route_runs(r, digits_)) continue;
+    Interval x = route(name, r.id);
+    if (have && !overlaps(v, x))
+      throw std::runtime_error("certified routes of " + spec->name + " disagree (route " + r.id + ")");
+    v = have ? Interval(boost::multiprecision::intersect(v, x)) : x;
+    have = true;
+  }
+  if (!have) throw std::logic_error("no certified route of " + spec->name + " runs at this precision");
+  level().values.emplace(std::string(name), v);
+  return v;
+}
+
+ConstantReport ConstantEngine::evaluate(const ConstantSpec& spec) {
+  ConstantReport report;
+  report.spec = &spec;
+  report.value = certify([&] { return value(spec.name); }, digits_);
+  PrecisionScope scope(report.value.bits);
+  std::vector<std::pair<const RouteSpec*, Interval>> enclosures;
+  for (const auto& r : spec.routes) {
+    RouteReport rr;
+    rr.spec = &r;
+    rr.ran = route_runs(r, digits_);
+    if (rr.ran && r.kind == RouteKind::certified) {
+      Interval x = route(spec.name, r.id);
+      rr.digits = accurate_digits(x, digits_);
+      enclosures.emplace_back(&r, x);
+      ++report.certified_routes_run;
+    } else if (rr.ran) {
+      const long d = std::min(digits_, r.estimate_digits);
+      Real e = r.estimate(d);
+      rr.digits = agreement_digits(e, report.value.enclosure, d);
+      rr.value = format_real(e, std::max(1L, std::min(rr.digits + 2, d)));
+    }
+    report.routes.push_back(rr);
+  }
+  for (auto& rr : report.routes) {
+    if (!rr.ran || rr.spec->kind != RouteKind::certified) continue;
+    for (const auto& [other, x] : enclosures) {
+      if (other == rr.spec) continue;
+      const Interval& mine =
+          std::find_if(enclosures.begin(), enclosures.end(), [&](const auto& p) { return p.first == rr.spec; })
+              ->second;
+      if (!overlaps(mine, x)) rr.consistent = false;
+    }
+    report.consistent = report.consistent && rr.consistent;
+  }
+  return report;
+}
+
+Interval constant_value(std::string_view name) {
+  static std::map<long, std::unique_ptr<ConstantEngine>> engines;
+  const long bits = current_bits();
+  auto it = engines.find(bits);
+  if (it == engines.end())
+    it = engines.emplace(bits, std::make_unique<ConstantEngine>(digits_for_bits(bits))).first;
+  return it->second->value(name);
+}
+
+}  // namespace qwell

@@ -1,0 +1,30 @@
+// The certify loop: evaluate an enclosure, and if it does not decide the
+// correctly rounded N-digit decimal, raise the working precision and retry.
+// Past the bound it says so (certified == false) instead of printing digits it
+// cannot vouch for.
+#pragma once
+
+#include <functional>
+#include <string>
+
+#include "qwell/precision/types.hpp"
+
+namespace qwell {
+
+struct CertifiedValue {
+  std::string value;    // N significant digits; correctly rounded iff certified
+  std::string radius;   // the true value lies in [value - radius, value + radius]
+  bool certified = false;
+  long bits = 0;        // working precision of the final attempt
+  Interval enclosure;   // the final enclosure (at `bits`)
+};
+
+// `evaluate` is called inside a PrecisionScope and must return an enclosure of
+// the same true value at every precision.
+CertifiedValue certify(const std::function<Interval()>& evaluate, long digits,
+                       int max_attempts = 6);
+
+// Rounds an enclosure already in hand (no retry).
+CertifiedValue describe(const Interval& enclosure, long digits);
+
+}  // namespace qwell

@@ -1,0 +1,109 @@
+#include "qwell/precision/decimal_output.hpp"
+
+#include <algorithm>
+#include <string>
+
+namespace qwell {
+
+namespace {
+
+// MPFR's digit string for x at N digits: value = 0.DIGITS x 10^exp.
+struct DigitString {
+  bool negative = false;
+  std::string digits;
+  long exponent = 0;
+  bool operator==(const DigitString& o) const {
+    return negative == o.negative && digits == o.digits && exponent == o.exponent;
+  }
+};
+
+DigitString digit_string(mpfr_srcptr x, long n, mpfr_rnd_t rnd) {
+  mpfr_exp_t e = 0;
+  char* s = mpfr_get_str(nullptr, &e, 10, static_cast<size_t>(n), x, rnd);
+  DigitString d;
+  std::string str(s);
+  mpfr_free_str(s);
+  if (!str.empty() && str[0] == '-') {
+    d.negative = true;
+    str.erase(0, 1);
+  }
+  d.digits = std::move(str);
+  d.exponent = static_cast<long>(e);
+  return d;
+}
+
+std::string format(const DigitString& d) {
+  const long n = static_cast<long>(d.digits.size());
+  const long lead = d.exponent - 1;  // value = d.ddd x 10^lead
+  std::string out = d.negative ? "-" : "";
+  if (lead >= -5 && lead < n) {
+    if (lead < 0) {
+      out += "0.";
+      out.append(static_cast<std::size_t>(-lead - 1), '0');
+      out += d.digits;
+    } else {
+      out += d.digits.substr(0, static_cast<std::size_t>(lead + 1));
+      if (lead + 1 < n) out += "." + d.digits.substr(static_cast<std::size_t>(lead + 1));
+    }
+    return out;
+  }
+  out += d.digits.substr(0, 1);
+  if (n > 1) out += "." + d.digits.substr(1);
+  out += "e" + std::to_string(lead);
+  return out;
+}
+
+mpfr_prec_t prec_of(const Interval& x) { return mpfi_get_prec(x.backend().data()); }
+
+}  // namespace
+
+std::optional<std::string> round_to_digits(const Interval& x, long digits) {
+  const auto* v = x.backend().data();
+  if (mpfr_zero_p(&v->left) && mpfr_zero_p(&v->right)) return std::string("0");
+  if (mpfi_has_zero(v) > 0) return std::nullopt;
+  const DigitString lo = digit_string(&v->left, digits, MPFR_RNDN);
+  const DigitString hi = digit_string(&v->right, digits, MPFR_RNDN);
+  if (!(lo == hi)) return std::nullopt;
+  return format(lo);
+}
+
+std::string radius_string(const Interval& x, const std::string& printed_value) {
+  const mpfr_prec_t p = prec_of(x) + 64;
+  mpfi_t v;
+  mpfi_init2(v, p);
+  mpfi_set_str(v, printed_value.c_str(), 10);
+  const auto* xv = x.backend().data();
+  mpfr_t a, b;
+  mpfr_inits2(p, a, b, static_cast<mpfr_ptr>(nullptr));
+  mpfr_sub(a, &xv->right, &v->left, MPFR_RNDU);
+  mpfr_sub(b, &v->right, &xv->left, MPFR_RNDU);
+  mpfr_max(a, a, b, MPFR_RNDU);
+  std::string out;
+  if (mpfr_sgn(a) <= 0) {
+    out = "0";
+  } else {
+    out = format(digit_string(a, 2, MPFR_RNDU));
+  }
+  mpfr_clears(a, b, static_cast<mpfr_ptr>(nullptr));
+  mpfi_clear(v);
+  return out;
+}
+
+std::string format_real(const Real& x, long digits) {
+  if (x == 0) return "0";
+  return format(digit_string(x.backend().data(), digits, MPFR_RNDN));
+}
+
+std::string lower_string(const Interval& x, long digits) {
+  const auto* v = x.backend().data();
+  if (mpfr_zero_p(&v->left)) return "0";
+  return format(digit_string(&v->left, digits, MPFR_RNDD));
+}
+
+std::string upper_string(const Interval& x, long digits) {
+  const auto* v = x.backend().data();
+  if (mpfr_zero_p(&v->right)) return "0";
+  return format(digit_string(&v->right, digits, MPFR_RNDU));
+}
+
+}  // namespace qwell

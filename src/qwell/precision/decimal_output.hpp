@@ -1,0 +1,33 @@
+// Printing enclosures as decimals that are correct.
+//
+// round_to_digits(x, N) returns the N-significant-digit decimal that the true
+// value (any point of x) rounds to, or nothing when x straddles a rounding
+// boundary and so does not decide it. Rounding to nearest is monotone, so if
+// both endpoints round to the same decimal, every point of x does.
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "qwell/precision/types.hpp"
+
+namespace qwell {
+
+// The correctly rounded N-digit decimal of the value enclosed by x, formatted
+// plainly ("0.786893") when its decimal exponent is in [-5, N), otherwise in
+// scientific notation ("1.23e-69"). An exact zero prints as "0".
+std::optional<std::string> round_to_digits(const Interval& x, long digits);
+
+// A radius r, printed with two significant digits rounded up, such that the
+// whole enclosure x lies within [v - r, v + r] for the printed decimal v.
+std::string radius_string(const Interval& x, const std::string& printed_value);
+
+// Format a Real to N significant digits (round to nearest). For estimates and
+// diagnostics only: no claim of correctness beyond the Real itself.
+std::string format_real(const Real& x, long digits);
+
+// Lower and upper bound of x, rounded outward to N significant digits.
+std::string lower_string(const Interval& x, long digits);
+std::string upper_string(const Interval& x, long digits);
+
+}  // namespace qwell

@@ -1,0 +1,154 @@
+#include "qwell/precision/interval_ops.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace qwell {
+
+namespace {
+mpfr_prec_t prec_of(const Interval& x) { return mpfi_get_prec(x.backend().data()); }
+}  // namespace
+
+Interval from_bounds(const Real& lo, const Real& hi) {
+  Interval r;
+  mpfi_interv_fr(r.backend().data(), lo.backend().data(), hi.backend().data());
+  return r;
+}
+
+Interval ball(const Real& mid, const Real& rad) {
+  Interval r;
+  const mpfr_prec_t p = mpfi_get_prec(r.backend().data());
+  mpfr_t lo, hi;
+  mpfr_init2(lo, p);
+  mpfr_init2(hi, p);
+  mpfr_sub(lo, mid.backend().data(), rad.backend().data(), MPFR_RNDD);
+  mpfr_add(hi, mid.backend().data(), rad.backend().data(), MPFR_RNDU);
+  mpfi_interv_fr(r.backend().data(), lo, hi);
+  mpfr_clear(lo);
+  mpfr_clear(hi);
+  return r;
+}
+
+Interval rational(long p, long q) {
+  if (q == 0) throw std::invalid_argument("rational: zero denominator");
+  Interval r(p);
+  if (q != 1) r /= Interval(q);
+  return r;
+}
+
+Interval pi_interval() {
+  Interval r;
+  mpfi_const_pi(r.backend().data());
+  return r;
+}
+
+Interval cbrt(const Interval& x) {
+  Interval r;
+  mpfi_cbrt(r.backend().data(), x.backend().data());
+  return r;
+}
+
+Interval exp_ball(const Interval& x) {
+  Interval r;
+  const mpfr_prec_t p = prec_of(r);
+  mpfr_t m, e, rad, sup_exp;
+  mpfr_inits2(p, m, e, rad, sup_exp, static_cast<mpfr_ptr>(nullptr));
+  mpfi_mid(m, x.backend().data());
+  mpfr_exp(e, m, MPFR_RNDN);
+  // rad = exp(sup x) * max(sup x - m, m - inf x), all rounded up.
+  mpfr_t d1, d2;
+  mpfr_inits2(p, d1, d2, static_cast<mpfr_ptr>(nullptr));
+  mpfr_sub(d1, &x.backend().data()->right, m, MPFR_RNDU);
+  mpfr_sub(d2, m, &x.backend().data()->left, MPFR_RNDU);
+  mpfr_max(rad, d1, d2, MPFR_RNDU);
+  mpfr_prec_round(sup_exp, 64, MPFR_RNDU);
+  mpfr_exp(sup_exp, &x.backend().data()->right, MPFR_RNDU);
+  mpfr_mul(rad, rad, sup_exp, MPFR_RNDU);
+  // Half an ulp of the correctly rounded exp(m).
+  mpfr_t ulp;
+  mpfr_init2(ulp, 64);
+  if (mpfr_zero_p(e) == 0) {
+    mpfr_set_ui_2exp(ulp, 1, mpfr_get_exp(e) - static_cast<mpfr_exp_t>(p), MPFR_RNDU);
+    mpfr_add(rad, rad, ulp, MPFR_RNDU);
+  }
+  mpfr_t lo, hi;
+  mpfr_inits2(p, lo, hi, static_cast<mpfr_ptr>(nullptr));
+  mpfr_sub(lo, e, rad, MPFR_RNDD);
+  mpfr_add(hi, e, rad, MPFR_RNDU);
+  mpfi_interv_fr(r.backend().data(), lo, hi);
+  mpfr_clears(m, e, rad, sup_exp, d1, d2, ulp, lo, hi, static_cast<mpfr_ptr>(nullptr));
+  return r;
+}
+
+Interval gamma_of_rational(long p, long q) {
+  if (p <= 0 || q <= 0 || p > q) throw std::invalid_argument("gamma_of_rational: need 0 < p/q <= 1");
+  Interval r;
+  const mpfr_prec_t prec = prec_of(r);
+  // Gamma is decreasing on (0, 1]: bracket the argument, then round outward.
+  Interval arg = rational(p, q);
+  mpfr_t lo, hi;
+  mpfr_inits2(prec, lo, hi, static_cast<mpfr_ptr>(nullptr));
+  mpfr_gamma(lo, &arg.backend().data()->right, MPFR_RNDD);
+  mpfr_gamma(hi, &arg.backend().data()->left, MPFR_RNDU);
+  mpfi_interv_fr(r.backend().data(), lo, hi);
+  mpfr_clears(lo, hi, static_cast<mpfr_ptr>(nullptr));
+  return r;
+}
+
+bool contains(const Interval& outer, const Interval& inner) {
+  return mpfi_is_inside(inner.backend().data(), outer.backend().data()) > 0;
+}
+
+bool overlaps(const Interval& a, const Interval& b) {
+  return boost::multiprecision::overlap(a, b);
+}
+
+Real midpoint(const Interval& x) {
+  Real m;
+  mpfr_set_prec(m.backend().data(), prec_of(x));
+  mpfi_mid(m.backend().data(), x.backend().data());
+  return m;
+}
+
+namespace {
+long clamp_digits(double d, long cap) {
+  if (!(d > 0)) return 0;  // also catches NaN
+  return std::min(cap, static_cast<long>(std::floor(d)));
+}
+
+// log10 of a positive MPFR number, as a double, without overflow.
+double log10_of(const mpfr_t x) {
+  long e = 0;
+  const double m = mpfr_get_d_2exp(&e, x, MPFR_RNDN);
+  return std::log10(std::fabs(m)) + static_cast<double>(e) * 0.30102999566398120;
+}
+}  // namespace
+
+long accurate_digits(const Interval& x, long cap) {
+  if (boost::multiprecision::zero_in(x)) return 0;
+  Real w = boost::multiprecision::width(x);
+  if (w == 0) return cap;
+  Real m = abs(midpoint(x));
+  return clamp_digits(log10_of(m.backend().data()) - log10_of(w.backend().data()), cap);
+}
+
+long agreement_digits(const Real& estimate, const Interval& x, long cap) {
+  Interval e(estimate);
+  return agreement_digits(e, x, cap);
+}
+
+long agreement_digits(const Interval& a, const Interval& b, long cap) {
+  if (overlaps(a, b)) {
+    // Indistinguishable at the resolution of the two enclosures.
+    return std::min(accurate_digits(a, cap), accurate_digits(b, cap));
+  }
+  Real gap = boost::multiprecision::lower(a) > boost::multiprecision::upper(b)
+                 ? Real(boost::multiprecision::lower(a) - boost::multiprecision::upper(b))
+                 : Real(boost::multiprecision::lower(b) - boost::multiprecision::upper(a));
+  Real m = abs(midpoint(b));
+  if (m == 0) return 0;
+  return clamp_digits(log10_of(m.backend().data()) - log10_of(gap.backend().data()), cap);
+}
+
+}  // namespace qwell

@@ -1,0 +1,44 @@
+#include "qwell/precision/working_precision.hpp"
+
+#include <cmath>
+
+#include "qwell/precision/types.hpp"
+
+namespace qwell {
+
+namespace {
+constexpr double kLog2Of10 = 3.32192809488736234787;
+// Boost sets precision in decimal digits and maps d digits to about d*3.32+2
+// bits; asking for one more digit than bits/3.32 always gives at least `bits`.
+unsigned digits10_covering(long bits) {
+  return static_cast<unsigned>(std::ceil(static_cast<double>(bits) / kLog2Of10)) + 1;
+}
+}  // namespace
+
+long bits_for_digits(long digits, long guard_bits) {
+  return static_cast<long>(std::ceil(static_cast<double>(digits) * kLog2Of10)) + guard_bits;
+}
+
+long digits_for_bits(long bits) {
+  return static_cast<long>(std::floor(static_cast<double>(bits) / kLog2Of10));
+}
+
+PrecisionScope::PrecisionScope(long bits)
+    : bits_(bits),
+      saved_real_digits10_(Real::default_precision()),
+      saved_interval_digits10_(Interval::default_precision()) {
+  Real::default_precision(digits10_covering(bits));
+  Interval::default_precision(digits10_covering(bits));
+}
+
+PrecisionScope::~PrecisionScope() {
+  Real::default_precision(saved_real_digits10_);
+  Interval::default_precision(saved_interval_digits10_);
+}
+
+long current_bits() {
+  Interval probe;
+  return static_cast<long>(mpfi_get_prec(probe.backend().data()));
+}
+
+}  // namespace qwell
