@@ -1,5 +1,5 @@
 include(${CMAKE_CURRENT_LIST_DIR}/FindQwellPkg.cmake)
-qwell_find_library(CLN cln/cln.h cln CLN::CLN)
+find_package(CLN REQUIRED)
 qwell_find_library(GiNaC ginac/ginac.h ginac GiNaC::GiNaC)
 if(TARGET GiNaC::GiNaC)
   set_property(TARGET GiNaC::GiNaC APPEND PROPERTY INTERFACE_LINK_LIBRARIES CLN::CLN)

@@ -1,1 +1,18 @@
-# placeholder
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+function(qwell_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE qwell::qwell GTest::gtest_main)
+  target_compile_options(${name} PRIVATE ${QWELL_WARNINGS})
+  target_compile_definitions(${name} PRIVATE
+    QWELL_CLI="$<TARGET_FILE:qwell_cli>"
+    QWELL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+qwell_test(test_precision test_exact_decimal.cpp test_certify.cpp)
+qwell_test(test_elliptic test_complete_k.cpp test_nome_series.cpp)
+qwell_test(test_constants test_constants.cpp)
+qwell_test(test_cli test_cli.cpp)
+add_dependencies(test_cli qwell_cli)

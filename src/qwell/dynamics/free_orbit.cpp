@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <map>
 #include <utility>
 
 #include "qwell/precision/working_precision.hpp"
@@ -42,9 +43,22 @@ struct Taylor {
   }
 };
 
+FreeOrbitSpectrum integrate_free_orbit(long digits, long harmonics);
+
 }  // namespace
 
 FreeOrbitSpectrum free_orbit_spectrum(long digits, long harmonics) {
+  // Several routes ask for the same orbit; integrate it once per request.
+  static std::map<std::pair<long, long>, FreeOrbitSpectrum> cache;
+  const auto key = std::make_pair(digits, harmonics);
+  if (auto it = cache.find(key); it != cache.end()) return it->second;
+  FreeOrbitSpectrum s = integrate_free_orbit(digits, harmonics);
+  cache.emplace(key, s);
+  return s;
+}
+
+namespace {
+FreeOrbitSpectrum integrate_free_orbit(long digits, long harmonics) {
   const long bits = bits_for_digits(digits + 15);
   PrecisionScope scope(bits);
   const Real pi = boost::math::constants::pi<Real>();
@@ -99,5 +113,6 @@ FreeOrbitSpectrum free_orbit_spectrum(long digits, long harmonics) {
   }
   return out;
 }
+}  // namespace
 
 }  // namespace qwell

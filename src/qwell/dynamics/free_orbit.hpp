@@ -27,6 +27,6 @@ struct FreeOrbitSpectrum {
 FreeOrbitSpectrum free_orbit_spectrum(long digits, long harmonics);
 
 // Above this many digits the route is not run (its cost grows quickly).
-constexpr long kFreeOrbitMaxDigits = 80;
+constexpr long kFreeOrbitMaxDigits = 60;
 
 }  // namespace qwell

@@ -24,7 +24,7 @@ ComplexCoefficient fourier_coefficient_complex_nome(long n, const Interval& k_in
   if (n < 0) throw std::domain_error("fourier coefficient index must be >= 0");
   const Interval half_odd = rational(2 * n + 1, 2);
   ComplexInterval numerator = nome_power_imaginary_modulus(k_inv_sqrt2, k_i, half_odd);
-  ComplexInterval q_odd = nome_power_imaginary_modulus(k_inv_sqrt2, k_i, Interval(2 * n + 1));
+  ComplexInterval q_odd = numerator * numerator;
   ComplexInterval denominator = ComplexInterval{Interval(1), Interval(0)} - q_odd;
   ComplexInterval ratio = numerator / denominator;
   // 2 pi / (K i) = -i 2 pi / K, and -i (x + iy) = y - ix.

@@ -2,6 +2,7 @@
 
 #include <boost/math/tools/roots.hpp>
 
+#include <algorithm>
 #include <cstdint>
 #include <stdexcept>
 #include <utility>
@@ -33,12 +34,17 @@ Interval certified_root(const BitsFunction& g, const BitsFunction& dg, double lo
     PrecisionScope scope(bits);
     Real guess = x, low(lo), high(hi);
     auto f = [&](const Real& t) -> std::pair<Real, Real> {
-      Interval at(t);
+      Interval at = point(t);
       return {midpoint(g(at, bits)), midpoint(dg(at, bits))};
     };
-    std::uintmax_t iterations = 100;
-    x = boost::math::tools::newton_raphson_iterate(f, guess, low, high, static_cast<int>(bits - 4),
-                                                   iterations);
+    // Boost forms its tolerance as ldexp(1.0, 1 - digits) in double, which
+    // underflows to 0 beyond ~1000 bits and would never stop. From the
+    // previous level's root (good to bits/2) one Newton step reaches `bits`,
+    // so past 1000 bits two steps are taken and the tolerance is not relied on.
+    const bool wide = bits > 1000;
+    std::uintmax_t iterations = wide ? 2 : 50;
+    const int tolerance_digits = static_cast<int>(wide ? 1000 : bits - 20);
+    x = boost::math::tools::newton_raphson_iterate(f, guess, low, high, tolerance_digits, iterations);
     if (bits == target) break;
   }
   // Prove a sign change on [x - delta, x + delta].
@@ -47,8 +53,8 @@ Interval certified_root(const BitsFunction& g, const BitsFunction& dg, double lo
     Real delta;
     mpfr_set_ui_2exp(delta.backend().data(), 1, e - static_cast<mpfr_exp_t>(target) + slack, MPFR_RNDN);
     Real left = x - delta, right = x + delta;
-    const int sl = strict_sign(g(Interval(left), target));
-    const int sr = strict_sign(g(Interval(right), target));
+    const int sl = strict_sign(g(point(left), target));
+    const int sr = strict_sign(g(point(right), target));
     if (sl != 0 && sr != 0 && sl != sr) return from_bounds(left, right);
   }
   throw std::runtime_error("certified_root: could not certify a sign change");

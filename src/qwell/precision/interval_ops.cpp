@@ -10,6 +10,14 @@ namespace {
 mpfr_prec_t prec_of(const Interval& x) { return mpfi_get_prec(x.backend().data()); }
 }  // namespace
 
+Interval point(const Real& x) {
+  Interval r;
+  const mpfr_prec_t p = std::max(mpfi_get_prec(r.backend().data()), mpfr_get_prec(x.backend().data()));
+  mpfi_set_prec(r.backend().data(), p);
+  mpfi_set_fr(r.backend().data(), x.backend().data());
+  return r;
+}
+
 Interval from_bounds(const Real& lo, const Real& hi) {
   Interval r;
   mpfi_interv_fr(r.backend().data(), lo.backend().data(), hi.backend().data());
@@ -134,8 +142,7 @@ long accurate_digits(const Interval& x, long cap) {
 }
 
 long agreement_digits(const Real& estimate, const Interval& x, long cap) {
-  Interval e(estimate);
-  return agreement_digits(e, x, cap);
+  return agreement_digits(point(estimate), x, cap);
 }
 
 long agreement_digits(const Interval& a, const Interval& b, long cap) {

@@ -7,6 +7,10 @@
 
 namespace qwell {
 
+// The point x as an interval, exactly (Boost's generic Real -> Interval
+// conversion is far slower than mpfi_set_fr).
+Interval point(const Real& x);
+
 // [lo, hi]; both endpoints are taken exactly.
 Interval from_bounds(const Real& lo, const Real& hi);
 

@@ -1,0 +1,55 @@
+// Every constant: certified, by at least two certified routes that overlap,
+// each route tight, estimates agreeing to the digits they can reach.
+#include <gtest/gtest.h>
+
+#include "qwell/model/constants.hpp"
+#include "qwell/precision/interval_ops.hpp"
+#include "qwell/precision/working_precision.hpp"
+#include "random_precision.hpp"
+
+namespace qwell {
+
+TEST(Constants, EveryConstantIsCertifiedByConsistentRoutesAtRandomPrecisions) {
+  for (long digits : testing::random_digits(50, 2000, 4, 314159)) {
+    SCOPED_TRACE("digits = " + std::to_string(digits));
+    ConstantEngine engine(digits);
+    for (const auto& spec : constant_specs()) {
+      SCOPED_TRACE(spec.name);
+      ConstantReport r = engine.evaluate(spec);
+      EXPECT_TRUE(r.value.certified);
+      EXPECT_TRUE(r.consistent);
+      EXPECT_GE(r.certified_routes_run, 2);
+      for (const auto& route : r.routes) {
+        if (!route.ran) continue;
+        if (route.spec->kind == RouteKind::certified) {
+          EXPECT_GE(route.digits, digits - 3) << route.spec->id;
+        } else {
+          EXPECT_GE(route.digits, std::min(digits, route.spec->estimate_digits) - 5) << route.spec->id;
+        }
+      }
+    }
+  }
+}
+
+TEST(Constants, ValuesAreStableAcrossPrecisions) {
+  // The 50-digit value must be the 50-digit prefix rounding of the 300-digit
+  // one (both correctly rounded, so this holds unless one is wrong).
+  ConstantEngine low(50), high(300);
+  for (const auto& spec : constant_specs()) {
+    ConstantReport a = low.evaluate(spec), b = high.evaluate(spec);
+    PrecisionScope scope(bits_for_digits(400));
+    Interval va = point(Real(a.value.value)), vb = point(Real(b.value.value));
+    Interval gap = abs(va - vb);
+    Interval ulp50 = abs(va) * point(Real("1e-49"));
+    EXPECT_LT(boost::multiprecision::upper(gap), boost::multiprecision::lower(ulp50)) << spec.name;
+  }
+}
+
+TEST(Constants, CatalogueHasTheStableNames) {
+  for (const char* name : {"K_inv_sqrt2", "K_i", "eta", "beta", "omega_coef", "alpha", "Omega_hat", "f_hat",
+                           "Omega_star", "f_star"})
+    EXPECT_NE(find_constant(name), nullptr) << name;
+  EXPECT_EQ(find_constant("Kinv"), nullptr);
+}
+
+}  // namespace qwell
