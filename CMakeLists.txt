@@ -46,24 +46,47 @@ add_library(qwell
   src/qwell/model/mechanisms.cpp
   src/qwell/model/special_points.cpp
   src/qwell/model/constants.cpp
+  src/qwell/model/well_parameters.cpp
+  src/qwell/model/fourier_coefficients.cpp
+  src/qwell/model/resonance_manifold.cpp
+  src/qwell/model/maximal_energy.cpp
+  src/qwell/model/envelope.cpp
+  src/qwell/model/frequency_response.cpp
+  src/qwell/model/function_catalogue.cpp
   src/qwell/dynamics/free_orbit.cpp
+  src/qwell/tables/reference_tables.cpp
 )
 add_library(qwell::qwell ALIAS qwell)
 target_include_directories(qwell PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/src>
   $<INSTALL_INTERFACE:include>)
 target_compile_features(qwell PUBLIC cxx_std_20)
-target_link_libraries(qwell PUBLIC Boost::headers MPFI::MPFI MPFR::MPFR GMP::GMP)
+target_link_libraries(qwell PUBLIC Boost::headers MPFI::MPFI MPFR::MPFR GMP::GMP PRIVATE nlohmann_json::nlohmann_json)
 target_compile_options(qwell PRIVATE ${QWELL_WARNINGS})
 set_target_properties(qwell PROPERTIES EXPORT_NAME qwell POSITION_INDEPENDENT_CODE ON)
+
+# ---- the claims catalogue and the checker ----
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/verify/claims.json QWELL_CLAIMS_JSON)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS verify/claims.json)
+configure_file(verify/claims_data.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/claims_data.cpp @ONLY)
+add_library(qwell_verify
+  verify/catalogue.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/generated/claims_data.cpp
+)
+add_library(qwell::verify ALIAS qwell_verify)
+target_include_directories(qwell_verify PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/verify>)
+target_link_libraries(qwell_verify PUBLIC qwell::qwell PRIVATE nlohmann_json::nlohmann_json GiNaC::GiNaC)
+target_compile_options(qwell_verify PRIVATE ${QWELL_WARNINGS})
 
 # ---- the command line ----
 add_executable(qwell_cli
   src/cli/main.cpp
   src/cli/common.cpp
   src/cli/constants_command.cpp
+  src/cli/eval_command.cpp
+  src/cli/tables_command.cpp
 )
-target_link_libraries(qwell_cli PRIVATE qwell::qwell CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
+target_link_libraries(qwell_cli PRIVATE qwell::qwell qwell::verify CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
 target_compile_options(qwell_cli PRIVATE ${QWELL_WARNINGS})
 set_target_properties(qwell_cli PROPERTIES OUTPUT_NAME qwell)
 

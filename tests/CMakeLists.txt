@@ -14,5 +14,10 @@ endfunction()
 qwell_test(test_precision test_exact_decimal.cpp test_certify.cpp)
 qwell_test(test_elliptic test_complete_k.cpp test_nome_series.cpp)
 qwell_test(test_constants test_constants.cpp)
+qwell_test(test_model test_model.cpp)
 qwell_test(test_cli test_cli.cpp)
 add_dependencies(test_cli qwell_cli)
+
+# The committed tables must be exactly what the committed code generates.
+add_test(NAME tables_regenerate_identically
+  COMMAND bash -c "out=$(mktemp -d) && $<TARGET_FILE:qwell_cli> tables --out $out && diff -r ${PROJECT_SOURCE_DIR}/tables $out && rm -rf $out")

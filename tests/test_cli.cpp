@@ -40,3 +40,31 @@ TEST(Cli, UnknownNamesAndFormatsAreRejectedWithExitTwo) {
   CommandResult u = run("no-such-command");
   EXPECT_EQ(u.exit_code, 2);
 }
+
+TEST(Cli, EvalGivesTheValueAndMechanism) {
+  CommandResult r = run("eval 'xi_tilde(1.184, 0.25)' --digits 30 --format json");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  for (const char* field : {"\"expr\"", "\"value\"", "\"radius\"", "\"mechanism\": \"MMpi\""})
+    EXPECT_NE(r.output.find(field), std::string::npos) << field << "\n" << r.output;
+  CommandResult list = run("eval --list");
+  EXPECT_EQ(list.exit_code, 0);
+  for (const char* name : {"J(xi)", "omega(xi)", "a1(xi)", "b(k)", "C(nu, xi, Omega, f)", "xi_s(Omega)", "f_s(Omega)",
+                           "f_m0(Omega)", "f_m0(Omega, xi)", "f_mpi(Omega)", "f_mpi(Omega, xi)", "f_esc(Omega)",
+                           "xi_tilde(Omega, f)", "Omega_star"})
+    EXPECT_NE(list.output.find(name), std::string::npos) << name;
+}
+
+TEST(Cli, EvalRejectsBadInputWithExitTwo) {
+  struct Bad {
+    const char* expr;
+    const char* says;
+  };
+  for (const Bad& b : {Bad{"f_ss(1.2)", "f_s"}, Bad{"f_s(1.2, 3)", "f_s(Omega)"}, Bad{"f_s(0)", "Omega > 0"},
+                       Bad{"xi_tilde(1, -0.1)", "f >= 0"}, Bad{"J(1.5)", "0 <= xi <= 1"}, Bad{"f_s(1.2.3)", "decimal"},
+                       Bad{"f_s(abc)", "decimal"}, Bad{"f_s(1.2", "')'"}, Bad{"b(2.5)", "whole"},
+                       Bad{"f_s(inf)", "decimal"}, Bad{"", "expression"}}) {
+    CommandResult r = run(std::string("eval '") + b.expr + "'");
+    EXPECT_EQ(r.exit_code, 2) << b.expr << ": " << r.output;
+    EXPECT_NE(r.output.find(b.says), std::string::npos) << b.expr << ": " << r.output;
+  }
+}

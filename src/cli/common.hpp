@@ -35,8 +35,4 @@ std::string csv_field(const std::string& s);
 // reader never sees half a file.
 void write_file_atomically(const std::filesystem::path& path, const std::string& content);
 
-// The closest known names to `name` (edit distance), for "did you mean".
-std::vector<std::string> closest_names(const std::string& name, const std::vector<std::string>& known,
-                                       std::size_t how_many = 3);
-
 }  // namespace qwell::cli

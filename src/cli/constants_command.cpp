@@ -7,6 +7,7 @@
 
 #include "common.hpp"
 #include "qwell/model/constants.hpp"
+#include "qwell/model/function_catalogue.hpp"
 
 namespace qwell::cli {
 

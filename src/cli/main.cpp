@@ -5,6 +5,8 @@
 
 #include "common.hpp"
 #include "constants_command.hpp"
+#include "eval_command.hpp"
+#include "tables_command.hpp"
 
 int main(int argc, char** argv) {
   using namespace qwell::cli;
@@ -15,6 +17,14 @@ int main(int argc, char** argv) {
   ConstantsOptions constants_options;
   auto* constants = app.add_subcommand("constants", "the paper's constants, certified, each by several routes");
   setup_constants(*constants, constants_options);
+
+  EvalOptions eval_options;
+  auto* eval = app.add_subcommand("eval", "one certified value at a point, e.g. f_s(1.184)");
+  setup_eval(*eval, eval_options);
+
+  TablesOptions tables_options;
+  auto* tables = app.add_subcommand("tables", "write the reference tables");
+  setup_tables(*tables, tables_options);
 
   try {
     app.parse(argc, argv);
@@ -30,6 +40,8 @@ int main(int argc, char** argv) {
   }
   try {
     if (constants->parsed()) return run_constants(constants_options);
+    if (eval->parsed()) return run_eval(eval_options);
+    if (tables->parsed()) return run_tables(tables_options);
   } catch (const UsageError& e) {
     std::cerr << "qwell " << app.get_subcommands().front()->get_name() << ": " << e.what() << "\n";
     return kExitBadInput;

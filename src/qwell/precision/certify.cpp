@@ -26,9 +26,13 @@ CertifiedValue certify(const std::function<Interval()>& evaluate, long digits, i
   CertifiedValue last;
   for (int attempt = 0; attempt < max_attempts; ++attempt) {
     PrecisionScope scope(bits);
-    last = describe(evaluate(), digits);
-    last.bits = bits;
-    if (last.certified) return last;
+    try {
+      last = describe(evaluate(), digits);
+      last.bits = bits;
+      if (last.certified) return last;
+    } catch (const PrecisionTooLow&) {
+      if (attempt + 1 == max_attempts) throw;
+    }
     // Doubling the guard bits each time covers values close to a rounding
     // boundary; the bound keeps an exact tie (which never decides) finite.
     bits += 32L << (2 * attempt + 1);

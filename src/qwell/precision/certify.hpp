@@ -5,11 +5,19 @@
 #pragma once
 
 #include <functional>
+#include <stdexcept>
 #include <string>
 
 #include "qwell/precision/types.hpp"
 
 namespace qwell {
+
+// Thrown by an evaluation that cannot decide a comparison (which side of a
+// threshold, which root) at the current precision; the certify loop retries
+// at a higher precision.
+struct PrecisionTooLow : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
 
 struct CertifiedValue {
   std::string value;    // N significant digits; correctly rounded iff certified

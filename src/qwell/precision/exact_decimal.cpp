@@ -110,6 +110,12 @@ std::string ExactDecimal::rational_string() const {
   return out;
 }
 
+int ExactDecimal::compare(long n) const {
+  Rational r(digits_, exponent_, negative_);
+  const int c = mpq_cmp_si(r.q, n, 1);
+  return (c > 0) - (c < 0);
+}
+
 Interval ExactDecimal::to_interval() const {
   Rational r(digits_, exponent_, negative_);
   Interval x;

@@ -18,6 +18,8 @@ class ExactDecimal {
 
   // The exact value as a reduced fraction "p/q" (or "p"), for exact algebra.
   std::string rational_string() const;
+  // Sign of (value - n), exactly: -1, 0 or 1.
+  int compare(long n) const;
   // An enclosure of the exact value at the current working precision.
   Interval to_interval() const;
   // Significant digits the text supplies (leading zeros do not count;

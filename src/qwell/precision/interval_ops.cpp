@@ -1,8 +1,11 @@
 #include "qwell/precision/interval_ops.hpp"
 
+#include "qwell/precision/certify.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 namespace qwell {
 
@@ -102,6 +105,20 @@ Interval gamma_of_rational(long p, long q) {
   mpfi_interv_fr(r.backend().data(), lo, hi);
   mpfr_clears(lo, hi, static_cast<mpfr_ptr>(nullptr));
   return r;
+}
+
+int certified_compare(const Interval& a, const Interval& b, const char* what) {
+  if (boost::multiprecision::upper(a) < boost::multiprecision::lower(b)) return -1;
+  if (boost::multiprecision::lower(a) > boost::multiprecision::upper(b)) return 1;
+  throw PrecisionTooLow(std::string("cannot yet decide ") + what);
+}
+
+Interval interval_max(const Interval& x, const Interval& y) {
+  using boost::multiprecision::lower;
+  using boost::multiprecision::upper;
+  Real lo = lower(x) > lower(y) ? lower(x) : lower(y);
+  Real hi = upper(x) > upper(y) ? upper(x) : upper(y);
+  return from_bounds(lo, hi);
 }
 
 bool contains(const Interval& outer, const Interval& inner) {

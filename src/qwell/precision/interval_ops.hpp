@@ -35,6 +35,13 @@ Interval exp_ball(const Interval& x);
 // mpfr_gamma with downward and upward rounding on an exact-argument bracket.
 Interval gamma_of_rational(long p, long q);
 
+// -1 if a < b, +1 if a > b, for every pair of points; throws PrecisionTooLow
+// (certify.hpp) when the enclosures overlap, naming `what`.
+int certified_compare(const Interval& a, const Interval& b, const char* what);
+
+// The pointwise maximum: encloses max(a, b) for every a in x, b in y.
+Interval interval_max(const Interval& x, const Interval& y);
+
 // True when every point of `inner` lies in `outer`.
 bool contains(const Interval& outer, const Interval& inner);
 

@@ -1,0 +1,74 @@
+// The public names of qwell's functions and constants: what `qwell eval`,
+// the tables and `qwell check` files key on. Each evaluates certified at a
+// point given as exact decimals.
+#pragma once
+
+#include <functional>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "qwell/precision/certify.hpp"
+#include "qwell/precision/exact_decimal.hpp"
+#include "qwell/precision/types.hpp"
+
+namespace qwell {
+
+// An expression that cannot be evaluated: malformed, unknown name, wrong
+// number of arguments, argument outside the domain. The message says which.
+struct ExpressionError : std::invalid_argument {
+  using std::invalid_argument::invalid_argument;
+};
+
+struct Evaluation {
+  Interval value;
+  std::string mechanism;  // empty where it does not apply
+  bool escaped = false;
+};
+
+struct FunctionSpec {
+  std::string name;                 // "f_s"
+  std::vector<std::string> params;  // {"Omega"}
+  std::string equation;             // "Eq. (22)"
+  std::string domain;               // "Omega > 0"
+  std::string description;
+  // Checks exact arguments; throws ExpressionError naming the argument.
+  std::function<void(const std::vector<ExactDecimal>&)> validate;
+  // Evaluates at the current working precision.
+  std::function<Evaluation(const std::vector<ExactDecimal>&)> evaluate;
+  std::string signature() const;    // "f_s(Omega)"
+};
+
+// Every function and constant (constants take no arguments), in a fixed order.
+const std::vector<FunctionSpec>& function_specs();
+
+struct Call {
+  std::string name;
+  std::vector<ExactDecimal> args;
+  std::string text;  // as written
+};
+
+// "f_s(1.184)", "xi_tilde(1.184, 0.25)", "beta". Throws ExpressionError.
+Call parse_call(std::string_view text);
+
+// The spec for a call, by name and arity; throws ExpressionError with the
+// closest known names, or the accepted signatures for a wrong arity.
+const FunctionSpec& resolve(const Call& call);
+
+struct CallResult {
+  const FunctionSpec* spec = nullptr;
+  CertifiedValue value;
+  std::string mechanism;
+  bool escaped = false;
+};
+
+// The closest of `known` to `name` by edit distance, for "did you mean".
+std::vector<std::string> closest_names(const std::string& name, const std::vector<std::string>& known,
+                                       std::size_t how_many = 3);
+
+// Validates, then evaluates certified to `digits` significant digits.
+CallResult evaluate_call(const Call& call, long digits);
+
+}  // namespace qwell

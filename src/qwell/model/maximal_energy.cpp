@@ -1,0 +1,71 @@
+#include "qwell/model/maximal_energy.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "qwell/model/mechanisms.hpp"
+#include "qwell/precision/certified_root.hpp"
+#include "qwell/precision/certify.hpp"
+#include "qwell/precision/interval_ops.hpp"
+
+namespace qwell {
+
+namespace {
+double to_double(const Interval& x) { return boost::multiprecision::median(x).convert_to<double>(); }
+}  // namespace
+
+Interval branch_root(const Interval& Omega, const Interval& f, Mechanism branch, const WellParameters& w) {
+  const bool pi_branch = branch == Mechanism::maximum_pi;
+  const double sign = pi_branch ? 1.0 : -1.0;
+  const Interval s_c = 2 * w.beta * Omega / 3;
+  // Eq. (28) in s: s^3 - beta Omega s^2 + sign (alpha/2) f.
+  auto g = [&](const Interval& s, long bits) -> Interval {
+    Interval b = at_precision(w.beta, bits), a = at_precision(w.alpha, bits);
+    return s * s * (s - b * Omega) + sign * a * f / 2;
+  };
+  auto dg = [&](const Interval& s, long bits) -> Interval {
+    Interval b = at_precision(w.beta, bits);
+    return s * (3 * s - 2 * b * Omega);
+  };
+  if (pi_branch) {
+    Interval s = certified_root(g, dg, 0.0, to_double(s_c));
+    // g is strictly decreasing on (0, s_c): a root there is the smaller one.
+    if (certified_compare(s, s_c, "whether the MMpi root lies below the saddle") > 0)
+      throw PrecisionTooLow("MMpi root not separated from the saddle");
+    return s;
+  }
+  // g < 0 on (0, s_c]; one root above, below s_c + (alpha f / 2)^(1/3) + 1.
+  const double high = to_double(s_c) + std::cbrt(to_double(w.alpha * f / 2)) + 1.0;
+  return certified_root(g, dg, to_double(s_c), high);
+}
+
+LptEnd limiting_phase_trajectory_end(const Interval& Omega, const Interval& f, const WellParameters& w) {
+  require_positive(Omega, "Omega");
+  require_nonnegative(f, "f");
+  if (mpfr_zero_p(&f.backend().data()->right)) return {Interval(0), Mechanism::none};
+  const Interval f_s = critical_amplitude_saddle(Omega, w.beta, w.alpha);
+  const Mechanism branch = certified_compare(f, f_s, "whether f lies below f_s(Omega)") < 0
+                               ? Mechanism::maximum_pi
+                               : Mechanism::maximum_zero;
+  return {branch_root(Omega, f, branch, w), branch};
+}
+
+MaximalEnergy maximal_transient_energy(const Interval& Omega, const Interval& f, const WellParameters& w) {
+  LptEnd end = limiting_phase_trajectory_end(Omega, f, w);
+  MaximalEnergy out;
+  out.mechanism = end.mechanism;
+  if (end.mechanism == Mechanism::none) {
+    out.xi = Interval(0);
+    return out;
+  }
+  out.escaped = certified_compare(end.s, Interval(1), "whether the LPT reaches the well's edge") > 0;
+  if (out.escaped) {
+    out.xi = Interval(1);
+  } else {
+    Interval s2 = end.s * end.s;
+    out.xi = s2 * s2;
+  }
+  return out;
+}
+
+}  // namespace qwell

@@ -1,0 +1,36 @@
+#include "qwell/model/well_parameters.hpp"
+
+#include <stdexcept>
+
+#include "qwell/model/constants.hpp"
+
+namespace qwell {
+
+WellParameters well_parameters() { return {constant_value("beta"), constant_value("alpha")}; }
+
+std::string mechanism_name(Mechanism m) {
+  switch (m) {
+    case Mechanism::none: return "none";
+    case Mechanism::maximum_zero: return "MM0";
+    case Mechanism::saddle: return "SM";
+    case Mechanism::maximum_pi: return "MMpi";
+  }
+  return "none";
+}
+
+void require_positive(const Interval& x, const char* name) {
+  if (!(mpfr_sgn(&x.backend().data()->left) > 0))
+    throw std::domain_error(std::string(name) + " must be > 0");
+}
+
+void require_nonnegative(const Interval& x, const char* name) {
+  if (mpfr_sgn(&x.backend().data()->left) < 0) throw std::domain_error(std::string(name) + " must be >= 0");
+}
+
+void require_energy_in_well(const Interval& xi) {
+  const auto* v = xi.backend().data();
+  if (mpfr_sgn(&v->left) < 0 || mpfr_cmp_ui(&v->right, 1) > 0)
+    throw std::domain_error("xi must lie in [0, 1]");
+}
+
+}  // namespace qwell

@@ -1,0 +1,30 @@
+// The two constants every formula of Secs. 4-6 is written in, beta (Eq. (12))
+// and alpha (Eq. (16)), certified at the current working precision.
+#pragma once
+
+#include <string>
+
+#include "qwell/precision/types.hpp"
+
+namespace qwell {
+
+struct WellParameters {
+  Interval beta;
+  Interval alpha;
+};
+
+// From the constants catalogue (intersection of the certified routes).
+WellParameters well_parameters();
+
+// The mechanism that sets a maximal energy or an escape threshold (Sec. 4-5).
+enum class Mechanism { none, maximum_zero, saddle, maximum_pi };
+// "none", "MM0", "SM", "MMpi": the paper's abbreviations.
+std::string mechanism_name(Mechanism m);
+
+// Domain checks shared by the model functions; throw std::domain_error
+// naming the argument.
+void require_positive(const Interval& x, const char* name);
+void require_nonnegative(const Interval& x, const char* name);
+void require_energy_in_well(const Interval& xi);
+
+}  // namespace qwell

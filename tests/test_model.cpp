@@ -1,0 +1,172 @@
+// The model functions (Secs. 3-6), each against a route that does not use it.
+#include <gtest/gtest.h>
+
+#include "qwell/model/action_angle.hpp"
+#include "qwell/model/envelope.hpp"
+#include "qwell/model/maximal_energy.hpp"
+#include "qwell/model/mechanisms.hpp"
+#include "qwell/model/resonance_manifold.hpp"
+#include "qwell/model/special_points.hpp"
+#include "qwell/model/well_parameters.hpp"
+#include "qwell/precision/certified_root.hpp"
+#include "qwell/precision/decimal_output.hpp"
+#include "qwell/precision/exact_decimal.hpp"
+#include "qwell/precision/interval_ops.hpp"
+#include "qwell/precision/working_precision.hpp"
+
+namespace qwell {
+
+namespace {
+constexpr long kDigits = 60;
+
+Interval dec(const char* s) { return ExactDecimal::parse(s)->to_interval(); }
+
+void expect_same(const Interval& a, const Interval& b, long digits, const std::string& what) {
+  EXPECT_TRUE(overlaps(a, b)) << what << ": " << lower_string(a, 30) << " vs " << lower_string(b, 30);
+  EXPECT_GE(agreement_digits(a, b, digits), digits - 8) << what;
+}
+
+// Eq. (28) solved by the trigonometric / Cardano formulas for the cubic
+// s^3 - b s^2 + c = 0 (b = beta Omega, c = +-(alpha/2) f), with s = t + b/3.
+Interval smaller_positive_root_three_real(const Interval& b, const Interval& c) {
+  const Interval p = -b * b / 3, q = -2 * b * b * b / 27 + c;
+  const Interval r = 2 * sqrt(-p / 3);
+  const Interval phi = acos(3 * q / (2 * p) * sqrt(-3 / p)) / 3;
+  const Interval pi = pi_interval();
+  // Roots t_k = r cos(phi - 2 pi k / 3); for c > 0 the smaller positive root is k = 1.
+  return r * cos(phi - 2 * pi / 3) + b / 3;
+}
+Interval single_real_root(const Interval& b, const Interval& c) {
+  const Interval p = -b * b / 3, q = -2 * b * b * b / 27 + c;
+  const Interval d = sqrt(q * q / 4 + p * p * p / 27);
+  return cbrt(-q / 2 + d) + cbrt(-q / 2 - d) + b / 3;
+}
+}  // namespace
+
+TEST(Mechanisms, SaddleEnergyAndAmplitudeSolveSystem19) {
+  PrecisionScope scope(bits_for_digits(kDigits));
+  const WellParameters w = well_parameters();
+  const Interval pi = pi_interval();
+  for (const char* omega : {"0.6", "1.184", "1.5", "1.9"}) {
+    SCOPED_TRACE(omega);
+    const Interval Omega = dec(omega);
+    // Eliminate f with the first equation of (19), f = 2 (Omega J - xi) / a_1,
+    // then find the root of the second, dC/dxi(pi, xi) = 0, numerically.
+    auto f_of = [&](const Interval& xi) {
+      return 2 * (Omega * averaged_action(xi, w.beta) - xi) / first_fourier_amplitude(xi, w.alpha);
+    };
+    auto h = [&](const Interval& xi, long) -> Interval {
+      return resonance_manifold_dxi(pi, xi, Omega, f_of(xi), w);
+    };
+    auto dh = [&](const Interval& xi, long) -> Interval {
+      // d/dxi of 3/4 - beta Omega / (2 xi^(1/4)), by the chain rule on the
+      // computed h rather than the closed form: a difference quotient.
+      Interval step = xi / 1000000;
+      return (h(xi + step, 0) - h(xi - step, 0)) / (2 * step);
+    };
+    const Interval xi_s = certified_root(h, dh, 1e-4, 1.0);
+    expect_same(xi_s, saddle_energy(Omega, w.beta), kDigits, "xi_s");
+    expect_same(f_of(xi_s), critical_amplitude_saddle(Omega, w.beta, w.alpha), kDigits, "f_s");
+    // The LPT passes through it: C(pi, xi_s) = 0.
+    EXPECT_TRUE(boost::multiprecision::zero_in(resonance_manifold(pi, xi_s, Omega, f_of(xi_s), w)));
+  }
+}
+
+TEST(MaximalEnergy, LiesOnTheLptAndMatchesTheCubicFormulas) {
+  PrecisionScope scope(bits_for_digits(kDigits));
+  const WellParameters w = well_parameters();
+  const Interval pi = pi_interval();
+  struct Case {
+    const char *omega, *f;
+    Mechanism expected;
+  };
+  for (const Case& c : {Case{"1.184", "0.25", Mechanism::maximum_pi}, Case{"1.0", "0.2", Mechanism::maximum_zero},
+                        Case{"2.2", "0.5", Mechanism::maximum_pi}, Case{"0.8", "0.3", Mechanism::maximum_zero},
+                        Case{"1.4", "0.35", Mechanism::maximum_pi}}) {
+    SCOPED_TRACE(std::string(c.omega) + ", " + c.f);
+    const Interval Omega = dec(c.omega), f = dec(c.f);
+    MaximalEnergy m = maximal_transient_energy(Omega, f, w);
+    EXPECT_EQ(m.mechanism, c.expected);
+    ASSERT_FALSE(m.escaped);
+    const Interval nu = c.expected == Mechanism::maximum_pi ? pi : Interval(0);
+    EXPECT_TRUE(boost::multiprecision::zero_in(resonance_manifold(nu, m.xi, Omega, f, w)));
+    const Interval b = w.beta * Omega;
+    const Interval s = c.expected == Mechanism::maximum_pi ? smaller_positive_root_three_real(b, w.alpha * f / 2)
+                                                           : single_real_root(b, -w.alpha * f / 2);
+    expect_same(m.xi, s * s * s * s, kDigits, "closed-form root");
+  }
+}
+
+TEST(MaximalEnergy, EscapesExactlyBeyondTheEnvelope) {
+  PrecisionScope scope(bits_for_digits(kDigits));
+  const WellParameters w = well_parameters();
+  for (const char* omega : {"0.7", "1.1", "1.3", "1.8", "2.3"}) {
+    SCOPED_TRACE(omega);
+    const Interval Omega = dec(omega);
+    const EscapeThreshold t = escape_amplitude(Omega, w);
+    const Interval margin = t.f / 1000;
+    EXPECT_FALSE(maximal_transient_energy(Omega, t.f - margin, w).escaped);
+    EXPECT_TRUE(maximal_transient_energy(Omega, t.f + margin, w).escaped);
+  }
+}
+
+TEST(Envelope, MechanismsChangeAtTheSpecialPointsAndTheCurveIsContinuous) {
+  PrecisionScope scope(bits_for_digits(kDigits));
+  const WellParameters w = well_parameters();
+  const Interval star = coexistence_frequency(w.beta), hat = saddle_vanishing_frequency(w.beta);
+  const Interval d = dec("0.001");
+  EXPECT_EQ(escape_amplitude(star - d, w).mechanism, Mechanism::maximum_zero);
+  EXPECT_EQ(escape_amplitude(star + d, w).mechanism, Mechanism::saddle);
+  EXPECT_EQ(escape_amplitude(hat - d, w).mechanism, Mechanism::saddle);
+  EXPECT_EQ(escape_amplitude(hat + d, w).mechanism, Mechanism::maximum_pi);
+  const Interval one(1);
+  expect_same(critical_amplitude_maximum_zero(star, one, w.beta, w.alpha), critical_amplitude_saddle(star, w.beta, w.alpha),
+              kDigits, "continuity at Omega*");
+  expect_same(critical_amplitude_saddle(hat, w.beta, w.alpha), critical_amplitude_maximum_pi(hat, one, w.beta, w.alpha),
+              kDigits, "continuity at Omega_hat");
+  // Tangency at Omega_hat: central differences of f_s and f_mpi agree.
+  const Interval h = dec("1e-20");
+  auto slope = [&](auto&& g) { return (g(hat + h) - g(hat - h)) / (2 * h); };
+  const Interval fs_slope = slope([&](const Interval& x) { return critical_amplitude_saddle(x, w.beta, w.alpha); });
+  const Interval fmpi_slope =
+      slope([&](const Interval& x) { return critical_amplitude_maximum_pi(x, one, w.beta, w.alpha); });
+  EXPECT_GE(agreement_digits(fs_slope, fmpi_slope, kDigits), 18);
+}
+
+TEST(ResonanceManifold, LptPointsAreOnTheZeroLevel) {
+  PrecisionScope scope(bits_for_digits(kDigits));
+  const WellParameters w = well_parameters();
+  for (auto [omega, f] : {std::pair{"1.184", "0.25"}, std::pair{"1.0", "0.1"}}) {
+    const Interval Omega = dec(omega), F = dec(f);
+    auto lpt = limiting_phase_trajectory(Omega, F, 40, w);
+    ASSERT_EQ(lpt.size(), 41U);
+    for (const auto& p : lpt)
+      EXPECT_TRUE(boost::multiprecision::zero_in(resonance_manifold(p.nu, p.xi, Omega, F, w)))
+          << omega << ", " << f << " at nu " << lower_string(p.nu, 20);
+  }
+}
+
+TEST(ResonanceManifold, StationaryPointsOfFigure5IncludeTheSaddle) {
+  PrecisionScope scope(bits_for_digits(kDigits));
+  const WellParameters w = well_parameters();
+  const Interval Omega = dec("1.184"), f = critical_amplitude_saddle(Omega, w.beta, w.alpha);
+  auto points = stationary_points(Omega, f, w);
+  bool found = false;
+  for (const auto& p : points) {
+    const Interval nu = p.at_pi ? pi_interval() : Interval(0);
+    EXPECT_TRUE(boost::multiprecision::zero_in(resonance_manifold_dxi(nu, p.xi, Omega, f, w)));
+    if (p.at_pi && p.saddle && overlaps(p.xi, saddle_energy(Omega, w.beta))) found = true;
+  }
+  EXPECT_TRUE(found) << "no saddle at xi_s on nu = pi";
+}
+
+TEST(Model, DomainErrorsAreClear) {
+  PrecisionScope scope(100);
+  const WellParameters w = well_parameters();
+  EXPECT_THROW(maximal_transient_energy(Interval(0), Interval(1), w), std::domain_error);
+  EXPECT_THROW(maximal_transient_energy(Interval(1), Interval(-1), w), std::domain_error);
+  EXPECT_THROW(resonance_manifold(Interval(0), dec("1.5"), Interval(1), Interval(1), w), std::domain_error);
+  EXPECT_THROW(escape_amplitude(Interval(-1), w), std::domain_error);
+}
+
+}  // namespace qwell
