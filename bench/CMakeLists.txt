@@ -1,2 +1,6 @@
 add_executable(baseline_pi_agm baseline_pi_agm.cpp)
 target_link_libraries(baseline_pi_agm PRIVATE MPFR::MPFR)
+
+find_package(benchmark REQUIRED)
+add_executable(bench_eval bench_eval.cpp)
+target_link_libraries(bench_eval PRIVATE qwell::qwell benchmark::benchmark)
