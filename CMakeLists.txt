@@ -42,7 +42,7 @@ add_library(qwell
   src/qwell/elliptic/nome.cpp
   src/qwell/elliptic/nome_series.cpp
   src/qwell/model/action_angle.cpp
-  src/qwell/model/action_integral_quadrature.cpp
+  src/qwell/model/quadrature_estimates.cpp
   src/qwell/model/mechanisms.cpp
   src/qwell/model/special_points.cpp
   src/qwell/model/constants.cpp
@@ -71,11 +71,23 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS verify/claims.jso
 configure_file(verify/claims_data.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/claims_data.cpp @ONLY)
 add_library(qwell_verify
   verify/catalogue.cpp
+  verify/check_support.cpp
+  verify/checker.cpp
+  verify/independent_routes.cpp
+  verify/printed_numbers.cpp
+  verify/report.cpp
+  verify/derivations/model_equations.cpp
+  verify/derivations/action_angle.cpp
+  verify/derivations/saddle_mechanism.cpp
+  verify/derivations/maximum_mechanisms.cpp
+  verify/derivations/coexistence.cpp
+  verify/derivations/envelope.cpp
+  verify/derivations/appendix_a.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/generated/claims_data.cpp
 )
 add_library(qwell::verify ALIAS qwell_verify)
 target_include_directories(qwell_verify PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/verify>)
-target_link_libraries(qwell_verify PUBLIC qwell::qwell PRIVATE nlohmann_json::nlohmann_json GiNaC::GiNaC)
+target_link_libraries(qwell_verify PUBLIC qwell::qwell GiNaC::GiNaC PRIVATE nlohmann_json::nlohmann_json fmt::fmt)
 target_compile_options(qwell_verify PRIVATE ${QWELL_WARNINGS})
 
 # ---- the command line ----
@@ -85,6 +97,7 @@ add_executable(qwell_cli
   src/cli/constants_command.cpp
   src/cli/eval_command.cpp
   src/cli/tables_command.cpp
+  src/cli/verify_command.cpp
 )
 target_link_libraries(qwell_cli PRIVATE qwell::qwell qwell::verify CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
 target_compile_options(qwell_cli PRIVATE ${QWELL_WARNINGS})

@@ -3,7 +3,7 @@ include(GoogleTest)
 
 function(qwell_test name)
   add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE qwell::qwell GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE qwell::qwell qwell::verify GTest::gtest_main)
   target_compile_options(${name} PRIVATE ${QWELL_WARNINGS})
   target_compile_definitions(${name} PRIVATE
     QWELL_CLI="$<TARGET_FILE:qwell_cli>"
@@ -15,9 +15,14 @@ qwell_test(test_precision test_exact_decimal.cpp test_certify.cpp)
 qwell_test(test_elliptic test_complete_k.cpp test_nome_series.cpp)
 qwell_test(test_constants test_constants.cpp)
 qwell_test(test_model test_model.cpp)
+qwell_test(test_verify test_verify.cpp)
 qwell_test(test_cli test_cli.cpp)
 add_dependencies(test_cli qwell_cli)
 
 # The committed tables must be exactly what the committed code generates.
 add_test(NAME tables_regenerate_identically
-  COMMAND bash -c "out=$(mktemp -d) && $<TARGET_FILE:qwell_cli> tables --out $out && diff -r ${PROJECT_SOURCE_DIR}/tables $out && rm -rf $out")
+  COMMAND bash -c "out=$(mktemp -d) && $<TARGET_FILE:qwell_cli> tables --out $out && diff -r --exclude=verification-report.md ${PROJECT_SOURCE_DIR}/tables $out && rm -rf $out")
+
+# The committed verification report must be what the committed code reports.
+add_test(NAME verification_report_regenerates_identically
+  COMMAND bash -c "$<TARGET_FILE:qwell_cli> verify --format markdown | diff ${PROJECT_SOURCE_DIR}/tables/verification-report.md -")

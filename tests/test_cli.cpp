@@ -68,3 +68,17 @@ TEST(Cli, EvalRejectsBadInputWithExitTwo) {
     EXPECT_NE(r.output.find(b.says), std::string::npos) << b.expr << ": " << r.output;
   }
 }
+
+TEST(Cli, VerifyExitCodes) {
+  CommandResult ok = run("verify --only eq22-saddle-amplitude eq32-f-star-printed");
+  EXPECT_EQ(ok.exit_code, 0) << ok.output;
+  EXPECT_NE(ok.output.find("2 claims: 1 holds, 1 erratum"), std::string::npos) << ok.output;
+  CommandResult strict = run("verify --only eq32-f-star-printed --strict");
+  EXPECT_EQ(strict.exit_code, 1) << strict.output;
+  CommandResult bad = run("verify --only eq222");
+  EXPECT_EQ(bad.exit_code, 2) << bad.output;
+  EXPECT_NE(bad.output.find("eq22"), std::string::npos) << bad.output;
+  CommandResult json = run("verify --only eq21-Omega-hat-printed --format json");
+  for (const char* field : {"\"id\"", "\"source\"", "\"statement\"", "\"verdict\"", "\"evidence\"", "\"digits\""})
+    EXPECT_NE(json.output.find(field), std::string::npos) << field;
+}

@@ -1,6 +1,8 @@
 // The model functions (Secs. 3-6), each against a route that does not use it.
 #include <gtest/gtest.h>
 
+#include "independent_routes.hpp"
+
 #include "qwell/model/action_angle.hpp"
 #include "qwell/model/envelope.hpp"
 #include "qwell/model/maximal_energy.hpp"
@@ -50,25 +52,12 @@ TEST(Mechanisms, SaddleEnergyAndAmplitudeSolveSystem19) {
   for (const char* omega : {"0.6", "1.184", "1.5", "1.9"}) {
     SCOPED_TRACE(omega);
     const Interval Omega = dec(omega);
-    // Eliminate f with the first equation of (19), f = 2 (Omega J - xi) / a_1,
-    // then find the root of the second, dC/dxi(pi, xi) = 0, numerically.
-    auto f_of = [&](const Interval& xi) {
-      return 2 * (Omega * averaged_action(xi, w.beta) - xi) / first_fourier_amplitude(xi, w.alpha);
-    };
-    auto h = [&](const Interval& xi, long) -> Interval {
-      return resonance_manifold_dxi(pi, xi, Omega, f_of(xi), w);
-    };
-    auto dh = [&](const Interval& xi, long) -> Interval {
-      // d/dxi of 3/4 - beta Omega / (2 xi^(1/4)), by the chain rule on the
-      // computed h rather than the closed form: a difference quotient.
-      Interval step = xi / 1000000;
-      return (h(xi + step, 0) - h(xi - step, 0)) / (2 * step);
-    };
-    const Interval xi_s = certified_root(h, dh, 1e-4, 1.0);
+    // System (19) solved by a certified root, f eliminated (verify/independent_routes).
+    const auto [xi_s, f_s] = verify::saddle_by_root_of_system19(Omega, w);
     expect_same(xi_s, saddle_energy(Omega, w.beta), kDigits, "xi_s");
-    expect_same(f_of(xi_s), critical_amplitude_saddle(Omega, w.beta, w.alpha), kDigits, "f_s");
+    expect_same(f_s, critical_amplitude_saddle(Omega, w.beta, w.alpha), kDigits, "f_s");
     // The LPT passes through it: C(pi, xi_s) = 0.
-    EXPECT_TRUE(boost::multiprecision::zero_in(resonance_manifold(pi, xi_s, Omega, f_of(xi_s), w)));
+    EXPECT_TRUE(boost::multiprecision::zero_in(resonance_manifold(pi, xi_s, Omega, f_s, w)));
   }
 }
 

@@ -27,6 +27,7 @@ std::vector<Claim> load() {
     c.kind = text(j, "kind");
     c.statement = text(j, "statement");
     c.check = text(j, "check");
+    c.closed_form = text(j, "closed_form");
     c.constant = text(j, "constant");
     c.quantity = text(j, "quantity");
     c.printed = text(j, "printed");

@@ -18,6 +18,7 @@ struct Claim {
   std::string kind;       // derivation | constant | printed | parameter_set | simulation
   std::string statement;  // what the paper says
   std::string check;      // derivation: the route that decides it
+  std::string closed_form;  // derivation: the printed formula, in GiNaC syntax (xi, beta, alpha, Omega, f, K, Pi)
   std::string constant;   // constant: its name in the constants catalogue
   std::string quantity;   // printed: the qwell eval expression the number claims
   std::string printed;    // printed: the decimal exactly as printed

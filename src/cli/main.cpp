@@ -7,6 +7,7 @@
 #include "constants_command.hpp"
 #include "eval_command.hpp"
 #include "tables_command.hpp"
+#include "verify_command.hpp"
 
 int main(int argc, char** argv) {
   using namespace qwell::cli;
@@ -21,6 +22,10 @@ int main(int argc, char** argv) {
   EvalOptions eval_options;
   auto* eval = app.add_subcommand("eval", "one certified value at a point, e.g. f_s(1.184)");
   setup_eval(*eval, eval_options);
+
+  VerifyOptions verify_options;
+  auto* verify = app.add_subcommand("verify", "check every closed form and printed number of the paper");
+  setup_verify(*verify, verify_options);
 
   TablesOptions tables_options;
   auto* tables = app.add_subcommand("tables", "write the reference tables");
@@ -42,6 +47,7 @@ int main(int argc, char** argv) {
     if (constants->parsed()) return run_constants(constants_options);
     if (eval->parsed()) return run_eval(eval_options);
     if (tables->parsed()) return run_tables(tables_options);
+    if (verify->parsed()) return run_verify(verify_options);
   } catch (const UsageError& e) {
     std::cerr << "qwell " << app.get_subcommands().front()->get_name() << ": " << e.what() << "\n";
     return kExitBadInput;

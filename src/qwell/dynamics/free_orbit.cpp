@@ -104,12 +104,20 @@ FreeOrbitSpectrum integrate_free_orbit(long digits, long harmonics) {
     q = Taylor::horner(step.q, dt);
     p = Taylor::horner(step.p, dt);
   }
-  for (long n = 0; n < harmonics; ++n) {
-    const long k = 2 * n + 1;
+  auto dft = [&](long k, bool sine) {
     Real sum = 0;
-    for (long j = 0; j < samples; ++j)
-      sum += values[static_cast<std::size_t>(j)] * sin(2 * pi * ((k * j) % samples) / samples);
-    out.coefficients.push_back(2 * sum / samples);
+    for (long j = 0; j < samples; ++j) {
+      const Real angle = 2 * pi * ((k * j) % samples) / samples;
+      sum += values[static_cast<std::size_t>(j)] * (sine ? sin(angle) : cos(angle));
+    }
+    return Real((k == 0 ? 1 : 2) * sum / samples);
+  };
+  out.largest_other = 0;
+  for (long k = 0; k <= 2 * harmonics; ++k) {
+    if (k % 2 == 1) out.coefficients.push_back(dft(k, true));
+    Real other = abs(dft(k, false));
+    if (k % 2 == 0 && k > 0) other = std::max(other, Real(abs(dft(k, true))));
+    out.largest_other = std::max(out.largest_other, other);
   }
   return out;
 }

@@ -20,6 +20,7 @@ namespace qwell {
 struct FreeOrbitSpectrum {
   Real period;                    // T at xi = 1; omega(1) = 2 pi / T
   std::vector<Real> coefficients; // coefficients[n] = b_(2n+1)
+  Real largest_other;             // max |coefficient| of the mean, cos(k theta) and even sin(k theta), k <= 2 harmonics
   long digits = 0;                // working digits of the computation
 };
 

@@ -28,4 +28,8 @@ Interval first_fourier_amplitude(const Interval& xi, const Interval& alpha);
 Real beta_action_integral_estimate();
 constexpr long kQuadratureDigits = 90;
 
+// int_0^1 du / sqrt(1 - u^4) by tanh-sinh quadrature, an estimate of K(i)
+// (the complete case of (A.3)); good to about kQuadratureDigits digits.
+Real quarter_period_integral_estimate();
+
 }  // namespace qwell

@@ -67,6 +67,16 @@ std::optional<std::string> round_to_digits(const Interval& x, long digits) {
   return format(lo);
 }
 
+std::optional<std::string> truncate_to_digits(const Interval& x, long digits) {
+  const auto* v = x.backend().data();
+  if (mpfr_zero_p(&v->left) && mpfr_zero_p(&v->right)) return std::string("0");
+  if (mpfi_has_zero(v) > 0) return std::nullopt;
+  const DigitString lo = digit_string(&v->left, digits, MPFR_RNDZ);
+  const DigitString hi = digit_string(&v->right, digits, MPFR_RNDZ);
+  if (!(lo == hi)) return std::nullopt;
+  return format(lo);
+}
+
 std::string radius_string(const Interval& x, const std::string& printed_value) {
   const mpfr_prec_t p = prec_of(x) + 64;
   mpfi_t v;

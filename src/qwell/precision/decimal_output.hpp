@@ -18,6 +18,10 @@ namespace qwell {
 // scientific notation ("1.23e-69"). An exact zero prints as "0".
 std::optional<std::string> round_to_digits(const Interval& x, long digits);
 
+// The N-digit truncation (toward zero) of the value enclosed by x, or nothing
+// when x straddles a truncation boundary.
+std::optional<std::string> truncate_to_digits(const Interval& x, long digits);
+
 // A radius r, printed with two significant digits rounded up, such that the
 // whole enclosure x lies within [v - r, v + r] for the printed decimal v.
 std::string radius_string(const Interval& x, const std::string& printed_value);

@@ -116,6 +116,12 @@ int ExactDecimal::compare(long n) const {
   return (c > 0) - (c < 0);
 }
 
+int ExactDecimal::compare_exact(const ExactDecimal& other) const {
+  Rational a(digits_, exponent_, negative_), b(other.digits_, other.exponent_, other.negative_);
+  const int c = mpq_cmp(a.q, b.q);
+  return (c > 0) - (c < 0);
+}
+
 Interval ExactDecimal::to_interval() const {
   Rational r(digits_, exponent_, negative_);
   Interval x;

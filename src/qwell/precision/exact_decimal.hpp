@@ -20,6 +20,8 @@ class ExactDecimal {
   std::string rational_string() const;
   // Sign of (value - n), exactly: -1, 0 or 1.
   int compare(long n) const;
+  // Sign of (value - other), exactly.
+  int compare_exact(const ExactDecimal& other) const;
   // An enclosure of the exact value at the current working precision.
   Interval to_interval() const;
   // Significant digits the text supplies (leading zeros do not count;

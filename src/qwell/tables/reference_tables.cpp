@@ -237,7 +237,8 @@ std::string tables_markdown(const std::vector<Table>& tables, long digits) {
         "`; do not edit by hand. Every numeric cell is the correctly rounded value to " + std::to_string(digits) +
         " significant digits, followed by a certified radius: the true value lies within `radius` of the printed "
         "value. Mechanisms: MM0 and MMpi are the maximum mechanisms at nu = 0 and nu = pi, SM the saddle "
-        "mechanism. `tables.json` bundles every table.\n\n";
+        "mechanism. `tables.json` bundles every table; `verification-report.md` is the claim-by-claim report of "
+        "`qwell verify --format markdown`.\n\n";
   md += "| table | rows | what |\n|---|---|---|\n";
   for (const auto& t : tables)
     md += "| [`" + t.name + ".csv`](" + t.name + ".csv) | " + std::to_string(t.rows.size()) + " | " + t.title + " |\n";

@@ -1,0 +1,113 @@
+// The checker is itself checked: true claims hold, corrupted ones are
+// errata with the right correction, and nothing is decided in advance.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "catalogue.hpp"
+#include "checker.hpp"
+#include "printed_numbers.hpp"
+#include "qwell/precision/exact_decimal.hpp"
+#include "qwell/precision/working_precision.hpp"
+#include "report.hpp"
+
+namespace qwell::verify {
+
+namespace {
+Claim claim(const std::string& id) {
+  const auto& all = claims();
+  auto it = std::find_if(all.begin(), all.end(), [&](const Claim& c) { return c.id == id; });
+  EXPECT_NE(it, all.end()) << id;
+  return *it;
+}
+const CheckContext kContext{50};
+}  // namespace
+
+TEST(Checker, TrueClaimsHold) {
+  for (const char* id : {"eq22-saddle-amplitude", "eq31-cardano", "eq21-Omega-hat-printed", "eq16-alpha",
+                         "eq11-first-integral", "A5-nome-series"}) {
+    ClaimResult r = check_claim(claim(id), kContext);
+    EXPECT_EQ(r.verdict, Verdict::holds) << id << ": " << r.evidence;
+  }
+}
+
+TEST(Checker, AWrongClosedFormIsAnErratumWithTheDerivedForm) {
+  Claim c = claim("eq22-saddle-amplitude");
+  c.closed_form = "8*beta^3/(9*alpha)*Omega^3";
+  ClaimResult r = check_claim(c, kContext);
+  ASSERT_EQ(r.verdict, Verdict::erratum) << r.evidence;
+  EXPECT_NE(r.correction.find("8/27"), std::string::npos) << r.correction;
+
+  Claim d = claim("eq29-mm0-escape");
+  d.closed_form = "2/alpha*(1 + beta*Omega)";
+  ClaimResult s = check_claim(d, kContext);
+  ASSERT_EQ(s.verdict, Verdict::erratum);
+  EXPECT_NE(s.correction.find("-2*Omega*alpha^(-1)*beta"), std::string::npos) << s.correction;
+}
+
+TEST(Checker, AMalformedClosedFormIsUnverifiedNotAPass) {
+  Claim c = claim("eq20-saddle-energy");
+  c.closed_form = "(2*beta/3)^4*Omegaa^4";
+  EXPECT_EQ(check_claim(c, kContext).verdict, Verdict::unverified);
+}
+
+TEST(Checker, PrintedDecimalsAreClassified) {
+  struct Case {
+    const char* printed;
+    Verdict verdict;
+    const char* cls;
+    const char* correct;
+  };
+  // f* = 0.22176309776...
+  for (const Case& k : {Case{"0.2218", Verdict::holds, "", "0.2218"},
+                        Case{"0.2217", Verdict::erratum, "truncated rather than rounded", "0.2218"},
+                        Case{"0.2219", Verdict::erratum, "off by 1 unit in the last printed place", "0.2218"},
+                        Case{"0.25", Verdict::erratum, "off by 3 units in the last printed place", "0.22"},
+                        Case{"0.22176309776", Verdict::holds, "", "0.22176309776"},
+                        Case{"0.7", Verdict::erratum, "wrong", "0.2"}}) {
+    Claim c = claim("eq32-f-star-printed");
+    c.printed = k.printed;
+    ClaimResult r = check_claim(c, kContext);
+    EXPECT_EQ(r.verdict, k.verdict) << k.printed << ": " << r.evidence;
+    EXPECT_EQ(r.erratum_class, k.cls) << k.printed;
+    if (k.verdict == Verdict::erratum) {
+      EXPECT_EQ(r.correction, std::string("f_star ~ ") + k.correct);
+    }
+  }
+}
+
+TEST(Checker, ParameterSetsAreJudgedAgainstTheThreshold) {
+  Claim beyond = claim("fig6-parameters");
+  beyond.f = "0.26";  // above f_m0(1.115) = 0.25678...
+  EXPECT_EQ(check_claim(beyond, kContext).verdict, Verdict::holds);
+  Claim wrong_mechanism = beyond;
+  wrong_mechanism.mechanism = "SM";
+  ClaimResult r = check_claim(wrong_mechanism, kContext);
+  EXPECT_EQ(r.verdict, Verdict::erratum);
+  EXPECT_NE(r.correction.find("MM0"), std::string::npos) << r.correction;
+  // As printed, f = 0.255 lies below the MM0 threshold 0.25678...
+  ClaimResult printed = check_claim(claim("fig6-parameters"), kContext);
+  EXPECT_EQ(printed.verdict, Verdict::erratum);
+  EXPECT_NE(printed.correction.find("0.256781"), std::string::npos) << printed.correction;
+}
+
+TEST(Checker, WholeCatalogueIsDecidedAndStableAcrossPrecisions) {
+  const auto low = run_checks(claims(), {50});
+  const auto high = run_checks(claims(), {150});
+  ASSERT_EQ(low.size(), claims().size());
+  for (std::size_t i = 0; i < low.size(); ++i) {
+    EXPECT_NE(low[i].verdict, Verdict::unverified) << low[i].claim->id << ": " << low[i].evidence;
+    EXPECT_EQ(low[i].verdict, high[i].verdict) << low[i].claim->id;
+  }
+  const auto counts = count_verdicts(low);
+  EXPECT_GT(counts.at(Verdict::holds), 0);
+  EXPECT_GT(counts.at(Verdict::erratum), 0);
+  EXPECT_NE(summary_line(low).find(std::to_string(low.size()) + " claims"), std::string::npos);
+}
+
+TEST(Checker, SimulationClaimsAwaitAndAreNotCountedAsHolding) {
+  for (const char* id : {"fig13-simulation", "fig14-simulation", "fig15-simulation"})
+    EXPECT_EQ(check_claim(claim(id), kContext).verdict, Verdict::awaiting) << id;
+}
+
+}  // namespace qwell::verify

@@ -1,0 +1,142 @@
+#include "check_support.hpp"
+
+#include <algorithm>
+#include <sstream>
+#include <vector>
+#include <stdexcept>
+
+#include "qwell/model/function_catalogue.hpp"
+#include "qwell/precision/certify.hpp"
+
+namespace qwell::verify {
+
+std::string verdict_name(Verdict v) {
+  switch (v) {
+    case Verdict::holds: return "holds";
+    case Verdict::erratum: return "erratum";
+    case Verdict::awaiting: return "awaiting";
+    case Verdict::unverified: return "unverified";
+  }
+  return "unverified";
+}
+
+ClaimResult holds(std::string evidence, long digits) {
+  ClaimResult r;
+  r.verdict = Verdict::holds;
+  r.evidence = std::move(evidence);
+  r.digits = digits;
+  return r;
+}
+
+ClaimResult erratum(std::string evidence, std::string correction, long digits) {
+  ClaimResult r;
+  r.verdict = Verdict::erratum;
+  r.evidence = std::move(evidence);
+  r.correction = std::move(correction);
+  r.digits = digits;
+  return r;
+}
+
+ClaimResult awaiting(std::string evidence) {
+  ClaimResult r;
+  r.verdict = Verdict::awaiting;
+  r.evidence = std::move(evidence);
+  return r;
+}
+
+bool symbolically_zero(const GiNaC::ex& e) { return GiNaC::normal(GiNaC::expand(e)).is_zero(); }
+
+namespace {
+bool atomic(const GiNaC::ex& e) {
+  return GiNaC::is_a<GiNaC::symbol>(e) || GiNaC::is_a<GiNaC::constant>(e) ||
+         (GiNaC::is_a<GiNaC::numeric>(e) && GiNaC::ex_to<GiNaC::numeric>(e).is_nonneg_integer());
+}
+std::string join_sorted(std::vector<std::string> parts, const char* separator) {
+  std::sort(parts.begin(), parts.end());
+  std::string out;
+  for (std::size_t i = 0; i < parts.size(); ++i) out += (i ? separator : "") + parts[i];
+  return out;
+}
+}  // namespace
+
+namespace {
+// GiNaC orders the terms of sums and products by hash values that can change
+// from run to run, so its own printing is not reproducible; this printer
+// sorts the operands' texts instead.
+std::string sorted_text(const GiNaC::ex& e) {
+  using namespace GiNaC;
+  auto to_string = [](const ex& x) { return sorted_text(x); };
+  if (is_a<symbol>(e)) return ex_to<symbol>(e).get_name();
+  if (is_a<add>(e) || is_a<mul>(e)) {
+    std::vector<std::string> parts;
+    for (std::size_t i = 0; i < e.nops(); ++i) {
+      const std::string part = to_string(e.op(i));
+      parts.push_back(is_a<mul>(e) && is_a<add>(e.op(i)) ? "(" + part + ")" : part);
+    }
+    return join_sorted(parts, is_a<add>(e) ? " + " : "*");
+  }
+  if (is_a<power>(e)) {
+    const std::string base = to_string(e.op(0)), exponent = to_string(e.op(1));
+    return (atomic(e.op(0)) ? base : "(" + base + ")") + "^" + (atomic(e.op(1)) ? exponent : "(" + exponent + ")");
+  }
+  if (is_a<function>(e)) {
+    std::vector<std::string> args;
+    for (std::size_t i = 0; i < e.nops(); ++i) args.push_back(to_string(e.op(i)));
+    std::string out = ex_to<function>(e).get_name() + "(";
+    for (std::size_t i = 0; i < args.size(); ++i) out += (i ? ", " : "") + args[i];
+    return out + ")";
+  }
+  std::ostringstream out;
+  out << e;
+  return out.str();
+}
+}  // namespace
+
+// Expanded first: normal() and factor() may choose either sign for a
+// numerator, but the expanded monomials are unique.
+std::string to_string(const GiNaC::ex& e) { return sorted_text(GiNaC::expand(e)); }
+
+GiNaC::ex printed_closed_form(const Claim& claim, const Symbols& y) {
+  if (claim.closed_form.empty()) throw std::runtime_error("claim " + claim.id + " has no closed form");
+  GiNaC::symtab table;
+  table["beta"] = y.beta;
+  table["alpha"] = y.alpha;
+  table["Omega"] = y.Omega;
+  table["f"] = y.f;
+  table["K"] = y.K;
+  table["s"] = y.s;
+  table["Pi"] = GiNaC::Pi;
+  GiNaC::parser reader(table, true);  // strict: an unknown name is an error
+  GiNaC::ex parsed;
+  try {
+    // xi enters through xi = s^4, so that xi^(3/4) = s^3 simplifies exactly.
+    std::string text = claim.closed_form;
+    for (std::size_t at = text.find("xi"); at != std::string::npos; at = text.find("xi", at + 6))
+      text.replace(at, 2, "(s^4)");
+    parsed = reader(text);
+  } catch (const std::exception& e) {
+    throw std::runtime_error("closed form of " + claim.id + " does not parse: " + e.what());
+  }
+  return parsed;
+}
+
+ClaimResult compare_closed_form(const Claim& claim, const Symbols& y, const GiNaC::ex& derived,
+                                const std::string& evidence, long digits) {
+  const GiNaC::ex printed = printed_closed_form(claim, y);
+  if (symbolically_zero(printed - derived)) return holds(evidence, digits);
+  const GiNaC::ex in_xi = GiNaC::normal(derived);
+  return erratum("GiNaC: the printed " + claim.closed_form + " differs from the derived " + to_string(in_xi) +
+                     " (in s = xi^(1/4)); difference " + to_string(GiNaC::normal(printed - derived)),
+                 to_string(in_xi) + " (with s = xi^(1/4))", digits);
+}
+
+std::string certified_text(const std::string& expression, long digits, long shown) {
+  CallResult r = evaluate_call(parse_call(expression), std::max(digits, shown));
+  if (!r.value.certified) throw std::runtime_error("could not certify " + expression);
+  // The same enclosure, rounded to fewer digits for the evidence line.
+  CertifiedValue brief = describe(r.value.enclosure, shown);
+  if (!brief.certified) throw std::runtime_error("could not round " + expression);
+  return brief.value;
+}
+
+}  // namespace qwell::verify

@@ -1,0 +1,68 @@
+// Helpers every check uses: building results, exact symbolic zero tests with
+// GiNaC, and certified numbers for evidence.
+#pragma once
+
+#include <ginac/ginac.h>
+
+#include <functional>
+#include <map>
+#include <string>
+
+#include "verdict.hpp"
+
+namespace qwell::verify {
+
+using Check = std::function<ClaimResult(const Claim&, const CheckContext&)>;
+using CheckTable = std::map<std::string, Check>;
+
+ClaimResult holds(std::string evidence, long digits = 0);
+ClaimResult erratum(std::string evidence, std::string correction, long digits = 0);
+ClaimResult awaiting(std::string evidence);
+
+// True when normal(expand(e)) is exactly 0.
+bool symbolically_zero(const GiNaC::ex& e);
+std::string to_string(const GiNaC::ex& e);
+
+// The symbols of the paper, positive where the paper's quantities are.
+struct Symbols {
+  GiNaC::possymbol s{"s"};  // s = xi^(1/4)
+  GiNaC::possymbol beta{"beta"}, alpha{"alpha"}, Omega{"Omega"}, f{"f"}, K{"K"};
+  GiNaC::realsymbol nu{"nu"}, q{"q"}, p{"p"}, tau{"tau"}, theta{"theta"};
+  GiNaC::possymbol E{"E"}, u{"u"};
+  GiNaC::ex xi() const { return GiNaC::pow(s, 4); }
+  // Eq. (12), (16): J(xi) = beta xi^(3/4), a_1(xi) = alpha xi^(1/4), in s.
+  GiNaC::ex J() const { return beta * GiNaC::pow(s, 3); }
+  GiNaC::ex a1() const { return alpha * s; }
+  // Derivatives with respect to xi, via d/dxi = (1/(4 s^3)) d/ds.
+  GiNaC::ex d_dxi(const GiNaC::ex& e) const { return GiNaC::diff(e, s) / (4 * GiNaC::pow(s, 3)); }
+  // Eq. (17): C(nu, xi).
+  GiNaC::ex C(const GiNaC::ex& angle, const GiNaC::ex& amplitude) const {
+    return xi() - amplitude / 2 * a1() * GiNaC::cos(angle) - Omega * J();
+  }
+};
+
+// The claim's printed closed form, parsed with the paper's symbols (xi is
+// s^4). Throws std::runtime_error if the claim has none or it does not parse.
+GiNaC::ex printed_closed_form(const Claim& claim, const Symbols& y);
+
+// The printed closed form against the one the derivation produced: holds
+// with `evidence` when they agree exactly, else an erratum whose correction
+// is the derived form.
+ClaimResult compare_closed_form(const Claim& claim, const Symbols& y, const GiNaC::ex& derived,
+                                const std::string& evidence, long digits = 0);
+
+// A certified value of a `qwell eval` expression, correctly rounded to
+// `shown` digits (for evidence text); throws if it cannot be certified.
+std::string certified_text(const std::string& expression, long digits, long shown = 12);
+
+// The checks, by the name claims.json gives in "check", one registrar per
+// file under derivations/.
+void add_model_equation_checks(CheckTable& table);
+void add_action_angle_checks(CheckTable& table);
+void add_saddle_mechanism_checks(CheckTable& table);
+void add_maximum_mechanism_checks(CheckTable& table);
+void add_coexistence_checks(CheckTable& table);
+void add_envelope_checks(CheckTable& table);
+void add_appendix_checks(CheckTable& table);
+
+}  // namespace qwell::verify

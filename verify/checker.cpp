@@ -1,0 +1,212 @@
+#include "checker.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+
+#include "check_support.hpp"
+#include "printed_numbers.hpp"
+#include "qwell/model/constants.hpp"
+#include "qwell/model/envelope.hpp"
+#include "qwell/model/function_catalogue.hpp"
+#include "qwell/model/maximal_energy.hpp"
+#include "qwell/model/well_parameters.hpp"
+#include "qwell/precision/decimal_output.hpp"
+#include "qwell/precision/exact_decimal.hpp"
+#include "qwell/precision/interval_ops.hpp"
+#include "qwell/precision/working_precision.hpp"
+
+namespace qwell::verify {
+
+namespace {
+
+const CheckTable& derivation_checks() {
+  static const CheckTable table = [] {
+    CheckTable t;
+    add_model_equation_checks(t);
+    add_action_angle_checks(t);
+    add_saddle_mechanism_checks(t);
+    add_maximum_mechanism_checks(t);
+    add_coexistence_checks(t);
+    add_envelope_checks(t);
+    add_appendix_checks(t);
+    return t;
+  }();
+  return table;
+}
+
+std::string brief(const Interval& x, long shown = 10) {
+  CertifiedValue v = describe(x, shown);
+  return v.certified ? v.value : format_real(midpoint(x), shown) + " (not certified to " + std::to_string(shown) + " digits)";
+}
+
+// A printed decimal against the certified value of `quantity`.
+struct PrintedCheck {
+  PrintedClass cls;
+  std::string value;  // certified, to more digits than printed
+};
+PrintedCheck check_printed(const std::string& quantity, const std::string& printed, long digits) {
+  CallResult r = evaluate_call(parse_call(quantity), digits);
+  if (!r.value.certified) throw std::runtime_error("could not certify " + quantity);
+  const long shown = ExactDecimal::parse(printed)->significant_digits() + 6;
+  return {classify_printed(printed, r.value.enclosure), brief(r.value.enclosure, shown)};
+}
+
+ClaimResult printed_claim(const Claim& c, const CheckContext& context) {
+  const PrintedCheck p = check_printed(c.quantity, c.printed, context.digits);
+  const std::string evidence = "printed " + c.printed + "; certified " + c.quantity + " = " + p.value + "...";
+  if (p.cls.kind == PrintedClass::Kind::correctly_rounded)
+    return holds(evidence + ", correctly rounded", context.digits);
+  ClaimResult r = erratum(evidence + "; correctly rounded: " + p.cls.correct + " (" + p.cls.erratum_class() + ")",
+                          c.quantity + " ~ " + p.cls.correct, context.digits);
+  r.erratum_class = p.cls.erratum_class();
+  return r;
+}
+
+ClaimResult constant_claim(const Claim& c, const CheckContext& context) {
+  const ConstantSpec* spec = find_constant(c.constant);
+  if (!spec) throw std::runtime_error("unknown constant " + c.constant);
+  ConstantEngine engine(context.digits);
+  ConstantReport report = engine.evaluate(*spec);
+  std::string routes;
+  for (const auto& r : report.routes) {
+    if (!r.ran) continue;
+    routes += (routes.empty() ? "" : ", ") + r.spec->id +
+              (r.spec->kind == RouteKind::estimate ? " (estimate) agrees to " : " ") + std::to_string(r.digits);
+  }
+  const std::string evidence = c.constant + " = " + brief(report.value.enclosure, 20) + "... certified to " +
+                               std::to_string(context.digits) + " digits by " +
+                               std::to_string(report.certified_routes_run) + " certified routes; digits per route: " +
+                               routes;
+  if (!report.value.certified || report.certified_routes_run < 2) {
+    ClaimResult r;
+    r.verdict = Verdict::unverified;
+    r.evidence = evidence;
+    return r;
+  }
+  if (!report.consistent) return erratum("routes disagree: " + evidence, "", context.digits);
+  return holds(evidence, context.digits);
+}
+
+Mechanism mechanism_from_name(const std::string& name) {
+  for (Mechanism m : {Mechanism::maximum_zero, Mechanism::saddle, Mechanism::maximum_pi})
+    if (mechanism_name(m) == name) return m;
+  return Mechanism::none;
+}
+
+// "Escape through <mechanism> at (Omega, f)": on or beyond the analytic
+// threshold, through that mechanism? "On" allows the printed f to be the
+// threshold rounded to the digits printed.
+ClaimResult escape_parameter_claim(const Claim& c, const CheckContext& context) {
+  PrecisionScope scope(bits_for_digits(context.digits));
+  const WellParameters w = well_parameters();
+  const auto Omega_d = *ExactDecimal::parse(c.Omega), f_d = *ExactDecimal::parse(c.f);
+  const Interval Omega = Omega_d.to_interval(), f = f_d.to_interval();
+  const EscapeThreshold t = escape_amplitude(Omega, w);
+  const MaximalEnergy m = maximal_transient_energy(Omega, f, w);
+  const std::string at = "(Omega, f) = (" + c.Omega + ", " + c.f + ")";
+  const std::string threshold = "the escape threshold at Omega = " + c.Omega + " is f_esc = " + brief(t.f) + " (" +
+                                mechanism_name(t.mechanism) + ")";
+  const bool mechanism_right = mechanism_from_name(c.mechanism) == t.mechanism;
+  const bool beyond = m.escaped;
+  const auto rounded_threshold = round_to_digits(t.f, f_d.significant_digits());
+  const bool on_threshold = rounded_threshold && ExactDecimal::parse(*rounded_threshold)->compare_exact(f_d) == 0;
+  if (mechanism_right && (beyond || on_threshold))
+    return holds(threshold + (beyond ? ", and f lies beyond it (xi_tilde = 1)"
+                                     : ", which rounds to the printed f = " + c.f +
+                                           " at its digits (the printed f itself is just below it: xi_tilde = " +
+                                           brief(m.xi, 6) + ")"),
+                 context.digits);
+  std::string evidence = threshold + "; at " + at + " the LPT reaches xi_tilde = " + brief(m.xi) + " on the " +
+                         mechanism_name(m.mechanism) + " branch" + (m.escaped ? " (escape)" : ", inside the well");
+  std::string correction;
+  if (!mechanism_right)
+    correction = "at Omega = " + c.Omega + " escape is through the " + mechanism_name(t.mechanism) + ", at f >= " +
+                 brief(t.f, 6) + "; at f = " + c.f + " the maximal energy is xi_tilde = " + brief(m.xi, 4) +
+                 (m.escaped ? "" : " (a type II bifurcation, not escape)");
+  else
+    correction = "escape through the " + c.mechanism + " at Omega = " + c.Omega + " needs f >= " + brief(t.f, 6) +
+                 "; at f = " + c.f + ", xi_tilde = " + brief(m.xi, 6);
+  return erratum(evidence, correction, context.digits);
+}
+
+// A coexistence point printed as (Omega, f): both decimals classified.
+ClaimResult coexistence_parameter_claim(const Claim& c, const CheckContext& context) {
+  const std::string amplitude = c.coexistence == "Omega_star" ? "f_star" : "f_hat";
+  const PrintedCheck w = check_printed(c.coexistence, c.Omega, context.digits);
+  const PrintedCheck f = check_printed(amplitude, c.f, context.digits);
+  const std::string evidence = c.coexistence + " = " + w.value + "... (printed " + c.Omega + "), " + amplitude +
+                               " = " + f.value + "... (printed " + c.f + ")";
+  if (w.cls.kind == PrintedClass::Kind::correctly_rounded && f.cls.kind == PrintedClass::Kind::correctly_rounded)
+    return holds(evidence + ": both correctly rounded", context.digits);
+  std::string classes;
+  if (w.cls.kind != PrintedClass::Kind::correctly_rounded) classes += c.coexistence + ": " + w.cls.erratum_class();
+  if (f.cls.kind != PrintedClass::Kind::correctly_rounded)
+    classes += std::string(classes.empty() ? "" : "; ") + amplitude + ": " + f.cls.erratum_class();
+  ClaimResult r = erratum(evidence + "; " + classes,
+                          "(Omega, f) = (" + w.cls.correct + ", " + f.cls.correct + ") to the printed digits",
+                          context.digits);
+  r.erratum_class = classes;
+  return r;
+}
+
+ClaimResult simulation_claim(const Claim& c, const CheckContext& context) {
+  std::string evidence = "awaiting numerical validation: integrating Eq. (2) is not built yet";
+  if (!c.Omega.empty()) {
+    PrecisionScope scope(bits_for_digits(context.digits));
+    const WellParameters w = well_parameters();
+    const Interval Omega = ExactDecimal::parse(c.Omega)->to_interval(), f = ExactDecimal::parse(c.f)->to_interval();
+    const EscapeThreshold t = escape_amplitude(Omega, w);
+    const MaximalEnergy m = maximal_transient_energy(Omega, f, w);
+    evidence += "; the analysis predicts at (" + c.Omega + ", " + c.f + ") xi_tilde = " + brief(m.xi, 6) + " (" +
+                mechanism_name(m.mechanism) + " branch" + (m.escaped ? ", escape" : ", no escape") +
+                "), escape threshold f_esc = " + brief(t.f, 6) + " (" + mechanism_name(t.mechanism) + ")";
+  }
+  return awaiting(evidence);
+}
+
+}  // namespace
+
+ClaimResult check_claim(const Claim& claim, const CheckContext& context) {
+  ClaimResult r;
+  try {
+    if (claim.kind == "derivation") {
+      auto it = derivation_checks().find(claim.check);
+      if (it == derivation_checks().end()) throw std::runtime_error("no route named '" + claim.check + "'");
+      r = it->second(claim, context);
+    } else if (claim.kind == "printed") {
+      r = printed_claim(claim, context);
+    } else if (claim.kind == "constant") {
+      r = constant_claim(claim, context);
+    } else if (claim.kind == "parameter_set") {
+      r = claim.coexistence.empty() ? escape_parameter_claim(claim, context) : coexistence_parameter_claim(claim, context);
+    } else if (claim.kind == "simulation") {
+      r = simulation_claim(claim, context);
+    } else {
+      throw std::runtime_error("unknown claim kind '" + claim.kind + "'");
+    }
+  } catch (const std::exception& e) {
+    r = ClaimResult{};
+    r.verdict = Verdict::unverified;
+    r.evidence = std::string("the checker failed: ") + e.what();
+  }
+  r.claim = &claim;
+  return r;
+}
+
+std::vector<ClaimResult> run_checks(const std::vector<Claim>& claims, const CheckContext& context,
+                                    const std::vector<std::string>& only) {
+  std::vector<ClaimResult> out;
+  for (const auto& c : claims) {
+    if (!only.empty() && std::find(only.begin(), only.end(), c.id) == only.end()) continue;
+    out.push_back(check_claim(c, context));
+  }
+  return out;
+}
+
+std::map<Verdict, long> count_verdicts(const std::vector<ClaimResult>& results) {
+  std::map<Verdict, long> counts{{Verdict::holds, 0}, {Verdict::erratum, 0}, {Verdict::awaiting, 0}, {Verdict::unverified, 0}};
+  for (const auto& r : results) ++counts[r.verdict];
+  return counts;
+}
+
+}  // namespace qwell::verify

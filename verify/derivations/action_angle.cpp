@@ -1,0 +1,89 @@
+// Sec. 3: the action, the frequency law and the orbit (Eqs. (12)-(15)).
+#include <ginac/ginac.h>
+
+#include "check_support.hpp"
+#include "qwell/dynamics/free_orbit.hpp"
+#include "qwell/elliptic/complete_k.hpp"
+#include "qwell/model/action_angle.hpp"
+#include "qwell/model/constants.hpp"
+#include "qwell/precision/decimal_output.hpp"
+#include "qwell/precision/interval_ops.hpp"
+#include "qwell/precision/working_precision.hpp"
+
+namespace qwell::verify {
+
+using namespace GiNaC;
+
+namespace {
+
+ClaimResult action_law(const Claim&, const CheckContext& context) {
+  Symbols y;
+  // (A.1) with q = E^(1/4) u: the integrand times dq/du, squared (both sides
+  // are positive), equals 2 E^(3/2) (1 - u^4).
+  const ex integrand = sqrt(2 * (y.E - pow(pow(y.E, numeric(1, 4)) * y.u, 4))) * pow(y.E, numeric(1, 4));
+  if (!symbolically_zero(pow(integrand, 2) - 2 * pow(y.E, numeric(3, 2)) * (1 - pow(y.u, 4))))
+    return erratum("the substitution q = E^(1/4) u does not give sqrt2 E^(3/4) sqrt(1-u^4)", "");
+  // int_0^1 sqrt(1-u^4) du = sqrt2 K(1/sqrt2) / 3, so I(E) = (4/(2 pi)) sqrt2 E^(3/4) * that.
+  const ex action = numeric(4) / (2 * Pi) * sqrt(ex(2)) * sqrt(ex(2)) * y.K / 3;
+  if (!symbolically_zero(action - 4 * y.K / (3 * Pi))) return erratum("coefficient mismatch", "");
+  const long digits = std::min(context.digits, kQuadratureDigits);
+  PrecisionScope scope(bits_for_digits(digits + 10));
+  const long agree = agreement_digits(beta_action_integral_estimate(), constant_value("beta"), digits);
+  return holds("GiNaC: with q = E^(1/4) u, I(E) = (2 sqrt2/pi) E^(3/4) int_0^1 sqrt(1-u^4) du = 4K/(3 pi) E^(3/4) "
+               "using int_0^1 sqrt(1-u^4) du = sqrt2 K(1/sqrt2)/3; tanh-sinh quadrature of (A.1) agrees with "
+               "4 K(1/sqrt2)/(3 pi) to " + std::to_string(agree) + " digits",
+               digits);
+}
+
+ClaimResult frequency_law(const Claim& c, const CheckContext&) {
+  Symbols y;
+  // omega = (dJ/dxi)^-1 with J = (4K/(3 pi)) xi^(3/4), in s = xi^(1/4).
+  const ex omega = normal(1 / y.d_dxi(4 * y.K / (3 * Pi) * y.J() / y.beta));
+  return compare_closed_form(c, y, omega, "GiNaC: (d/dxi (4K/(3 pi)) xi^(3/4))^-1 = (pi/K) xi^(1/4) exactly");
+}
+
+ClaimResult orbit_argument(const Claim&, const CheckContext& context) {
+  // sn(x, i) has real period 4 K(i): as a function of theta, sn(theta, i) is
+  // 2 pi periodic only if 4 K(i) = 2 pi.
+  PrecisionScope scope(bits_for_digits(context.digits));
+  const Interval period = 4 * constant_value("K_i");
+  const Interval two_pi = 2 * pi_interval();
+  if (overlaps(period, two_pi)) return holds("4 K(i) = 2 pi");
+  // (A.4) has argument sqrt2 theta E^(1/4) / omega(E) = 2 K(i) theta / pi.
+  Symbols y;
+  possymbol Ki("K_i");
+  const ex omega = Pi / y.K * pow(y.E, numeric(1, 4));
+  const ex argument = sqrt(ex(2)) * y.theta * pow(y.E, numeric(1, 4)) / omega;
+  const bool consistent = symbolically_zero(argument.subs(y.K == sqrt(ex(2)) * Ki) - 2 * Ki * y.theta / Pi);
+  return erratum("sn(theta, i) has period 4 K(i) = " + format_real(midpoint(period), 12) +
+                     " in theta, not 2 pi = " + format_real(midpoint(two_pi), 12) +
+                     ", so it cannot be the 2 pi-periodic angle form of the orbit" +
+                     (consistent ? "; (A.4)'s argument sqrt2 theta E^(1/4)/omega(E) is exactly 2 K(i) theta/pi (GiNaC)"
+                                 : ""),
+                 "q(theta, xi) = xi^(1/4) sn(2 K(i) theta / pi, i), as in (A.4)", context.digits);
+}
+
+ClaimResult odd_harmonics(const Claim&, const CheckContext&) {
+  const long digits = kFreeOrbitMaxDigits;
+  FreeOrbitSpectrum s = free_orbit_spectrum(digits, 8);
+  PrecisionScope scope(bits_for_digits(digits));
+  const Real bound("1e-40");
+  if (!(s.largest_other < bound))
+    return erratum("the integrated orbit has a mean, cosine or even-sine term of size " +
+                       format_real(s.largest_other, 3),
+                   "");
+  return holds("the DFT of q'' = -4q^3 integrated over a period has mean, cosine and even-sine coefficients "
+               "below 1e-40 (largest " + format_real(s.largest_other, 2) + ") up to k = 16; only odd sines remain",
+               digits);
+}
+
+}  // namespace
+
+void add_action_angle_checks(CheckTable& table) {
+  table["action_law"] = action_law;
+  table["frequency_law"] = frequency_law;
+  table["orbit_argument"] = orbit_argument;
+  table["odd_harmonics"] = odd_harmonics;
+}
+
+}  // namespace qwell::verify

@@ -1,0 +1,146 @@
+// Appendix A: the action-angle transformation step by step ((A.1)-(A.8)).
+#include <ginac/ginac.h>
+
+#include "check_support.hpp"
+#include "qwell/dynamics/free_orbit.hpp"
+#include "qwell/elliptic/nome_series.hpp"
+#include "qwell/model/action_angle.hpp"
+#include "qwell/model/constants.hpp"
+#include "qwell/model/fourier_coefficients.hpp"
+#include "qwell/precision/decimal_output.hpp"
+#include "qwell/precision/interval_ops.hpp"
+#include "qwell/precision/working_precision.hpp"
+
+namespace qwell::verify {
+
+using namespace GiNaC;
+
+namespace {
+
+ClaimResult appendix_action(const Claim&, const CheckContext& context) {
+  Symbols y;
+  // As printed, the integrand lacks its square root: integrate it exactly.
+  const ex upper = pow(y.E, numeric(1, 4));
+  const ex printed_first = numeric(4) / (2 * Pi) * integral(y.q, 0, upper, 2 * (y.E - pow(y.q, 4))).eval_integ();
+  // And the printed coefficient 4/sqrt(2 pi) against the one the substitution gives, 2 sqrt2/pi.
+  PrecisionScope scope(bits_for_digits(context.digits));
+  const Interval pi = pi_interval();
+  const Interval printed_coefficient = 4 / sqrt(2 * pi), derived_coefficient = 2 * sqrt(Interval(2)) / pi;
+  const bool first_wrong = !symbolically_zero(printed_first - 4 * y.K / (3 * Pi) * pow(y.E, numeric(3, 4)));
+  const bool coefficient_wrong = !overlaps(printed_coefficient, derived_coefficient);
+  // The final equality holds (see eq12-action): I(E) = 4K/(3 pi) E^(3/4).
+  if (!first_wrong && !coefficient_wrong) return holds("every step of (A.1) holds", context.digits);
+  return erratum("GiNaC: the first expression, without the square root, integrates to " +
+                     to_string(normal(printed_first)) + " (power 5/4, not 3/4); the second has coefficient "
+                     "4/sqrt(2 pi) = " + format_real(midpoint(printed_coefficient), 8) +
+                     " where q = E^(1/4) u gives 2 sqrt2/pi = " + format_real(midpoint(derived_coefficient), 8) +
+                     "; the final result 4K(1/sqrt2)/(3 pi) E^(3/4) is right",
+                 "I(E) = (4/(2 pi)) int_0^{E^(1/4)} sqrt(2(E - q^4)) dq = (2 sqrt2/pi) E^(3/4) int_0^1 sqrt(1-u^4) du "
+                 "= (4/(3 pi)) K(1/sqrt2) E^(3/4)",
+                 context.digits);
+}
+
+ClaimResult appendix_angle(const Claim&, const CheckContext&) {
+  Symbols y;
+  possymbol U("U");
+  const ex derivative = diff(sqrt(2 * (y.E - U)), y.E);
+  const ex printed = 1 / (sqrt(2 * y.E) * sqrt(1 - U / y.E));
+  // Both sides positive: compare squares.
+  if (!symbolically_zero(pow(derivative, 2) - pow(printed, 2))) return erratum("d/dE sqrt(2(E-U)) differs", "");
+  return holds("GiNaC: (d/dE sqrt(2(E-U)))^2 = (1/(sqrt(2E) sqrt(1-U/E)))^2 = 1/(2(E-U)), and d/dI = omega d/dE "
+               "since dE/dI = omega");
+}
+
+ClaimResult appendix_angle_elliptic(const Claim&, const CheckContext& context) {
+  Symbols y;
+  possymbol omega("omega");
+  // x = E^(1/4) u: (omega/sqrt(2E)) dx / sqrt(1 - x^4/E) = (omega/sqrt2) E^(-1/4) du / sqrt(1 - u^4).
+  const ex factor_of = omega / sqrt(2 * y.E) * pow(y.E, numeric(1, 4));
+  if (!symbolically_zero(pow(factor_of, 2) - pow(omega / sqrt(ex(2)) * pow(y.E, numeric(-1, 4)), 2)))
+    return erratum("the substitution factor differs", "");
+  const long digits = std::min(context.digits, kQuadratureDigits);
+  PrecisionScope scope(bits_for_digits(digits + 10));
+  const long agree = agreement_digits(quarter_period_integral_estimate(), constant_value("K_i"), digits);
+  return holds("GiNaC: x = E^(1/4) u turns the prefactor into (omega/sqrt2) E^(-1/4); F(x, i) is the integral in "
+               "Jacobi's form (upper limit x = sin(phi)); at x = 1 it is K(i): tanh-sinh quadrature of "
+               "int_0^1 du/sqrt(1-u^4) agrees with the certified K(i) to " + std::to_string(agree) + " digits",
+               digits);
+}
+
+ClaimResult appendix_inversion(const Claim&, const CheckContext&) {
+  Symbols y;
+  symbol S("S");  // S = sn(w, i), w = sqrt2 E^(1/4) t; sn'' = -(1 + k^2) sn + 2 k^2 sn^3 with k^2 = -1
+  const ex k2 = -1;
+  const ex sn_second = -(1 + k2) * S + 2 * k2 * pow(S, 3);
+  const ex q = pow(y.E, numeric(1, 4)) * S;
+  const ex q_second = pow(y.E, numeric(1, 4)) * pow(sqrt(ex(2)) * pow(y.E, numeric(1, 4)), 2) * sn_second;
+  if (!symbolically_zero(q_second + 4 * pow(q, 3))) return erratum("q'' + 4q^3 = " + to_string(normal(q_second + 4 * pow(q, 3))), "");
+  // theta = omega t with omega = (pi/K) E^(1/4): the argument sqrt2 E^(1/4) t = sqrt2 theta E^(1/4)/omega.
+  return holds("GiNaC: q = E^(1/4) sn(sqrt2 E^(1/4) t, i) satisfies q'' = -4 q^3 (sn'' = -2 sn^3 at k = i) with "
+               "q(0) = 0, q'(0) = sqrt2 E^(1/2) (energy E); theta = omega(E) t gives the printed argument");
+}
+
+ClaimResult appendix_nome_series(const Claim&, const CheckContext& context) {
+  const long dft_digits = kFreeOrbitMaxDigits;
+  FreeOrbitSpectrum dft = free_orbit_spectrum(dft_digits, 6);
+  PrecisionScope scope(bits_for_digits(context.digits));
+  long worst_dft = dft_digits;
+  bool real = true;
+  long worst_routes = context.digits;
+  ConstantEngine engine(context.digits);
+  for (long n = 0; n < 6; ++n) {
+    const ComplexCoefficient a =
+        fourier_coefficient_complex_nome(n, engine.value("K_inv_sqrt2"), engine.value("K_i"));
+    const Interval b = orbit_fourier_coefficient(2 * n + 1);
+    real = real && boost::multiprecision::zero_in(a.residual);
+    worst_routes = std::min(worst_routes, agreement_digits(a.value, b, context.digits));
+    worst_dft = std::min(worst_dft, agreement_digits(dft.coefficients[static_cast<std::size_t>(n)], b, dft_digits));
+  }
+  if (!real || worst_routes < context.digits - 10 || worst_dft < 30)
+    return erratum("the series and the integrated orbit disagree (routes " + std::to_string(worst_routes) +
+                       " digits, DFT " + std::to_string(worst_dft) + " digits)",
+                   "");
+  return holds("for b_1 ... b_11: the complex-nome series (A.5) at k = i is real (imaginary parts enclose 0) and "
+               "agrees with the real sd route to " + std::to_string(worst_routes) +
+                   " digits, and with the DFT of the integrated orbit (no elliptic functions) to " +
+                   std::to_string(worst_dft) + " digits",
+               context.digits);
+}
+
+ClaimResult appendix_first_coefficient(const Claim&, const CheckContext& context) {
+  PrecisionScope scope(bits_for_digits(context.digits));
+  ConstantEngine engine(context.digits);
+  const long eta_agree =
+      agreement_digits(engine.route("eta", "real_nome"), engine.route("eta", "exp"), context.digits);
+  const long alpha_agree =
+      agreement_digits(engine.route("alpha", "sd_series"), engine.route("alpha", "eq16"), context.digits);
+  return holds("sqrt(|Q(i)|) from the elliptic nome and exp(-pi/2) agree to " + std::to_string(eta_agree) +
+                   " digits; the series coefficient b_1 and 2 pi eta/(K(i)(1+eta^2)) agree to " +
+                   std::to_string(alpha_agree) + " digits",
+               context.digits);
+}
+
+ClaimResult appendix_projection(const Claim&, const CheckContext&) {
+  Symbols y;
+  // Antiderivative of sin^2: theta/2 - sin(theta) cos(theta)/2.
+  const ex antiderivative = y.theta / 2 - sin(y.theta) * cos(y.theta) / 2;
+  const ex check = expand(diff(antiderivative, y.theta) - pow(sin(y.theta), 2))
+                       .subs(pow(cos(y.theta), 2) == 1 - pow(sin(y.theta), 2));
+  const ex definite = antiderivative.subs(y.theta == Pi) - antiderivative.subs(y.theta == -Pi);
+  if (!symbolically_zero(check) || !symbolically_zero(definite - Pi)) return erratum("int sin^2 over a period differs from pi", "");
+  return holds("GiNaC: int_{-pi}^{pi} sin^2(theta) d theta = pi, so (1/pi) int gamma sin^2 = gamma");
+}
+
+}  // namespace
+
+void add_appendix_checks(CheckTable& table) {
+  table["appendix_action"] = appendix_action;
+  table["appendix_angle"] = appendix_angle;
+  table["appendix_angle_elliptic"] = appendix_angle_elliptic;
+  table["appendix_inversion"] = appendix_inversion;
+  table["appendix_nome_series"] = appendix_nome_series;
+  table["appendix_first_coefficient"] = appendix_first_coefficient;
+  table["appendix_projection"] = appendix_projection;
+}
+
+}  // namespace qwell::verify

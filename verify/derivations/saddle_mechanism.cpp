@@ -1,0 +1,129 @@
+// Sec. 4.1: the saddle mechanism (Eqs. (19)-(23)).
+#include <ginac/ginac.h>
+
+#include "check_support.hpp"
+#include "independent_routes.hpp"
+#include "qwell/model/mechanisms.hpp"
+#include "qwell/model/well_parameters.hpp"
+#include "qwell/precision/exact_decimal.hpp"
+#include "qwell/precision/interval_ops.hpp"
+#include "qwell/precision/working_precision.hpp"
+
+namespace qwell::verify {
+
+using namespace GiNaC;
+
+namespace {
+
+// System (19) in s = xi^(1/4): C(pi, xi) = 0 and dC/dxi(pi, xi) = 0.
+struct System19 {
+  Symbols y;
+  ex C = y.C(Pi, y.f);
+  ex dC = y.d_dxi(C);
+  // f from the first equation (it is linear in f).
+  ex f_solved = lsolve(C == 0, y.f);
+  ex second = normal(dC.subs(y.f == f_solved));
+};
+
+ClaimResult saddle_energy_check(const Claim& c, const CheckContext& context) {
+  System19 sys;
+  const Symbols& y = sys.y;
+  // The second equation, with f eliminated, must vanish exactly at s = 2 beta Omega / 3.
+  const ex at_saddle = sys.second.subs(y.s == 2 * y.beta * y.Omega / 3);
+  const ex numerator = numer(sys.second);
+  if (!symbolically_zero(at_saddle) || numerator.degree(y.s) != 1)
+    return erratum("GiNaC: eliminating f from (19) leaves " + to_string(sys.second), "");
+  PrecisionScope scope(bits_for_digits(context.digits));
+  const WellParameters w = well_parameters();
+  const Interval Omega = ExactDecimal::parse("1.184")->to_interval();
+  const Interval numeric_xi = saddle_by_root_of_system19(Omega, w).first;
+  const long agree = agreement_digits(numeric_xi, saddle_energy(Omega, w.beta), context.digits);
+  const ex root = lsolve(numerator == 0, y.s);
+  return compare_closed_form(c, y, pow(root, 4),
+                             "GiNaC: eliminating f (linear) from (19) leaves a numerator of degree 1 in "
+                                 "s = xi^(1/4), whose only root is s = " + to_string(root) +
+                                 ", i.e. xi_s = (2 beta/3)^4 Omega^4; at Omega = 1.184 a certified root of (19) agrees with Eq. (20) to " +
+                                 std::to_string(agree) + " digits",
+                             context.digits);
+}
+
+ClaimResult saddle_type(const Claim&, const CheckContext&) {
+  Symbols y;
+  const ex s_c = 2 * y.beta * y.Omega / 3;
+  const ex f_s = 8 * pow(y.beta * y.Omega, 3) / (27 * y.alpha);
+  const ex C = y.C(y.nu, y.f);
+  const ex c_nn = diff(C, y.nu, 2).subs(y.nu == Pi);
+  const ex c_xx = y.d_dxi(y.d_dxi(C)).subs(y.nu == Pi);
+  const ex c_nx = y.d_dxi(diff(C, y.nu)).subs(y.nu == Pi);
+  const ex c_nn_at = normal(c_nn.subs(y.f == f_s).subs(y.s == s_c));
+  const ex c_xx_at = normal(c_xx.subs(y.f == f_s).subs(y.s == s_c));
+  // c_nn = -(f/2) alpha s < 0, and c_xx * s^7 must be a positive constant.
+  const ex scaled = normal(c_xx_at * pow(s_c, 7));
+  if (!symbolically_zero(c_nx) || !symbolically_zero(scaled - pow(y.beta * y.Omega, 3) / 18))
+    return erratum("GiNaC: Hessian at the stationary point: C_nunu = " + to_string(c_nn_at) + ", C_xixi = " +
+                       to_string(c_xx_at),
+                   "");
+  return holds("GiNaC: at nu = pi, xi = xi_s, f = f_s: C_nunu = " + to_string(c_nn_at) +
+               " < 0, C_nuxi = 0, C_xixi = (beta Omega)^3 / (18 s^7) > 0: the Hessian determinant is negative, a saddle");
+}
+
+ClaimResult saddle_vanishing_frequency(const Claim& c, const CheckContext&) {
+  Symbols y;
+  // xi_s = 1 <=> (2 beta Omega / 3)^4 = 1 <=> 2 beta Omega / 3 = 1 for Omega > 0.
+  const ex Omega_hat = lsolve(2 * y.beta * y.Omega / 3 == 1, y.Omega);
+  if (!symbolically_zero((pow(2 * y.beta / 3, 4) * pow(y.Omega, 4)).subs(y.Omega == Omega_hat) - 1))
+    return erratum("xi_s(Omega_hat) != 1", "");
+  return compare_closed_form(c, y, Omega_hat,
+                             "GiNaC: xi_s(3/(2 beta)) = 1, and xi_s is increasing in Omega > 0, so Omega_hat = "
+                             "3/(2 beta) is the only positive solution");
+}
+
+ClaimResult saddle_amplitude(const Claim& c, const CheckContext& context) {
+  System19 sys;
+  const Symbols& y = sys.y;
+  const ex s_c = 2 * y.beta * y.Omega / 3;
+  const ex f_at = normal(sys.f_solved.subs(y.s == s_c));
+  const ex middle = 2 / y.a1() * (y.Omega * y.J() - y.xi());
+  if (!symbolically_zero(middle.subs(y.s == s_c) - f_at))
+    return erratum("GiNaC: the middle form of (22) differs from f at xi_s: " + to_string(f_at), "");
+  PrecisionScope scope(bits_for_digits(context.digits));
+  const WellParameters w = well_parameters();
+  const Interval Omega = ExactDecimal::parse("1.184")->to_interval();
+  const long agree = agreement_digits(saddle_by_root_of_system19(Omega, w).second,
+                                      critical_amplitude_saddle(Omega, w.beta, w.alpha), context.digits);
+  return compare_closed_form(c, y, f_at,
+                             "GiNaC: (2/a_1(xi_s))(Omega J(xi_s) - xi_s) = 8 beta^3 Omega^3/(27 alpha) exactly; at "
+                             "Omega = 1.184 the certified root of (19) agrees with Eq. (22) to " +
+                                 std::to_string(agree) + " digits",
+                             context.digits);
+}
+
+ClaimResult saddle_vanishing_amplitude(const Claim& c, const CheckContext&) {
+  System19 sys;
+  const Symbols& y = sys.y;
+  const ex f_s = normal(sys.f_solved.subs(y.s == 2 * y.beta * y.Omega / 3));
+  return compare_closed_form(c, y, normal(f_s.subs(y.Omega == 3 / (2 * y.beta))),
+                             "GiNaC: f_s(3/(2 beta)) = 1/alpha exactly");
+}
+
+ClaimResult saddle_independent_of_energy(const Claim&, const CheckContext&) {
+  System19 sys;
+  const ex f_at = normal(sys.f_solved.subs(sys.y.s == 2 * sys.y.beta * sys.y.Omega / 3));
+  possymbol xi_tilde("xi_tilde");
+  if (f_at.has(xi_tilde) || f_at.has(sys.y.s)) return erratum("f_s depends on the energy level", "");
+  return holds("GiNaC: f_s = " + to_string(f_at) + " involves Omega, beta and alpha only: system (19) fixes the "
+               "saddle's energy, so no xi_tilde enters");
+}
+
+}  // namespace
+
+void add_saddle_mechanism_checks(CheckTable& table) {
+  table["saddle_energy"] = saddle_energy_check;
+  table["saddle_type"] = saddle_type;
+  table["saddle_vanishing_frequency"] = saddle_vanishing_frequency;
+  table["saddle_amplitude"] = saddle_amplitude;
+  table["saddle_vanishing_amplitude"] = saddle_vanishing_amplitude;
+  table["saddle_independent_of_energy"] = saddle_independent_of_energy;
+}
+
+}  // namespace qwell::verify

@@ -1,0 +1,30 @@
+// What the checker concludes about one claim, and the evidence for it.
+#pragma once
+
+#include <string>
+
+#include "catalogue.hpp"
+
+namespace qwell::verify {
+
+// holds: the statement is right. erratum: it is wrong or inconsistent (the
+// result carries the statement that holds). awaiting: deciding it needs a
+// capability qwell does not have yet. unverified: the checker could not
+// decide -- a failure of ours, never counted as a pass.
+enum class Verdict { holds, erratum, awaiting, unverified };
+std::string verdict_name(Verdict v);
+
+struct ClaimResult {
+  const Claim* claim = nullptr;
+  Verdict verdict = Verdict::unverified;
+  std::string evidence;    // one line: a residual, a route agreement, a rounding class
+  std::string correction;  // erratum: the statement that holds
+  std::string erratum_class;  // printed numbers: truncated, off by k units, wrong
+  long digits = 0;         // digits of the numeric verification (0: exact/symbolic only)
+};
+
+struct CheckContext {
+  long digits = 50;  // working digits for numeric verification
+};
+
+}  // namespace qwell::verify
