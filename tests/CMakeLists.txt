@@ -26,3 +26,7 @@ add_test(NAME tables_regenerate_identically
 # The committed verification report must be what the committed code reports.
 add_test(NAME verification_report_regenerates_identically
   COMMAND bash -c "$<TARGET_FILE:qwell_cli> verify --format markdown | diff ${PROJECT_SOURCE_DIR}/tables/verification-report.md -")
+
+# Another project can find_package(qwell) from an installed tree.
+add_test(NAME installed_package_is_usable
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/consumer_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
