@@ -52,9 +52,12 @@ add_library(qwell
   src/qwell/model/maximal_energy.cpp
   src/qwell/model/envelope.cpp
   src/qwell/model/frequency_response.cpp
+  src/qwell/model/call_syntax.cpp
   src/qwell/model/function_catalogue.cpp
   src/qwell/dynamics/free_orbit.cpp
   src/qwell/tables/reference_tables.cpp
+  src/qwell/check/check_input.cpp
+  src/qwell/check/check_rows.cpp
 )
 add_library(qwell::qwell ALIAS qwell)
 target_include_directories(qwell PUBLIC
@@ -98,6 +101,7 @@ add_executable(qwell_cli
   src/cli/eval_command.cpp
   src/cli/tables_command.cpp
   src/cli/verify_command.cpp
+  src/cli/check_command.cpp
 )
 target_link_libraries(qwell_cli PRIVATE qwell::qwell qwell::verify CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
 target_compile_options(qwell_cli PRIVATE ${QWELL_WARNINGS})

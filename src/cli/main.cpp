@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "common.hpp"
+#include "check_command.hpp"
 #include "constants_command.hpp"
 #include "eval_command.hpp"
 #include "tables_command.hpp"
@@ -27,6 +28,10 @@ int main(int argc, char** argv) {
   auto* verify = app.add_subcommand("verify", "check every closed form and printed number of the paper");
   setup_verify(*verify, verify_options);
 
+  CheckOptions check_options;
+  auto* check = app.add_subcommand("check", "check another implementation's values against the certified references");
+  setup_check(*check, check_options);
+
   TablesOptions tables_options;
   auto* tables = app.add_subcommand("tables", "write the reference tables");
   setup_tables(*tables, tables_options);
@@ -48,6 +53,7 @@ int main(int argc, char** argv) {
     if (eval->parsed()) return run_eval(eval_options);
     if (tables->parsed()) return run_tables(tables_options);
     if (verify->parsed()) return run_verify(verify_options);
+    if (check->parsed()) return run_check(check_options);
   } catch (const UsageError& e) {
     std::cerr << "qwell " << app.get_subcommands().front()->get_name() << ": " << e.what() << "\n";
     return kExitBadInput;

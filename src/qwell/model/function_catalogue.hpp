@@ -10,17 +10,12 @@
 #include <string_view>
 #include <vector>
 
+#include "qwell/model/call_syntax.hpp"
 #include "qwell/precision/certify.hpp"
 #include "qwell/precision/exact_decimal.hpp"
 #include "qwell/precision/types.hpp"
 
 namespace qwell {
-
-// An expression that cannot be evaluated: malformed, unknown name, wrong
-// number of arguments, argument outside the domain. The message says which.
-struct ExpressionError : std::invalid_argument {
-  using std::invalid_argument::invalid_argument;
-};
 
 struct Evaluation {
   Interval value;
@@ -43,15 +38,6 @@ struct FunctionSpec {
 
 // Every function and constant (constants take no arguments), in a fixed order.
 const std::vector<FunctionSpec>& function_specs();
-
-struct Call {
-  std::string name;
-  std::vector<ExactDecimal> args;
-  std::string text;  // as written
-};
-
-// "f_s(1.184)", "xi_tilde(1.184, 0.25)", "beta". Throws ExpressionError.
-Call parse_call(std::string_view text);
 
 // The spec for a call, by name and arity; throws ExpressionError with the
 // closest known names, or the accepted signatures for a wrong arity.
