@@ -9,6 +9,7 @@ packages=(
   libcli11-dev libfmt-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   python3 time
+  clang libclang-rt-14-dev
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -40,3 +40,11 @@ add_test(NAME python_example_passes_check
   COMMAND bash -c "out=$(mktemp -d) && python3 ${PROJECT_SOURCE_DIR}/examples/python/quartic_well.py rows > $out/rows.csv && python3 ${PROJECT_SOURCE_DIR}/examples/python/quartic_well.py envelope > $out/envelope.csv && $<TARGET_FILE:qwell_cli> check $out/rows.csv --digits 12 && $<TARGET_FILE:qwell_cli> check $out/envelope.csv --digits 12 --format junit > $out/junit.xml && python3 -c 'import sys, xml.etree.ElementTree as E; r = E.parse(sys.argv[1]).getroot(); n = len(r.iter(\"testcase\").__class__.__name__) and len(list(r.iter(\"testcase\"))); sys.exit(0 if n == 1005 else 1)' $out/junit.xml && rm -rf $out")
 add_test(NAME python_example_perturbed_fails_check
   COMMAND bash -c "out=$(mktemp -d) && python3 ${PROJECT_SOURCE_DIR}/examples/python/quartic_well.py rows | sed 's/^beta,0.78689/beta,0.78699/' > $out/rows.csv && ! $<TARGET_FILE:qwell_cli> check $out/rows.csv --digits 12 > /dev/null; status=$?; rm -rf $out; exit $status")
+
+# A short bounded libFuzzer run over qwell check's input parser (clang).
+find_program(QWELL_CLANGXX clang++)
+if(QWELL_CLANGXX)
+  add_test(NAME fuzz_check_input_smoke
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_smoke.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/fuzz 20)
+  set_tests_properties(fuzz_check_input_smoke PROPERTIES TIMEOUT 600)
+endif()

@@ -5,6 +5,7 @@ maintainer regression-tests with `qwell check`.
 
     python3 quartic_well.py rows     > values.csv   # expr,value rows
     python3 quartic_well.py envelope > envelope.csv # the layout of tables/envelope.csv
+    python3 quartic_well.py grid 100000 > grid.csv  # xi_tilde on an (Omega, f) grid
     qwell check values.csv --digits 12
 """
 import math
@@ -103,5 +104,23 @@ def envelope():
         print(f"{i // 100}.{i % 100:02d},{f_m0(w)!r},0,{f_s(w)!r},0,{f_mpi(w)!r},0,{esc!r},0,{mechanism}")
 
 
+def grid(n):
+    """n rows of xi_tilde on an (Omega, f) grid over [0.1, 2.5] x [0, 1.2]."""
+    print("expr,value")
+    side = int(n ** 0.5) + 1
+    count = 0
+    for i in range(side):
+        for j in range(side):
+            if count == n:
+                return
+            w, f = f"{0.1 + 2.4 * i / side:.6f}", f"{1.2 * j / side:.6f}"
+            print(f'"xi_tilde({w}, {f})",{xi_tilde(float(w), float(f))[0]!r}')
+            count += 1
+
+
 if __name__ == "__main__":
-    {"rows": rows, "envelope": envelope}[sys.argv[1] if len(sys.argv) > 1 else "rows"]()
+    mode = sys.argv[1] if len(sys.argv) > 1 else "rows"
+    if mode == "grid":
+        grid(int(sys.argv[2]))
+    else:
+        {"rows": rows, "envelope": envelope}[mode]()

@@ -18,7 +18,7 @@
 #include <vector>
 
 #include "qwell/precision/exact_decimal.hpp"
-#include "qwell/tables/reference_tables.hpp"
+#include "qwell/tables/table_layout.hpp"
 
 namespace qwell {
 

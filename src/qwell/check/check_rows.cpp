@@ -86,8 +86,17 @@ ItemVerdict check_item(const ValidatedItem& v, const Tolerance& tolerance) {
   out.absolute_error = upper_string(error, 3);
   const bool zero_reference = boost::multiprecision::zero_in(reference);
   if (!zero_reference) out.relative_error = upper_string(error / abs(reference), 3);
-  out.correct_digits = zero_reference ? (error_bound == 0 ? out.supplied_digits : 0)
-                                      : correct_significant_digits(reference, error_bound, out.supplied_digits);
+  // Capped at what the question needs: the digits supplied, or more when
+  // --digits asks for more (a short decimal can still be that close).
+  const long cap = std::max(out.supplied_digits, tolerance.digits);
+  out.correct_digits = zero_reference ? (error_bound == 0 ? cap : 0)
+                                      : correct_significant_digits(reference, error_bound, cap);
+  if (error_bound == 0) {
+    // Their value is the true value exactly (e.g. a clipped 1 or an exact 0):
+    // right to every digit, whatever the tolerance.
+    out.pass = true;
+    return out;
+  }
   switch (tolerance.kind) {
     case Tolerance::Kind::supplied_digits: {
       const long needed = std::max(out.supplied_digits - 1, 0L);
@@ -98,10 +107,7 @@ ItemVerdict check_item(const ValidatedItem& v, const Tolerance& tolerance) {
     case Tolerance::Kind::digits:
       out.pass = out.correct_digits >= tolerance.digits;
       if (!out.pass)
-        out.reason = std::to_string(out.correct_digits) + " correct digits, needed " + std::to_string(tolerance.digits) +
-                     (out.supplied_digits < tolerance.digits ? " (only " + std::to_string(out.supplied_digits) +
-                                                                   " supplied)"
-                                                             : "");
+        out.reason = std::to_string(out.correct_digits) + " correct digits, needed " + std::to_string(tolerance.digits);
       break;
     case Tolerance::Kind::relative: {
       if (zero_reference) {

@@ -46,17 +46,6 @@ std::vector<ValueColumn> envelope_columns() {
 
 }  // namespace
 
-std::string expand(const std::string& expression, const std::vector<std::string>& keys,
-                   const std::vector<std::string>& row) {
-  std::string out = expression;
-  for (std::size_t i = 0; i < keys.size(); ++i) {
-    const std::string placeholder = "{" + keys[i] + "}";
-    for (std::size_t at = out.find(placeholder); at != std::string::npos; at = out.find(placeholder, at))
-      out.replace(at, placeholder.size(), row[i]);
-  }
-  return out;
-}
-
 std::vector<TableSpec> table_specs(const std::vector<ParameterSet>& figure_parameters) {
   std::vector<TableSpec> specs;
   {
@@ -143,15 +132,6 @@ std::vector<TableSpec> table_specs(const std::vector<ParameterSet>& figure_param
     specs.push_back(t);
   }
   return specs;
-}
-
-std::vector<std::string> table_columns(const TableSpec& spec) {
-  std::vector<std::string> columns = spec.keys;
-  for (const auto& v : spec.values) {
-    columns.push_back(v.name);
-    if (v.kind == ValueColumn::Kind::value) columns.push_back(v.name + "_radius");
-  }
-  return columns;
 }
 
 std::vector<Table> reference_tables(long digits, const std::vector<ParameterSet>& figure_parameters) {
