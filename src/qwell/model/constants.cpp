@@ -50,6 +50,20 @@ RouteSpec estimate(std::string id, std::string formula, std::function<Real(long)
 
 Interval sqrt2() { return sqrt(Interval(2)); }
 
+// AGM(1, sqrt2), which K(i) = K(m = -1) and the second route to K(1/sqrt2)
+// both use: one full-precision AGM instead of two.
+Interval agm_one_sqrt2(ConstantEngine& e) {
+  return e.shared("agm_1_sqrt2", [] { return agm(Interval(1), sqrt2()); });
+}
+
+// q(1/sqrt2) = exp(-pi K'/K), K' = K(k') evaluated by the other AGM route; an
+// exponential at full precision, so computed once for eta and alpha.
+Interval real_nome(ConstantEngine& e) {
+  return e.shared("nome_inv_sqrt2", [&] {
+    return nome_inv_sqrt2(e.value("K_inv_sqrt2"), e.route("K_inv_sqrt2", "agm_sqrt2"));
+  });
+}
+
 std::vector<ConstantSpec> build_specs() {
   std::vector<ConstantSpec> specs;
   specs.push_back(
@@ -58,7 +72,7 @@ std::vector<ConstantSpec> build_specs() {
        {certified("agm", "pi / (2 AGM(1, 1/sqrt2))",
                   [](ConstantEngine&) { return complete_k_agm(rational(1, 2)); }),
         certified("agm_sqrt2", "sqrt2 pi / (2 AGM(1, sqrt2)) (AGM homogeneity)",
-                  [](ConstantEngine&) { return sqrt2() * pi_interval() / (2 * agm(Interval(1), sqrt2())); }),
+                  [](ConstantEngine& e) { return sqrt2() * pi_interval() / (2 * agm_one_sqrt2(e)); }),
         certified("gamma", "Gamma(1/4)^2 / (4 sqrt(pi))",
                   [](ConstantEngine&) { return complete_k_inv_sqrt2_gamma(); }, kGammaMaxDigits),
         certified("theta", "(pi/2) theta_3(e^-pi)^2, tail bounded",
@@ -68,7 +82,7 @@ std::vector<ConstantSpec> build_specs() {
   specs.push_back(
       {"K_i", "K(i)", "Eq. (16)", "complete elliptic integral at modulus i (parameter m = -1)",
        {certified("agm", "pi / (2 AGM(1, sqrt2))",
-                  [](ConstantEngine&) { return complete_k_agm(Interval(-1)); }),
+                  [](ConstantEngine& e) { return pi_interval() / (2 * agm_one_sqrt2(e)); }),
         certified("imaginary_modulus", "K(1/sqrt2) / sqrt2 (DLMF 19.7.2), K(1/sqrt2) by AGM(1, 1/sqrt2)",
                   [](ConstantEngine& e) { return complete_k_i_from_inv_sqrt2(e.route("K_inv_sqrt2", "agm")); }),
         estimate("boost_carlson", "Boost.Math ellint_rf(0, 2, 1), 110-digit type",
@@ -82,11 +96,7 @@ std::vector<ConstantSpec> build_specs() {
                   },
                   kComplexNomeMaxDigits),
         certified("real_nome", "sqrt(q(1/sqrt2)), |Q(i)| = q(1/sqrt2) by the imaginary-modulus transformation",
-                  [](ConstantEngine& e) {
-                    Interval k = e.value("K_inv_sqrt2");
-                    Interval k_prime = e.route("K_inv_sqrt2", "agm_sqrt2");  // K(k'), k' = 1/sqrt2
-                    return sqrt(nome_inv_sqrt2(k, k_prime));
-                  }),
+                  [](ConstantEngine& e) { return sqrt(real_nome(e)); }),
         certified("exp", "exp(-pi/2)", [](ConstantEngine&) { return exp_ball(-pi_interval() / 2); })}});
   specs.push_back(
       {"beta", "beta", "Eq. (12)", "J(xi) = beta xi^(3/4)",
@@ -118,9 +128,7 @@ std::vector<ConstantSpec> build_specs() {
                   kComplexNomeMaxDigits),
         certified("sd_series", "sn(u,i) = sd(sqrt2 u, 1/sqrt2)/sqrt2: 2 sqrt2 pi q^(1/2) / (K (1 + q))",
                   [](ConstantEngine& e) {
-                    Interval k = e.value("K_inv_sqrt2");
-                    Interval q = nome_inv_sqrt2(k, e.route("K_inv_sqrt2", "agm_sqrt2"));
-                    return fourier_coefficient_sd_series(0, k, q);
+                    return fourier_coefficient_sd_series(0, e.value("K_inv_sqrt2"), real_nome(e));
                   }),
         certified("eq16", "2 pi eta / (K(i) (1 + eta^2))",
                   [](ConstantEngine& e) { return alpha_closed_form(e.value("K_i"), e.value("eta")); }),
@@ -179,7 +187,16 @@ const ConstantSpec* find_constant(std::string_view name) {
 struct ConstantEngine::Level {
   std::map<std::string, Interval> routes;  // "name/route"
   std::map<std::string, Interval> values;  // "name"
+  std::map<std::string, Interval> shared;  // intermediates
 };
+
+Interval ConstantEngine::shared(const std::string& key, const std::function<Interval()>& compute) {
+  auto& memo = level().shared;
+  if (auto it = memo.find(key); it != memo.end()) return it->second;
+  Interval v = compute();
+  level().shared.emplace(key, v);
+  return v;
+}
 
 ConstantEngine::ConstantEngine(long digits) : digits_(digits) {}
 ConstantEngine::~ConstantEngine() = default;

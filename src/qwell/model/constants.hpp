@@ -76,6 +76,8 @@ class ConstantEngine {
   Interval value(std::string_view name);
   // One route's enclosure at the current working precision (memoized).
   Interval route(std::string_view name, std::string_view route_id);
+  // An intermediate several routes share (the real nome), memoized by key.
+  Interval shared(const std::string& key, const std::function<Interval()>& compute);
   long digits() const { return digits_; }
 
  private:

@@ -32,17 +32,22 @@ Interval certified_root(const BitsFunction& g, const BitsFunction& dg, double lo
   Real x((lo + hi) / 2);
   for (long bits = 64;; bits = std::min(2 * bits, target)) {
     PrecisionScope scope(bits);
+    // Every number of this level at `bits`: a guess carried at a higher
+    // precision would drag each operation up to it.
     Real guess = x, low(lo), high(hi);
+    mpfr_prec_round(guess.backend().data(), static_cast<mpfr_prec_t>(bits), MPFR_RNDN);
     auto f = [&](const Real& t) -> std::pair<Real, Real> {
       Interval at = point(t);
       return {midpoint(g(at, bits)), midpoint(dg(at, bits))};
     };
     // Boost forms its tolerance as ldexp(1.0, 1 - digits) in double, which
     // underflows to 0 beyond ~1000 bits and would never stop. From the
-    // previous level's root (good to bits/2) one Newton step reaches `bits`,
-    // so past 1000 bits two steps are taken and the tolerance is not relied on.
+    // previous level's root (good to bits/2) one Newton step reaches `bits`
+    // (quadratic convergence), so past 1000 bits one step is taken and the
+    // tolerance is not relied on; the certification below widens its bracket
+    // if that step fell short.
     const bool wide = bits > 1000;
-    std::uintmax_t iterations = wide ? 2 : 50;
+    std::uintmax_t iterations = wide ? 1 : 50;
     const int tolerance_digits = static_cast<int>(wide ? 1000 : bits - 20);
     x = boost::math::tools::newton_raphson_iterate(f, guess, low, high, tolerance_digits, iterations);
     if (bits == target) break;
