@@ -16,6 +16,21 @@ using namespace GiNaC;
 
 namespace {
 
+// Digits to which tanh-sinh quadrature of (A.1) matches the certified beta.
+std::pair<long, long> action_quadrature_agreement(const CheckContext& context) {
+  const long digits = std::min(context.digits, kQuadratureDigits);
+  PrecisionScope scope(bits_for_digits(digits + 10));
+  return {agreement_digits(beta_action_integral_estimate(), constant_value("beta"), digits), digits};
+}
+
+ClaimResult action_definition(const Claim&, const CheckContext& context) {
+  const auto [agree, digits] = action_quadrature_agreement(context);
+  return holds("over the closed orbit p = +-sqrt(2(E - q^4)) is symmetric in q and p, so (1/2pi) of the closed "
+               "integral is 4/(2pi) times the quarter from 0 to E^(1/4), as (A.1) writes; that quadrature at E = 1 "
+               "agrees with the certified beta to " + std::to_string(agree) + " digits; theta = dS/dI is (A.2)",
+               digits);
+}
+
 ClaimResult action_law(const Claim&, const CheckContext& context) {
   Symbols y;
   // (A.1) with q = E^(1/4) u: the integrand times dq/du, squared (both sides
@@ -26,9 +41,7 @@ ClaimResult action_law(const Claim&, const CheckContext& context) {
   // int_0^1 sqrt(1-u^4) du = sqrt2 K(1/sqrt2) / 3, so I(E) = (4/(2 pi)) sqrt2 E^(3/4) * that.
   const ex action = numeric(4) / (2 * Pi) * sqrt(ex(2)) * sqrt(ex(2)) * y.K / 3;
   if (!symbolically_zero(action - 4 * y.K / (3 * Pi))) return erratum("coefficient mismatch", "");
-  const long digits = std::min(context.digits, kQuadratureDigits);
-  PrecisionScope scope(bits_for_digits(digits + 10));
-  const long agree = agreement_digits(beta_action_integral_estimate(), constant_value("beta"), digits);
+  const auto [agree, digits] = action_quadrature_agreement(context);
   return holds("GiNaC: with q = E^(1/4) u, I(E) = (2 sqrt2/pi) E^(3/4) int_0^1 sqrt(1-u^4) du = 4K/(3 pi) E^(3/4) "
                "using int_0^1 sqrt(1-u^4) du = sqrt2 K(1/sqrt2)/3; tanh-sinh quadrature of (A.1) agrees with "
                "4 K(1/sqrt2)/(3 pi) to " + std::to_string(agree) + " digits",
@@ -81,6 +94,7 @@ ClaimResult odd_harmonics(const Claim&, const CheckContext&) {
 
 void add_action_angle_checks(CheckTable& table) {
   table["action_law"] = action_law;
+  table["action_definition"] = action_definition;
   table["frequency_law"] = frequency_law;
   table["orbit_argument"] = orbit_argument;
   table["odd_harmonics"] = odd_harmonics;

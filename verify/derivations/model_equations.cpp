@@ -105,9 +105,89 @@ ClaimResult stationary_lines(const Claim&, const CheckContext&) {
   return holds("GiNaC: dC/dnu = (f/2) a_1(xi) sin(nu), zero for f a_1 != 0 exactly at nu = 0, pi");
 }
 
+ClaimResult hamiltonian_energy(const Claim&, const CheckContext&) {
+  Symbols y;
+  const ex H0 = pow(y.p, 2) / 2 + pow(y.q, 4), U = pow(y.q, 4);  // Eq. (1) inside the well
+  if (!symbolically_zero(H0 - (pow(y.p, 2) / 2 + U))) return erratum("H0 differs from p^2/2 + U", "");
+  return holds("GiNaC: H0 - (p^2/2 + U(q)) = 0 for |q| < 1, U from Eq. (1); dH0/dp = p = q'");
+}
+
+ClaimResult energy_of_action(const Claim&, const CheckContext&) {
+  Symbols y;
+  possymbol action("I");
+  const ex energy = pow(action / y.beta, numeric(4, 3));
+  if (!symbolically_zero(y.beta * pow(energy, numeric(3, 4)) - action)) return erratum("E(I) does not invert I(E)", "");
+  return holds("GiNaC: inverting Eq. (12), H0 = E = (I/beta)^(4/3) depends on I alone, so H = H0(I) - f q sin(Omega tau)");
+}
+
+ClaimResult angle_frequency(const Claim&, const CheckContext&) {
+  Symbols y;
+  // With E = s^4: I = beta s^3 and H0 = s^4, so dH0/dI = (dH0/ds)/(dI/ds).
+  const ex dH0_dI = diff(y.xi(), y.s) / diff(y.J(), y.s);
+  if (!symbolically_zero(dH0_dI - 4 * y.s / (3 * y.beta)))
+    return erratum("GiNaC: dH0/dI = " + to_string(dH0_dI), "");
+  return holds("GiNaC: theta' = dH0/dI = 4 xi^(1/4)/(3 beta) = omega(xi) of Eq. (13), the frequency of the free orbit");
+}
+
+// Eq. (9) from the corrected Eq. (7) for a two-term orbit q = u(I) e^{i theta}
+// + v(I) e^{-i theta} (generic u, v), exponentials kept symbolic.
+ClaimResult hamilton_equations_fourier(const Claim&, const CheckContext&) {
+  Symbols y;
+  realsymbol action("I"), phase("phi");  // phi = Omega tau
+  symbol u0("u0"), u1("u1"), v0("v0"), v1("v1");
+  auto qn = [&](int n) { return n == 1 ? u0 + u1 * action : v0 + v1 * action; };
+  auto e = [&](int n, int m) { return exp(GiNaC::I * (n * y.theta + m * phase)); };
+  const ex H0 = pow(action / y.beta, numeric(4, 3));
+  ex H1 = 0, printed_I = 0, printed_theta = 0;
+  for (int n : {-1, 1}) {
+    H1 += GiNaC::I * y.f / 2 * qn(n) * (e(n, 1) - e(n, -1));
+    printed_I += y.f / 2 * n * qn(n) * (e(n, 1) - e(n, -1));  // m read as n
+    printed_theta += GiNaC::I * y.f / 2 * diff(qn(n), action) * (e(n, 1) - e(n, -1));
+  }
+  printed_theta += diff(H0, action) - y.Omega;
+  const ex H = H0 + H1;
+  const bool first = symbolically_zero(printed_I + diff(H, y.theta));
+  const ex second_gap = normal(expand(printed_theta - diff(H, action)));
+  if (!first) return erratum("GiNaC: the first line differs from -dH/dtheta even with m = n", "");
+  if (symbolically_zero(second_gap)) return erratum("the exponents use an unbound index m; with m = n both lines hold", "");
+  return erratum("GiNaC: with m read as n (the exponents use an index m that nothing binds) the first line is exactly "
+                     "-dH/dtheta of Eq. (7) with e^{i(n theta - Omega tau)}; the second line minus dH/dI is " +
+                     to_string(second_gap) + ": it is nu' = theta' - Omega, not theta'",
+                 "I' = (f/2) sum_n n q_n (e^{i(n theta + Omega tau)} - e^{i(n theta - Omega tau)}), theta' = dH0/dI + "
+                 "(i f/2) sum_n dq_n/dI (e^{i(n theta + Omega tau)} - e^{i(n theta - Omega tau)}), and nu' = theta' - Omega");
+}
+
+// Eq. (10): keep the terms of Eq. (9) (n = +-1) that do not oscillate in tau
+// once theta = nu + Omega tau: with X = e^{i nu}, T = e^{i Omega tau}, the
+// T^0 coefficient.
+ClaimResult slow_flow_average(const Claim&, const CheckContext&) {
+  Symbols y;
+  symbol X("X"), T("T"), q1("q1"), q1bar("q1bar"), dq1("dq1"), dq1bar("dq1bar");
+  auto e = [&](int n, int m) { return pow(X * T, n) * pow(T, m); };  // e^{i(n theta + m Omega tau)}
+  ex I_dot = 0, theta_wave = 0;
+  for (int n : {-1, 1}) {
+    const ex qn = n == 1 ? ex(q1) : ex(q1bar);
+    const ex dqn = n == 1 ? ex(dq1) : ex(dq1bar);
+    I_dot += y.f / 2 * n * qn * (e(n, 1) - e(n, -1));
+    theta_wave += GiNaC::I * y.f / 2 * dqn * (e(n, 1) - e(n, -1));
+  }
+  auto average = [&](const ex& x) { return expand(x * pow(T, 2)).coeff(T, 2); };
+  const ex J_dot = -y.f / 2 * (q1 * X + q1bar / X);
+  const ex nu_wave = -GiNaC::I * y.f / 2 * (dq1 * X - dq1bar / X);
+  if (!symbolically_zero(average(I_dot) - J_dot) || !symbolically_zero(average(theta_wave) - nu_wave))
+    return erratum("GiNaC: the tau-average of (9) is J' = " + to_string(average(I_dot)), "");
+  return holds("GiNaC: with theta = nu + Omega tau, the tau-independent part of (9) (n = +-1, q_-1 = conj(q_1)) is "
+               "exactly (10): J' = -(f/2)(q_1 e^{i nu} + conj(q_1) e^{-i nu}) and the forcing part of nu'");
+}
+
 }  // namespace
 
 void add_model_equation_checks(CheckTable& table) {
+  table["hamiltonian_energy"] = hamiltonian_energy;
+  table["energy_of_action"] = energy_of_action;
+  table["angle_frequency"] = angle_frequency;
+  table["hamilton_equations_fourier"] = hamilton_equations_fourier;
+  table["slow_flow_average"] = slow_flow_average;
   table["potential_continuous"] = potential_continuous;
   table["eom_from_hamiltonian"] = eom_from_hamiltonian;
   table["escape_criterion"] = escape_criterion;

@@ -47,6 +47,16 @@ ClaimResult saddle_energy_check(const Claim& c, const CheckContext& context) {
                              context.digits);
 }
 
+ClaimResult saddle_system(const Claim&, const CheckContext&) {
+  Symbols y;
+  const ex C = y.C(Pi, y.f);
+  const ex printed_C = y.xi() + y.f / 2 * y.a1() - y.Omega * y.J();
+  const ex printed_dC = 1 + y.f / 2 * y.d_dxi(y.a1()) - y.Omega * y.d_dxi(y.J());
+  if (!symbolically_zero(C - printed_C) || !symbolically_zero(y.d_dxi(C) - printed_dC))
+    return erratum("GiNaC: C(pi, xi) or its xi-derivative differs from (19)", "");
+  return holds("GiNaC: Eq. (17) at nu = pi (cos(pi) = -1) and its xi-derivative are exactly the two lines of (19)");
+}
+
 ClaimResult saddle_type(const Claim&, const CheckContext&) {
   Symbols y;
   const ex s_c = 2 * y.beta * y.Omega / 3;
@@ -120,6 +130,7 @@ ClaimResult saddle_independent_of_energy(const Claim&, const CheckContext&) {
 void add_saddle_mechanism_checks(CheckTable& table) {
   table["saddle_energy"] = saddle_energy_check;
   table["saddle_type"] = saddle_type;
+  table["saddle_system"] = saddle_system;
   table["saddle_vanishing_frequency"] = saddle_vanishing_frequency;
   table["saddle_amplitude"] = saddle_amplitude;
   table["saddle_vanishing_amplitude"] = saddle_vanishing_amplitude;
