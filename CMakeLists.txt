@@ -56,6 +56,7 @@ add_library(qwell
   src/qwell/model/function_catalogue.cpp
   src/qwell/dynamics/free_orbit.cpp
   src/qwell/tables/table_layout.cpp
+  src/qwell/tables/csv.cpp
   src/qwell/tables/reference_tables.cpp
   src/qwell/check/check_input.cpp
   src/qwell/check/check_rows.cpp

@@ -37,16 +37,6 @@ Format parse_format(const std::string& text, const std::vector<Format>& allowed)
   throw UsageError("--format: expected one of " + names + ", got '" + text + "'");
 }
 
-std::string csv_field(const std::string& s) {
-  if (s.find_first_of(",\"\n\r") == std::string::npos) return s;
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"') out += '"';
-    out += c;
-  }
-  return out + "\"";
-}
-
 void write_file_atomically(const std::filesystem::path& path, const std::string& content) {
   const auto tmp = path.parent_path() / ("." + path.filename().string() + ".tmp" + std::to_string(::getpid()));
   {

@@ -28,8 +28,6 @@ enum class Format { text, csv, json, markdown, junit };
 Format parse_format(const std::string& text, const std::vector<Format>& allowed);
 std::string format_name(Format f);
 
-// RFC 4180 field quoting.
-std::string csv_field(const std::string& s);
 
 // Writes `content` to `path` through a temporary file and a rename, so a
 // reader never sees half a file.

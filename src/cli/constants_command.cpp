@@ -8,6 +8,7 @@
 #include "common.hpp"
 #include "qwell/model/constants.hpp"
 #include "qwell/model/function_catalogue.hpp"
+#include "qwell/tables/csv.hpp"
 
 namespace qwell::cli {
 

@@ -4,18 +4,12 @@
 #include <boost/math/special_functions/ellint_rf.hpp>
 
 #include "qwell/elliptic/complete_k.hpp"
+#include "qwell/precision/fixed_precision.hpp"
 
 namespace qwell {
 
 namespace {
-using Fixed = boost::multiprecision::number<boost::multiprecision::mpfr_float_backend<110>,
-                                            boost::multiprecision::et_off>;
-Real to_real(const Fixed& x) {
-  Real r;
-  mpfr_set_prec(r.backend().data(), mpfr_get_prec(x.backend().data()));
-  mpfr_set(r.backend().data(), x.backend().data(), MPFR_RNDN);
-  return r;
-}
+using Fixed = Fixed110;
 }  // namespace
 
 Real complete_k_inv_sqrt2_boost_estimate() {

@@ -4,12 +4,12 @@
 #include <boost/math/quadrature/tanh_sinh.hpp>
 
 #include "qwell/model/action_angle.hpp"
+#include "qwell/precision/fixed_precision.hpp"
 
 namespace qwell {
 
 namespace {
-using Fixed = boost::multiprecision::number<boost::multiprecision::mpfr_float_backend<110>,
-                                            boost::multiprecision::et_off>;
+using Fixed = Fixed110;
 
 // MPFR's exponent range makes the default min_complement underflow to inf
 // inside tanh_sinh; an explicit one avoids that.
@@ -19,12 +19,6 @@ boost::math::quadrature::tanh_sinh<Fixed>& integrator() {
   return instance;
 }
 
-Real to_real(const Fixed& x) {
-  Real r;
-  mpfr_set_prec(r.backend().data(), mpfr_get_prec(x.backend().data()));
-  mpfr_set(r.backend().data(), x.backend().data(), MPFR_RNDN);
-  return r;
-}
 }  // namespace
 
 Real quarter_period_integral_estimate() {

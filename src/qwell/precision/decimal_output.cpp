@@ -57,24 +57,26 @@ mpfr_prec_t prec_of(const Interval& x) { return mpfi_get_prec(x.backend().data()
 
 }  // namespace
 
-std::optional<std::string> round_to_digits(const Interval& x, long digits) {
+namespace {
+// The N-digit decimal both endpoints give under `rnd` (a monotone rounding),
+// hence every point of x; nothing when they differ.
+std::optional<std::string> decided_digits(const Interval& x, long digits, mpfr_rnd_t rnd) {
   const auto* v = x.backend().data();
   if (mpfr_zero_p(&v->left) && mpfr_zero_p(&v->right)) return std::string("0");
   if (mpfi_has_zero(v) > 0) return std::nullopt;
-  const DigitString lo = digit_string(&v->left, digits, MPFR_RNDN);
-  const DigitString hi = digit_string(&v->right, digits, MPFR_RNDN);
+  const DigitString lo = digit_string(&v->left, digits, rnd);
+  const DigitString hi = digit_string(&v->right, digits, rnd);
   if (!(lo == hi)) return std::nullopt;
   return format(lo);
 }
+}  // namespace
+
+std::optional<std::string> round_to_digits(const Interval& x, long digits) {
+  return decided_digits(x, digits, MPFR_RNDN);
+}
 
 std::optional<std::string> truncate_to_digits(const Interval& x, long digits) {
-  const auto* v = x.backend().data();
-  if (mpfr_zero_p(&v->left) && mpfr_zero_p(&v->right)) return std::string("0");
-  if (mpfi_has_zero(v) > 0) return std::nullopt;
-  const DigitString lo = digit_string(&v->left, digits, MPFR_RNDZ);
-  const DigitString hi = digit_string(&v->right, digits, MPFR_RNDZ);
-  if (!(lo == hi)) return std::nullopt;
-  return format(lo);
+  return decided_digits(x, digits, MPFR_RNDZ);
 }
 
 std::string radius_string(const Interval& x, const std::string& printed_value) {

@@ -6,6 +6,7 @@
 
 #include "qwell/model/constants.hpp"
 #include "qwell/model/function_catalogue.hpp"
+#include "qwell/tables/csv.hpp"
 
 namespace qwell {
 
@@ -170,23 +171,6 @@ std::vector<Table> reference_tables(long digits, const std::vector<ParameterSet>
   }
   return tables;
 }
-
-namespace {
-std::string csv_field(const std::string& s) {
-  if (s.find_first_of(",\"\n\r") == std::string::npos) return s;
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"') out += '"';
-    out += c;
-  }
-  return out + "\"";
-}
-std::string csv_line(const std::vector<std::string>& cells) {
-  std::string line;
-  for (std::size_t i = 0; i < cells.size(); ++i) line += (i ? "," : "") + csv_field(cells[i]);
-  return line + "\n";
-}
-}  // namespace
 
 std::string table_csv(const Table& table) {
   std::string out = csv_line(table.columns);
