@@ -7,6 +7,7 @@
 #include "catalogue.hpp"
 #include "checker.hpp"
 #include "printed_numbers.hpp"
+#include "qwell/model/function_catalogue.hpp"
 #include "qwell/precision/exact_decimal.hpp"
 #include "qwell/precision/working_precision.hpp"
 #include "report.hpp"
@@ -51,44 +52,72 @@ TEST(Checker, AMalformedClosedFormIsUnverifiedNotAPass) {
   EXPECT_EQ(check_claim(c, kContext).verdict, Verdict::unverified);
 }
 
+namespace {
+// Decimal string arithmetic for the test, independent of MPFR: the
+// significand digits of a 20-digit value, and helpers on 4-digit prefixes.
+struct FourDigits {
+  std::string prefix;  // "0.dddd" for a value in [0.1, 1)
+  int next_digit;      // the fifth significant digit
+};
+FourDigits four_digits(const std::string& value) {
+  EXPECT_EQ(value.substr(0, 2), "0.") << value;
+  EXPECT_NE(value[2], '0') << value;
+  return {value.substr(0, 6), value[6] - '0'};
+}
+// prefix + k units in its last place, for a prefix 0.dddd.
+std::string add_units(const std::string& prefix, int k) {
+  int n = std::stoi(prefix.substr(2)) + k;
+  std::string digits = std::to_string(n);
+  return "0." + std::string(4 - digits.size(), '0') + digits;
+}
+}  // namespace
+
 TEST(Checker, PrintedDecimalsAreClassified) {
+  // The certified f* to 20 digits; its 4-digit rounding and truncation by
+  // string arithmetic here, then the classifier must agree.
+  const CallResult fstar = evaluate_call(parse_call("f_star"), 20);
+  const FourDigits d = four_digits(fstar.value.value);
+  const std::string truncated = d.prefix;
+  const std::string rounded = d.next_digit >= 5 ? add_units(d.prefix, 1) : d.prefix;
   struct Case {
-    const char* printed;
+    std::string printed;
     Verdict verdict;
-    const char* cls;
-    const char* correct;
+    std::string cls;
   };
-  // f* = 0.22176309776...
-  for (const Case& k : {Case{"0.2218", Verdict::holds, "", "0.2218"},
-                        Case{"0.2217", Verdict::erratum, "truncated rather than rounded", "0.2218"},
-                        Case{"0.2219", Verdict::erratum, "off by 1 unit in the last printed place", "0.2218"},
-                        Case{"0.25", Verdict::erratum, "off by 3 units in the last printed place", "0.22"},
-                        Case{"0.22176309776", Verdict::holds, "", "0.22176309776"},
-                        Case{"0.7", Verdict::erratum, "wrong", "0.2"}}) {
+  std::vector<Case> cases = {{rounded, Verdict::holds, ""},
+                             {add_units(rounded, 1), Verdict::erratum, "off by 1 unit in the last printed place"},
+                             {add_units(rounded, -3), Verdict::erratum, "off by -3 units in the last printed place"},
+                             {add_units(rounded, 5), Verdict::erratum, "wrong"}};
+  if (truncated != rounded) cases.push_back({truncated, Verdict::erratum, "truncated rather than rounded"});
+  for (const Case& k : cases) {
     Claim c = claim("eq32-f-star-printed");
     c.printed = k.printed;
     ClaimResult r = check_claim(c, kContext);
     EXPECT_EQ(r.verdict, k.verdict) << k.printed << ": " << r.evidence;
     EXPECT_EQ(r.erratum_class, k.cls) << k.printed;
     if (k.verdict == Verdict::erratum) {
-      EXPECT_EQ(r.correction, std::string("f_star ~ ") + k.correct);
+      EXPECT_EQ(r.correction, "f_star ~ " + rounded);
     }
   }
 }
 
 TEST(Checker, ParameterSetsAreJudgedAgainstTheThreshold) {
+  // The MM0 threshold at the Fig. 6 frequency, to 6 digits.
+  const std::string threshold = evaluate_call(parse_call("f_m0(1.115)"), 6).value.value;
   Claim beyond = claim("fig6-parameters");
-  beyond.f = "0.26";  // above f_m0(1.115) = 0.25678...
+  beyond.f = "0.26";  // above the threshold
   EXPECT_EQ(check_claim(beyond, kContext).verdict, Verdict::holds);
   Claim wrong_mechanism = beyond;
   wrong_mechanism.mechanism = "SM";
   ClaimResult r = check_claim(wrong_mechanism, kContext);
   EXPECT_EQ(r.verdict, Verdict::erratum);
   EXPECT_NE(r.correction.find("MM0"), std::string::npos) << r.correction;
-  // As printed, f = 0.255 lies below the MM0 threshold 0.25678...
+  // As printed, f = 0.255 lies below the MM0 threshold.
+  ASSERT_LT(std::stod(threshold), 0.26);
+  ASSERT_GT(std::stod(threshold), 0.255);
   ClaimResult printed = check_claim(claim("fig6-parameters"), kContext);
   EXPECT_EQ(printed.verdict, Verdict::erratum);
-  EXPECT_NE(printed.correction.find("0.256781"), std::string::npos) << printed.correction;
+  EXPECT_NE(printed.correction.find("needs f >= " + threshold), std::string::npos) << printed.correction;
 }
 
 TEST(Checker, WholeCatalogueIsDecidedAndStableAcrossPrecisions) {

@@ -91,7 +91,7 @@ std::string trim(const std::string& s) {
 
 void require_decimal(const std::string& file, long line, const std::string& column, const std::string& text) {
   if (!ExactDecimal::parse(text))
-    fail(file, line, "column " + column + ": expected a decimal number such as 0.2509, got '" + text + "'");
+    fail(file, line, "column " + column + ": expected a decimal number such as 0.25, got '" + text + "'");
 }
 
 void read_rows_csv(CsvReader& csv, const std::string& file, const std::vector<std::string>& header,

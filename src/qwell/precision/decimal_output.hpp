@@ -14,7 +14,7 @@
 namespace qwell {
 
 // The correctly rounded N-digit decimal of the value enclosed by x, formatted
-// plainly ("0.786893") when its decimal exponent is in [-5, N), otherwise in
+// plainly ("0.125") when its decimal exponent is in [-5, N), otherwise in
 // scientific notation ("1.23e-69"). An exact zero prints as "0".
 std::optional<std::string> round_to_digits(const Interval& x, long digits);
 
