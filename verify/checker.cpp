@@ -65,7 +65,7 @@ ClaimResult printed_claim(const Claim& c, const CheckContext& context) {
 ClaimResult constant_claim(const Claim& c, const CheckContext& context) {
   const ConstantSpec* spec = find_constant(c.constant);
   if (!spec) throw std::runtime_error("unknown constant " + c.constant);
-  ConstantEngine engine(context.digits);
+  ConstantEngine& engine = shared_engine(context.digits);
   ConstantReport report = engine.evaluate(*spec);
   std::string routes;
   for (const auto& r : report.routes) {

@@ -87,7 +87,7 @@ ClaimResult appendix_nome_series(const Claim&, const CheckContext& context) {
   long worst_dft = dft_digits;
   bool real = true;
   long worst_routes = context.digits;
-  ConstantEngine engine(context.digits);
+  ConstantEngine& engine = shared_engine(context.digits);
   for (long n = 0; n < 6; ++n) {
     const ComplexCoefficient a =
         fourier_coefficient_complex_nome(n, engine.value("K_inv_sqrt2"), engine.value("K_i"));
@@ -109,7 +109,7 @@ ClaimResult appendix_nome_series(const Claim&, const CheckContext& context) {
 
 ClaimResult appendix_first_coefficient(const Claim&, const CheckContext& context) {
   PrecisionScope scope(bits_for_digits(context.digits));
-  ConstantEngine engine(context.digits);
+  ConstantEngine& engine = shared_engine(context.digits);
   const long eta_agree =
       agreement_digits(engine.route("eta", "real_nome"), engine.route("eta", "exp"), context.digits);
   const long alpha_agree =

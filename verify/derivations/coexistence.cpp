@@ -33,7 +33,7 @@ ClaimResult coexistence_cardano(const Claim&, const CheckContext& context) {
   // Numerically: the certified Cardano form and the certified root of
   // f_m0 = f_s agree (the Omega_star routes).
   PrecisionScope scope(bits_for_digits(context.digits));
-  ConstantEngine engine(context.digits);
+  ConstantEngine& engine = shared_engine(context.digits);
   const long agree = agreement_digits(engine.route("Omega_star", "cardano"), engine.route("Omega_star", "root"),
                                       context.digits);
   return holds("GiNaC: with beta Omega = 3y the cubic is 4y^3 + 3y - 1, strictly increasing (one real root); "

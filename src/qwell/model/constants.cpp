@@ -268,18 +268,23 @@ ConstantReport ConstantEngine::evaluate(const ConstantSpec& spec) {
     }
     report.routes.push_back(rr);
   }
+  // Every pair of certified enclosures must share a point.
   for (auto& rr : report.routes) {
     if (!rr.ran || rr.spec->kind != RouteKind::certified) continue;
-    for (const auto& [other, x] : enclosures) {
-      if (other == rr.spec) continue;
-      const Interval& mine =
-          std::find_if(enclosures.begin(), enclosures.end(), [&](const auto& p) { return p.first == rr.spec; })
-              ->second;
-      if (!overlaps(mine, x)) rr.consistent = false;
-    }
+    const auto mine = std::find_if(enclosures.begin(), enclosures.end(),
+                                   [&](const auto& p) { return p.first == rr.spec; });
+    for (const auto& [other, x] : enclosures)
+      if (other != rr.spec && !overlaps(mine->second, x)) rr.consistent = false;
     report.consistent = report.consistent && rr.consistent;
   }
   return report;
+}
+
+ConstantEngine& shared_engine(long digits) {
+  static std::map<long, std::unique_ptr<ConstantEngine>> engines;
+  auto it = engines.find(digits);
+  if (it == engines.end()) it = engines.emplace(digits, std::make_unique<ConstantEngine>(digits)).first;
+  return *it->second;
 }
 
 Interval constant_value(std::string_view name) {

@@ -87,6 +87,10 @@ class ConstantEngine {
   std::vector<std::pair<long, std::unique_ptr<Level>>> levels_;
 };
 
+// One engine per requested digits for the whole process, so that callers
+// checking many claims at the same digits compute each route once.
+ConstantEngine& shared_engine(long digits);
+
 // The certified value of a constant at the current working precision, for
 // callers outside the constants command (model functions, tables, verify).
 // Cached per precision.
