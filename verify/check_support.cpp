@@ -5,8 +5,6 @@
 #include <vector>
 #include <stdexcept>
 
-#include "qwell/model/function_catalogue.hpp"
-#include "qwell/precision/certify.hpp"
 
 namespace qwell::verify {
 
@@ -130,13 +128,5 @@ ClaimResult compare_closed_form(const Claim& claim, const Symbols& y, const GiNa
                  to_string(in_xi) + " (with s = xi^(1/4))", digits);
 }
 
-std::string certified_text(const std::string& expression, long digits, long shown) {
-  CallResult r = evaluate_call(parse_call(expression), std::max(digits, shown));
-  if (!r.value.certified) throw std::runtime_error("could not certify " + expression);
-  // The same enclosure, rounded to fewer digits for the evidence line.
-  CertifiedValue brief = describe(r.value.enclosure, shown);
-  if (!brief.certified) throw std::runtime_error("could not round " + expression);
-  return brief.value;
-}
 
 }  // namespace qwell::verify

@@ -51,10 +51,6 @@ GiNaC::ex printed_closed_form(const Claim& claim, const Symbols& y);
 ClaimResult compare_closed_form(const Claim& claim, const Symbols& y, const GiNaC::ex& derived,
                                 const std::string& evidence, long digits = 0);
 
-// A certified value of a `qwell eval` expression, correctly rounded to
-// `shown` digits (for evidence text); throws if it cannot be certified.
-std::string certified_text(const std::string& expression, long digits, long shown = 12);
-
 // The checks, by the name claims.json gives in "check", one registrar per
 // file under derivations/.
 void add_model_equation_checks(CheckTable& table);

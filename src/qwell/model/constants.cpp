@@ -288,12 +288,8 @@ ConstantEngine& shared_engine(long digits) {
 }
 
 Interval constant_value(std::string_view name) {
-  static std::map<long, std::unique_ptr<ConstantEngine>> engines;
-  const long bits = current_bits();
-  auto it = engines.find(bits);
-  if (it == engines.end())
-    it = engines.emplace(bits, std::make_unique<ConstantEngine>(digits_for_bits(bits))).first;
-  return it->second->value(name);
+  // The engine keeps one set of results per working precision itself.
+  return shared_engine(digits_for_bits(current_bits())).value(name);
 }
 
 }  // namespace qwell

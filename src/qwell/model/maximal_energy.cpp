@@ -10,10 +10,6 @@
 
 namespace qwell {
 
-namespace {
-double to_double(const Interval& x) { return boost::multiprecision::median(x).convert_to<double>(); }
-}  // namespace
-
 Interval branch_root(const Interval& Omega, const Interval& f, Mechanism branch, const WellParameters& w) {
   const bool pi_branch = branch == Mechanism::maximum_pi;
   const double sign = pi_branch ? 1.0 : -1.0;

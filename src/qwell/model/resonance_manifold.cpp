@@ -25,8 +25,6 @@ Interval resonance_manifold_dxi(const Interval& nu, const Interval& xi, const In
 }
 
 namespace {
-double to_double(const Interval& x) { return boost::multiprecision::median(x).convert_to<double>(); }
-
 // Hessian determinant sign of C at a stationary point on nu = 0 or pi:
 // C_nu_nu = (f/2) a_1 cos(nu), C_xi_xi = -(f/2) a_1'' cos(nu) - Omega J'',
 // a_1'' = -3 alpha / (16 xi^(7/4)), J'' = -3 beta / (16 xi^(5/4)).

@@ -121,10 +121,6 @@ Interval interval_max(const Interval& x, const Interval& y) {
   return from_bounds(lo, hi);
 }
 
-bool contains(const Interval& outer, const Interval& inner) {
-  return mpfi_is_inside(inner.backend().data(), outer.backend().data()) > 0;
-}
-
 bool overlaps(const Interval& a, const Interval& b) {
   return boost::multiprecision::overlap(a, b);
 }
@@ -135,6 +131,8 @@ Real midpoint(const Interval& x) {
   mpfi_mid(m.backend().data(), x.backend().data());
   return m;
 }
+
+double to_double(const Interval& x) { return midpoint(x).convert_to<double>(); }
 
 namespace {
 long clamp_digits(double d, long cap) {

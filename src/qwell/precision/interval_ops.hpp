@@ -42,14 +42,14 @@ int certified_compare(const Interval& a, const Interval& b, const char* what);
 // The pointwise maximum: encloses max(a, b) for every a in x, b in y.
 Interval interval_max(const Interval& x, const Interval& y);
 
-// True when every point of `inner` lies in `outer`.
-bool contains(const Interval& outer, const Interval& inner);
-
 // True when the intervals share a point.
 bool overlaps(const Interval& a, const Interval& b);
 
 // The midpoint of x as a Real at the precision of x.
 Real midpoint(const Interval& x);
+
+// The midpoint as a double: for brackets and starting guesses only.
+double to_double(const Interval& x);
 
 // Relative accuracy of an enclosure in decimal digits: -log10(width / |mid|),
 // clamped to [0, cap]. Returns 0 for an enclosure that contains zero.
