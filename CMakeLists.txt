@@ -13,7 +13,8 @@ list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 option(QWELL_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(QWELL_BUILD_BENCH "Build the benchmarks" ON)
 
-find_package(Boost 1.74 REQUIRED)
+# 1.81: Boost.Multiprecision's default precision is thread-local (PrecisionScope).
+find_package(Boost 1.81 REQUIRED CONFIG)
 find_package(GMP REQUIRED)
 find_package(MPFR REQUIRED)
 find_package(MPFI REQUIRED)

@@ -1,14 +1,17 @@
 #!/usr/bin/env bash
 # The one list of Debian packages qwell needs. README commands and .ci/run call this.
+# Boost 1.81 (not Debian's default 1.74): its multiprecision default precision
+# is thread-local, which qwell's per-thread PrecisionScope relies on.
 # Installs only what is missing; runs `apt-get update` once, and only if something is missing.
 set -euo pipefail
 packages=(
   build-essential cmake pkg-config
-  libboost-dev libmpfr-dev libmpfi-dev libgmp-dev
+  libboost1.81-dev libmpfr-dev libmpfi-dev libgmp-dev
   libginac-dev libcln-dev
   libcli11-dev libfmt-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   python3 time
+  gnuplot-nox
   clang libclang-rt-14-dev
 )
 missing=()

@@ -25,15 +25,15 @@ long digits_for_bits(long bits) {
 
 PrecisionScope::PrecisionScope(long bits)
     : bits_(bits),
-      saved_real_digits10_(Real::default_precision()),
-      saved_interval_digits10_(Interval::default_precision()) {
-  Real::default_precision(digits10_covering(bits));
-  Interval::default_precision(digits10_covering(bits));
+      saved_real_digits10_(Real::thread_default_precision()),
+      saved_interval_digits10_(Interval::thread_default_precision()) {
+  Real::thread_default_precision(digits10_covering(bits));
+  Interval::thread_default_precision(digits10_covering(bits));
 }
 
 PrecisionScope::~PrecisionScope() {
-  Real::default_precision(saved_real_digits10_);
-  Interval::default_precision(saved_interval_digits10_);
+  Real::thread_default_precision(saved_real_digits10_);
+  Interval::thread_default_precision(saved_interval_digits10_);
 }
 
 long current_bits() {

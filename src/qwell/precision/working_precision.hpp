@@ -12,8 +12,9 @@ long bits_for_digits(long digits, long guard_bits = 32);
 long digits_for_bits(long bits);
 
 // While alive, new Real and Interval values default to at least `bits` bits.
-// Restores the previous defaults on destruction. Not thread-safe (Boost's
-// default precision is a global).
+// Restores the previous defaults on destruction. Per thread: it sets Boost
+// 1.81's thread-local default precision, so threads working at different
+// precisions do not see each other's scopes (tests/test_threads.cpp).
 class PrecisionScope {
  public:
   explicit PrecisionScope(long bits);
