@@ -124,7 +124,7 @@ TEST_F(CheckFiles, MalformedInputIsExitTwoWithFileAndLine) {
   for (const Bad& b : std::vector<Bad>{
            {"unknown.csv", "expr,value\nbeta,0.78\nbetta,0.78\n", "unknown.csv:3: unknown name 'betta'; closest: beta"},
            {"arity.csv", "expr,value\n\"f_s(1, 2)\",1\n", "arity.csv:2: f_s takes f_s(Omega)"},
-           {"domain.csv", "expr,value\n\"f_s(-1)\",1\n", "domain.csv:2: f_s: argument Omega = -1 is outside"},
+           {"domain.csv", "expr,value\n\"f_s(-1)\",1\n", "domain.csv:2: f_s(Omega): Omega must satisfy Omega > 0, got -1"},
            {"number.csv", "expr,value\nbeta,0.7.8\n", "number.csv:2: column value: expected a decimal"},
            {"fields.csv", "expr,value\nbeta\n", "fields.csv:2: expected 2 fields"},
            {"quote.csv", "expr,value\n\"beta,0.7\n", "quote.csv:2: unterminated quoted field"},

@@ -82,3 +82,48 @@ TEST(Cli, VerifyExitCodes) {
   for (const char* field : {"\"id\"", "\"source\"", "\"statement\"", "\"verdict\"", "\"evidence\"", "\"digits\""})
     EXPECT_NE(json.output.find(field), std::string::npos) << field;
 }
+
+TEST(Cli, OneMeaningPerExitCode) {
+  // 1: not certified within the budget, with the reason; quickly.
+  CommandResult huge = run("eval 'C(1e10000, 0.5, 1, 0.25)' --digits 20");
+  EXPECT_EQ(huge.exit_code, 1) << huge.output;
+  EXPECT_NE(huge.output.find("NOT CERTIFIED"), std::string::npos) << huge.output;
+  EXPECT_NE(huge.output.find("budget"), std::string::npos) << huge.output;
+  // 2: a domain error names the function, the argument and the value.
+  CommandResult zero = run("eval 'Omega_jump(0)'");
+  EXPECT_EQ(zero.exit_code, 2) << zero.output;
+  EXPECT_NE(zero.output.find("Omega_jump(f): f must satisfy f > 0, got 0"), std::string::npos) << zero.output;
+  // 2: an unknown subcommand is named.
+  CommandResult unknown = run("frobnicate");
+  EXPECT_EQ(unknown.exit_code, 2);
+  EXPECT_NE(unknown.output.find("frobnicate"), std::string::npos) << unknown.output;
+  // The limits are listed where users look.
+  CommandResult list = run("eval --list");
+  EXPECT_NE(list.output.find("Limits:"), std::string::npos) << list.output;
+  EXPECT_NE(list.output.find("100000"), std::string::npos) << list.output;
+}
+
+TEST(Cli, EdgeRootsAreCertifiedNotInternalErrors) {
+  for (const char* expr : {"xi_tilde(1.5, 1e-88)", "xi_tilde(1, 1e-300)", "xi_jump_mm0(1e-78)", "xi_tilde(1e30, 1)",
+                           "xi_tilde(1, 1e100000)"}) {
+    CommandResult r = run(std::string("eval '") + expr + "' --digits 30");
+    EXPECT_EQ(r.exit_code, 0) << expr << ": " << r.output;
+  }
+}
+
+TEST(Cli, VerifyVerdictsDoNotDependOnDigits) {
+  // Every route check compares at the digits it asked for, so a low --digits
+  // changes no verdict.
+  auto verdicts = [](const std::string& digits) {
+    CommandResult r = run("verify --format json --digits " + digits);
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    std::string out;
+    for (std::size_t at = r.output.find("\"verdict\""); at != std::string::npos;
+         at = r.output.find("\"verdict\"", at + 1))
+      out += r.output.substr(at, r.output.find(',', at) - at) + "\n";
+    return out;
+  };
+  const std::string at50 = verdicts("50");
+  EXPECT_FALSE(at50.empty());
+  for (const char* digits : {"8", "15", "21"}) EXPECT_EQ(verdicts(digits), at50) << "--digits " << digits;
+}

@@ -52,4 +52,14 @@ TEST(Constants, CatalogueHasTheStableNames) {
   EXPECT_EQ(find_constant("Kinv"), nullptr);
 }
 
+TEST(Constants, EveryRouteHandleHasExactlyOneSpec) {
+  for (int r = 0; r <= static_cast<int>(Route::f_star_f_s_at_Omega_star); ++r) {
+    int found = 0;
+    for (const auto& spec : constant_specs())
+      for (const auto& route : spec.routes)
+        if (route.kind == RouteKind::certified && route.handle == static_cast<Route>(r)) ++found;
+    EXPECT_EQ(found, 1) << "route " << r;
+  }
+}
+
 }  // namespace qwell

@@ -13,14 +13,14 @@ std::pair<Interval, Interval> saddle_by_root_of_system19(const Interval& Omega, 
     return 2 * (Omega * averaged_action(xi, w.beta) - xi) / first_fourier_amplitude(xi, w.alpha);
   };
   auto h = [&](const Interval& xi, long) -> Interval { return resonance_manifold_dxi(pi, xi, Omega, f_of(xi), w); };
-  // A central difference with step xi 2^(-bits/3) balances truncation
-  // against cancellation, so Newton still doubles the bits at each level.
-  auto dh = [&](const Interval& xi, long bits) -> Interval {
-    Interval step = xi;
-    mpfi_mul_2si(step.backend().data(), step.backend().data(), -bits / 3);
-    return (h(xi + step, bits) - h(xi - step, bits)) / (2 * step);
+  // The derivative only steers and proves the interval Newton step, so it
+  // may come from the closed form: eliminating f by (19) leaves
+  // h = 3/4 - beta Omega / (2 xi^(1/4)), whence h' = beta Omega / (8 xi^(5/4)).
+  auto dh = [&](const Interval& xi, long) -> Interval {
+    const Interval quarter = sqrt(sqrt(xi));
+    return w.beta * Omega / (8 * xi * quarter);
   };
-  const Interval xi = certified_root(h, dh, 1e-4, 1.0);
+  const Interval xi = certified_root(h, dh, hull(rational(1, 10000), Interval(1)), "the saddle of system (19)");
   return {xi, f_of(xi)};
 }
 

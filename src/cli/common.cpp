@@ -1,5 +1,9 @@
 #include "common.hpp"
 
+#include "qwell/model/function_catalogue.hpp"
+#include "qwell/precision/certify.hpp"
+#include "qwell/precision/exact_decimal.hpp"
+
 #include <algorithm>
 #include <fstream>
 #include <system_error>
@@ -15,6 +19,13 @@ long parse_digits(const std::string& text, const std::string& option) {
   const long n = std::stol(text);
   if (n < 1 || n > kMaxDigits) throw UsageError(option + ": " + expected + ", got " + text);
   return n;
+}
+
+std::string limits_text() {
+  return "Limits: --digits 1 to " + std::to_string(kMaxDigits) + "; decimal exponents of arguments at most " +
+         std::to_string(kMaxDecimalExponent) + " in magnitude; harmonic index k of a(k, xi), b(k) at most " +
+         std::to_string(kMaxHarmonic) + "; precision budget per value: the bits for the digits asked plus " +
+         std::to_string(kPrecisionBudgetExtraBits) + " bits, past which the value is NOT CERTIFIED (exit 1).";
 }
 
 std::string format_name(Format f) {

@@ -12,6 +12,7 @@ namespace qwell::cli {
 constexpr int kExitOk = 0;
 constexpr int kExitCheckFailed = 1;
 constexpr int kExitBadInput = 2;
+constexpr int kExitInternalError = 3;  // a bug: please report it
 
 // Unusable input: the message names the input and what was expected.
 struct UsageError : std::runtime_error {
@@ -22,6 +23,9 @@ constexpr long kMaxDigits = 1000000;
 
 // "--digits N": a whole number from 1 to kMaxDigits.
 long parse_digits(const std::string& text, const std::string& option = "--digits");
+
+// The limits every evaluation enforces, for --help and eval --list.
+std::string limits_text();
 
 enum class Format { text, csv, json, markdown, junit };
 // Parses one of `allowed`; throws UsageError naming the option otherwise.

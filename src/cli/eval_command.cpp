@@ -15,6 +15,7 @@ void setup_eval(CLI::App& app, EvalOptions& options) {
   app.add_option("--digits", options.digits, "significant digits, 1 to 1000000 (default 50)");
   app.add_option("--format", options.format, "text or json (default text)");
   app.add_flag("--list", options.list, "list every name with its equation and domain");
+  app.footer(limits_text());
 }
 
 namespace {
@@ -23,7 +24,7 @@ int list_functions() {
   for (const auto& s : function_specs())
     out += fmt::format("{:<28} {:<10} {:<32} {}\n", s.signature(), s.equation, s.domain.empty() ? "-" : s.domain,
                        s.description);
-  std::cout << out;
+  std::cout << out << "\n" << limits_text() << "\n";
   return kExitOk;
 }
 }  // namespace
@@ -45,19 +46,22 @@ int run_eval(const EvalOptions& options) {
     j["name"] = r.spec->signature();
     j["equation"] = r.spec->equation;
     j["digits"] = digits;
-    j["value"] = r.value.value;
-    j["radius"] = r.value.radius;
+    j["value"] = r.value.enclosed ? nlohmann::ordered_json(r.value.value) : nlohmann::ordered_json(nullptr);
+    j["radius"] = r.value.enclosed ? nlohmann::ordered_json(r.value.radius) : nlohmann::ordered_json(nullptr);
     j["certified"] = r.value.certified;
+    if (!r.value.certified) j["reason"] = r.value.reason;
     if (!r.mechanism.empty()) {
       j["mechanism"] = r.mechanism;
       j["escaped"] = r.escaped;
     }
     std::cout << j.dump(2) << "\n";
+  } else if (!r.value.enclosed) {
+    std::cout << fmt::format("{} = NOT CERTIFIED: {}  ({})\n", options.expression, r.value.reason, r.spec->equation);
   } else {
     std::string line = fmt::format("{} = {}  (radius {}; {})", options.expression, r.value.value, r.value.radius,
                                    r.spec->equation);
     if (!r.mechanism.empty()) line += fmt::format("  mechanism {}{}", r.mechanism, r.escaped ? ", escape" : "");
-    if (!r.value.certified) line += "  NOT CERTIFIED to these digits";
+    if (!r.value.certified) line += "  NOT CERTIFIED to these digits: " + r.value.reason;
     std::cout << line << "\n";
   }
   return r.value.certified ? kExitOk : kExitCheckFailed;

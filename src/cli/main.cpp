@@ -1,9 +1,12 @@
 // The qwell command: assembles the subcommands, one file each.
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <iostream>
+#include <string>
 
 #include "common.hpp"
+#include "qwell/model/constants.hpp"
 #include "check_command.hpp"
 #include "constants_command.hpp"
 #include "eval_command.hpp"
@@ -36,6 +39,15 @@ int main(int argc, char** argv) {
   auto* tables = app.add_subcommand("tables", "write the reference tables");
   setup_tables(*tables, tables_options);
 
+  // CLI11 reports an unknown first word as "a subcommand is required".
+  const auto all = app.get_subcommands([](CLI::App*) { return true; });
+  if (argc > 1 && argv[1][0] != '-' &&
+      std::none_of(all.begin(), all.end(), [&](CLI::App* sub) { return sub->check_name(argv[1]); })) {
+    std::string known;
+    for (const CLI::App* sub : all) known += (known.empty() ? "" : ", ") + sub->get_name();
+    std::cerr << "qwell: unknown subcommand '" << argv[1] << "'; expected one of " << known << "\n";
+    return kExitBadInput;
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -45,7 +57,11 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    std::cerr << "qwell: " << e.what() << "\n";
+    // CLI11 names the option or subcommand; say which subcommand it was for.
+    std::string where = "qwell";
+    for (const CLI::App* sub : app.get_subcommands()) where += " " + sub->get_name();
+    std::cerr << where << ": " << e.what() << (app.get_subcommands().empty() ? " (qwell --help lists the subcommands)" : "")
+              << "\n";
     return kExitBadInput;
   }
   try {
@@ -57,9 +73,12 @@ int main(int argc, char** argv) {
   } catch (const UsageError& e) {
     std::cerr << "qwell " << app.get_subcommands().front()->get_name() << ": " << e.what() << "\n";
     return kExitBadInput;
-  } catch (const std::exception& e) {
-    std::cerr << "qwell: internal error: " << e.what() << "\n";
+  } catch (const qwell::RoutesDisagree& e) {
+    std::cerr << "qwell " << app.get_subcommands().front()->get_name() << ": check failed: " << e.what() << "\n";
     return kExitCheckFailed;
+  } catch (const std::exception& e) {
+    std::cerr << "qwell: internal error (a bug: please report it with the command line): " << e.what() << "\n";
+    return kExitInternalError;
   }
   return kExitOk;
 }

@@ -20,7 +20,7 @@ namespace {
 std::pair<long, long> action_quadrature_agreement(const CheckContext& context) {
   const long digits = std::min(context.digits, kQuadratureDigits);
   PrecisionScope scope(bits_for_digits(digits + 10));
-  return {agreement_digits(beta_action_integral_estimate(), constant_value("beta"), digits), digits};
+  return {agreement_digits(beta_action_integral_estimate(), constant_value(Constant::beta), digits), digits};
 }
 
 ClaimResult action_definition(const Claim&, const CheckContext& context) {
@@ -59,7 +59,7 @@ ClaimResult orbit_argument(const Claim&, const CheckContext& context) {
   // sn(x, i) has real period 4 K(i): as a function of theta, sn(theta, i) is
   // 2 pi periodic only if 4 K(i) = 2 pi.
   PrecisionScope scope(bits_for_digits(context.digits));
-  const Interval period = 4 * constant_value("K_i");
+  const Interval period = 4 * constant_value(Constant::K_i);
   const Interval two_pi = 2 * pi_interval();
   if (overlaps(period, two_pi)) return holds("4 K(i) = 2 pi");
   // (A.4) has argument sqrt2 theta E^(1/4) / omega(E) = 2 K(i) theta / pi.

@@ -60,7 +60,7 @@ ClaimResult appendix_angle_elliptic(const Claim&, const CheckContext& context) {
     return erratum("the substitution factor differs", "");
   const long digits = std::min(context.digits, kQuadratureDigits);
   PrecisionScope scope(bits_for_digits(digits + 10));
-  const long agree = agreement_digits(quarter_period_integral_estimate(), constant_value("K_i"), digits);
+  const long agree = agreement_digits(quarter_period_integral_estimate(), constant_value(Constant::K_i), digits);
   return holds("GiNaC: x = E^(1/4) u turns the prefactor into (omega/sqrt2) E^(-1/4); F(x, i) is the integral in "
                "Jacobi's form (upper limit x = sin(phi)); at x = 1 it is K(i): tanh-sinh quadrature of "
                "int_0^1 du/sqrt(1-u^4) agrees with the certified K(i) to " + std::to_string(agree) + " digits",
@@ -90,11 +90,18 @@ ClaimResult appendix_nome_series(const Claim&, const CheckContext& context) {
   ConstantEngine& engine = shared_engine(context.digits);
   for (long n = 0; n < 6; ++n) {
     const ComplexCoefficient a =
-        fourier_coefficient_complex_nome(n, engine.value("K_inv_sqrt2"), engine.value("K_i"));
+        fourier_coefficient_complex_nome(n, engine.value(Constant::K_inv_sqrt2), engine.value(Constant::K_i));
     const Interval b = orbit_fourier_coefficient(2 * n + 1);
     real = real && boost::multiprecision::zero_in(a.residual);
     worst_routes = std::min(worst_routes, agreement_digits(a.value, b, context.digits));
-    worst_dft = std::min(worst_dft, agreement_digits(dft.coefficients[static_cast<std::size_t>(n)], b, dft_digits));
+  }
+  {
+    // The DFT route is compared at the digits it was asked for, whatever the
+    // run's --digits, so the verdict does not depend on them.
+    PrecisionScope dft_scope(bits_for_digits(dft_digits));
+    for (long n = 0; n < 6; ++n)
+      worst_dft = std::min(worst_dft, agreement_digits(dft.coefficients[static_cast<std::size_t>(n)],
+                                                       orbit_fourier_coefficient(2 * n + 1), dft_digits));
   }
   if (!real || worst_routes < context.digits - 10 || worst_dft < 30)
     return erratum("the series and the integrated orbit disagree (routes " + std::to_string(worst_routes) +
@@ -111,9 +118,9 @@ ClaimResult appendix_first_coefficient(const Claim&, const CheckContext& context
   PrecisionScope scope(bits_for_digits(context.digits));
   ConstantEngine& engine = shared_engine(context.digits);
   const long eta_agree =
-      agreement_digits(engine.route("eta", "real_nome"), engine.route("eta", "exp"), context.digits);
+      agreement_digits(engine.route(Route::eta_real_nome), engine.route(Route::eta_exp), context.digits);
   const long alpha_agree =
-      agreement_digits(engine.route("alpha", "sd_series"), engine.route("alpha", "eq16"), context.digits);
+      agreement_digits(engine.route(Route::alpha_sd_series), engine.route(Route::alpha_eq16), context.digits);
   return holds("sqrt(|Q(i)|) from the elliptic nome and exp(-pi/2) agree to " + std::to_string(eta_agree) +
                    " digits; the series coefficient b_1 and 2 pi eta/(K(i)(1+eta^2)) agree to " +
                    std::to_string(alpha_agree) + " digits",

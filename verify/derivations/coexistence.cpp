@@ -34,7 +34,7 @@ ClaimResult coexistence_cardano(const Claim&, const CheckContext& context) {
   // f_m0 = f_s agree (the Omega_star routes).
   PrecisionScope scope(bits_for_digits(context.digits));
   ConstantEngine& engine = shared_engine(context.digits);
-  const long agree = agreement_digits(engine.route("Omega_star", "cardano"), engine.route("Omega_star", "root"),
+  const long agree = agreement_digits(engine.route(Route::Omega_star_cardano), engine.route(Route::Omega_star_root),
                                       context.digits);
   return holds("GiNaC: with beta Omega = 3y the cubic is 4y^3 + 3y - 1, strictly increasing (one real root); "
                "y = c/2 - 1/(2c) makes it " + to_string(normal(cubic)) +

@@ -42,7 +42,8 @@ Call parse_call(std::string_view text) {
     auto d = ExactDecimal::parse(piece);
     if (!d)
       throw ExpressionError("argument " + std::to_string(position) + " of " + call.name +
-                            ": expected a decimal number such as 1.184, got '" + piece + "'");
+                            ": expected a decimal number such as 1.184 or 2.5e-3 (exponent at most " +
+                            std::to_string(kMaxDecimalExponent) + " in magnitude), got '" + piece + "'");
     call.args.push_back(*d);
     if (comma == std::string::npos) break;
     start = comma + 1;

@@ -26,9 +26,10 @@ constexpr long kGammaMaxDigits = 3000;       // mpfr_gamma: ~40 s at 10^4 digits
 constexpr long kThetaMaxDigits = 200000;     // ~sqrt(N) full products
 constexpr long kComplexNomeMaxDigits = 200000;  // needs cos and sin at full precision
 
-RouteSpec certified(std::string id, std::string formula, std::function<Interval(ConstantEngine&)> f,
+RouteSpec certified(Route handle, std::string id, std::string formula, std::function<Interval(ConstantEngine&)> f,
                     long max_digits = 0) {
   RouteSpec r;
+  r.handle = handle;
   r.id = std::move(id);
   r.formula = std::move(formula);
   r.kind = RouteKind::certified;
@@ -50,68 +51,71 @@ RouteSpec estimate(std::string id, std::string formula, std::function<Real(long)
 
 Interval sqrt2() { return sqrt(Interval(2)); }
 
+// Intermediates several routes share, memoized by the engine.
+enum Intermediate { agm_1_sqrt2, nome_inv_sqrt2_value };
+
 // AGM(1, sqrt2), which K(i) = K(m = -1) and the second route to K(1/sqrt2)
 // both use: one full-precision AGM instead of two.
 Interval agm_one_sqrt2(ConstantEngine& e) {
-  return e.shared("agm_1_sqrt2", [] { return agm(Interval(1), sqrt2()); });
+  return e.shared(agm_1_sqrt2, [] { return agm(Interval(1), sqrt2()); });
 }
 
 // q(1/sqrt2) = exp(-pi K'/K), K' = K(k') evaluated by the other AGM route; an
 // exponential at full precision, so computed once for eta and alpha.
 Interval real_nome(ConstantEngine& e) {
-  return e.shared("nome_inv_sqrt2", [&] {
-    return nome_inv_sqrt2(e.value("K_inv_sqrt2"), e.route("K_inv_sqrt2", "agm_sqrt2"));
+  return e.shared(nome_inv_sqrt2_value, [&] {
+    return nome_inv_sqrt2(e.value(Constant::K_inv_sqrt2), e.route(Route::K_inv_sqrt2_agm_sqrt2));
   });
 }
 
 std::vector<ConstantSpec> build_specs() {
   std::vector<ConstantSpec> specs;
   specs.push_back(
-      {"K_inv_sqrt2", "K(1/sqrt2)", "Eq. (12)",
+      {Constant::K_inv_sqrt2, "K_inv_sqrt2", "K(1/sqrt2)", "Eq. (12)",
        "complete elliptic integral of the first kind at modulus 1/sqrt2",
-       {certified("agm", "pi / (2 AGM(1, 1/sqrt2))",
+       {certified(Route::K_inv_sqrt2_agm, "agm", "pi / (2 AGM(1, 1/sqrt2))",
                   [](ConstantEngine&) { return complete_k_agm(rational(1, 2)); }),
-        certified("agm_sqrt2", "sqrt2 pi / (2 AGM(1, sqrt2)) (AGM homogeneity)",
+        certified(Route::K_inv_sqrt2_agm_sqrt2, "agm_sqrt2", "sqrt2 pi / (2 AGM(1, sqrt2)) (AGM homogeneity)",
                   [](ConstantEngine& e) { return sqrt2() * pi_interval() / (2 * agm_one_sqrt2(e)); }),
-        certified("gamma", "Gamma(1/4)^2 / (4 sqrt(pi))",
+        certified(Route::K_inv_sqrt2_gamma, "gamma", "Gamma(1/4)^2 / (4 sqrt(pi))",
                   [](ConstantEngine&) { return complete_k_inv_sqrt2_gamma(); }, kGammaMaxDigits),
-        certified("theta", "(pi/2) theta_3(e^-pi)^2, tail bounded",
+        certified(Route::K_inv_sqrt2_theta, "theta", "(pi/2) theta_3(e^-pi)^2, tail bounded",
                   [](ConstantEngine&) { return complete_k_inv_sqrt2_theta(); }, kThetaMaxDigits),
         estimate("boost_ellint_1", "Boost.Math ellint_1(1/sqrt2), 110-digit type",
                  [](long) { return complete_k_inv_sqrt2_boost_estimate(); }, kBoostEstimateDigits)}});
   specs.push_back(
-      {"K_i", "K(i)", "Eq. (16)", "complete elliptic integral at modulus i (parameter m = -1)",
-       {certified("agm", "pi / (2 AGM(1, sqrt2))",
+      {Constant::K_i, "K_i", "K(i)", "Eq. (16)", "complete elliptic integral at modulus i (parameter m = -1)",
+       {certified(Route::K_i_agm, "agm", "pi / (2 AGM(1, sqrt2))",
                   [](ConstantEngine& e) { return pi_interval() / (2 * agm_one_sqrt2(e)); }),
-        certified("imaginary_modulus", "K(1/sqrt2) / sqrt2 (DLMF 19.7.2), K(1/sqrt2) by AGM(1, 1/sqrt2)",
-                  [](ConstantEngine& e) { return complete_k_i_from_inv_sqrt2(e.route("K_inv_sqrt2", "agm")); }),
+        certified(Route::K_i_imaginary_modulus, "imaginary_modulus", "K(1/sqrt2) / sqrt2 (DLMF 19.7.2), K(1/sqrt2) by AGM(1, 1/sqrt2)",
+                  [](ConstantEngine& e) { return complete_k_i_from_inv_sqrt2(e.route(Route::K_inv_sqrt2_agm)); }),
         estimate("boost_carlson", "Boost.Math ellint_rf(0, 2, 1), 110-digit type",
                  [](long) { return complete_k_i_boost_estimate(); }, kBoostEstimateDigits)}});
   specs.push_back(
-      {"eta", "eta", "(A.7)", "sqrt(|Q(i)|), the modulus of the square root of the nome at k = i",
-       {certified("complex_nome", "sqrt(|exp(-pi K'(i)/K(i))|), K'(i) = K(sqrt2) complex (DLMF 19.7.3)",
+      {Constant::eta, "eta", "eta", "(A.7)", "sqrt(|Q(i)|), the modulus of the square root of the nome at k = i",
+       {certified(Route::eta_complex_nome, "complex_nome", "sqrt(|exp(-pi K'(i)/K(i))|), K'(i) = K(sqrt2) complex (DLMF 19.7.3)",
                   [](ConstantEngine& e) {
-                    return sqrt(abs(nome_power_imaginary_modulus(e.value("K_inv_sqrt2"), e.value("K_i"),
+                    return sqrt(abs(nome_power_imaginary_modulus(e.value(Constant::K_inv_sqrt2), e.value(Constant::K_i),
                                                                  Interval(1))));
                   },
                   kComplexNomeMaxDigits),
-        certified("real_nome", "sqrt(q(1/sqrt2)), |Q(i)| = q(1/sqrt2) by the imaginary-modulus transformation",
+        certified(Route::eta_real_nome, "real_nome", "sqrt(q(1/sqrt2)), |Q(i)| = q(1/sqrt2) by the imaginary-modulus transformation",
                   [](ConstantEngine& e) { return sqrt(real_nome(e)); }),
-        certified("exp", "exp(-pi/2)", [](ConstantEngine&) { return exp_ball(-pi_interval() / 2); })}});
+        certified(Route::eta_exp, "exp", "exp(-pi/2)", [](ConstantEngine&) { return exp_ball(-pi_interval() / 2); })}});
   specs.push_back(
-      {"beta", "beta", "Eq. (12)", "J(xi) = beta xi^(3/4)",
-       {certified("eq12", "4 K(1/sqrt2) / (3 pi)",
-                  [](ConstantEngine& e) { return beta_from_k(e.value("K_inv_sqrt2")); }),
-        certified("eq12_k_i", "4 sqrt2 K(i) / (3 pi)",
-                  [](ConstantEngine& e) { return beta_from_k(sqrt2() * e.route("K_i", "agm")); }),
+      {Constant::beta, "beta", "beta", "Eq. (12)", "J(xi) = beta xi^(3/4)",
+       {certified(Route::beta_eq12, "eq12", "4 K(1/sqrt2) / (3 pi)",
+                  [](ConstantEngine& e) { return beta_from_k(e.value(Constant::K_inv_sqrt2)); }),
+        certified(Route::beta_eq12_k_i, "eq12_k_i", "4 sqrt2 K(i) / (3 pi)",
+                  [](ConstantEngine& e) { return beta_from_k(sqrt2() * e.route(Route::K_i_agm)); }),
         estimate("action_integral", "(A.1): (2 sqrt2/pi) int_0^1 sqrt(1-u^4) du, tanh-sinh",
                  [](long) { return beta_action_integral_estimate(); }, kQuadratureDigits)}});
   specs.push_back(
-      {"omega_coef", "pi/K(1/sqrt2)", "Eq. (13)", "omega(xi) = omega_coef xi^(1/4)",
-       {certified("eq13", "pi / K(1/sqrt2)",
-                  [](ConstantEngine& e) { return omega_coefficient_from_k(e.value("K_inv_sqrt2")); }),
-        certified("dJ_dxi", "(dJ/dxi)^-1 at xi = 1: 4 / (3 beta)",
-                  [](ConstantEngine& e) { return response_frequency(Interval(1), e.value("beta")); }),
+      {Constant::omega_coef, "omega_coef", "pi/K(1/sqrt2)", "Eq. (13)", "omega(xi) = omega_coef xi^(1/4)",
+       {certified(Route::omega_coef_eq13, "eq13", "pi / K(1/sqrt2)",
+                  [](ConstantEngine& e) { return omega_coefficient_from_k(e.value(Constant::K_inv_sqrt2)); }),
+        certified(Route::omega_coef_dJ_dxi, "dJ_dxi", "(dJ/dxi)^-1 at xi = 1: 4 / (3 beta)",
+                  [](ConstantEngine& e) { return response_frequency(Interval(1), e.value(Constant::beta)); }),
         estimate("period", "2 pi / T, T the period of q'' = -4q^3 at energy 1 (Taylor integration)",
                  [](long d) {
                    FreeOrbitSpectrum s = free_orbit_spectrum(std::min(d + 5, kFreeOrbitMaxDigits), 1);
@@ -120,51 +124,51 @@ std::vector<ConstantSpec> build_specs() {
                  },
                  kFreeOrbitMaxDigits - 10)}});
   specs.push_back(
-      {"alpha", "alpha", "Eq. (16)", "a_1(xi) = alpha xi^(1/4), first Fourier coefficient",
-       {certified("complex_nome", "(A.5) at k = i: Re[2 pi/(K(i) i) Q^(1/2)/(1 - Q)]",
+      {Constant::alpha, "alpha", "alpha", "Eq. (16)", "a_1(xi) = alpha xi^(1/4), first Fourier coefficient",
+       {certified(Route::alpha_complex_nome, "complex_nome", "(A.5) at k = i: Re[2 pi/(K(i) i) Q^(1/2)/(1 - Q)]",
                   [](ConstantEngine& e) {
-                    return fourier_coefficient_complex_nome(0, e.value("K_inv_sqrt2"), e.value("K_i")).value;
+                    return fourier_coefficient_complex_nome(0, e.value(Constant::K_inv_sqrt2), e.value(Constant::K_i)).value;
                   },
                   kComplexNomeMaxDigits),
-        certified("sd_series", "sn(u,i) = sd(sqrt2 u, 1/sqrt2)/sqrt2: 2 sqrt2 pi q^(1/2) / (K (1 + q))",
+        certified(Route::alpha_sd_series, "sd_series", "sn(u,i) = sd(sqrt2 u, 1/sqrt2)/sqrt2: 2 sqrt2 pi q^(1/2) / (K (1 + q))",
                   [](ConstantEngine& e) {
-                    return fourier_coefficient_sd_series(0, e.value("K_inv_sqrt2"), real_nome(e));
+                    return fourier_coefficient_sd_series(0, e.value(Constant::K_inv_sqrt2), real_nome(e));
                   }),
-        certified("eq16", "2 pi eta / (K(i) (1 + eta^2))",
-                  [](ConstantEngine& e) { return alpha_closed_form(e.value("K_i"), e.value("eta")); }),
+        certified(Route::alpha_eq16, "eq16", "2 pi eta / (K(i) (1 + eta^2))",
+                  [](ConstantEngine& e) { return alpha_closed_form(e.value(Constant::K_i), e.value(Constant::eta)); }),
         estimate("dft", "trapezoidal DFT of the integrated free orbit (no elliptic functions)",
                  [](long d) {
                    return free_orbit_spectrum(std::min(d + 5, kFreeOrbitMaxDigits), 1).coefficients.at(0);
                  },
                  kFreeOrbitMaxDigits - 10)}});
   specs.push_back(
-      {"Omega_hat", "Omega_hat", "Eq. (21)", "frequency at which the saddle point reaches xi = 1",
-       {certified("eq21", "3 / (2 beta)",
-                  [](ConstantEngine& e) { return saddle_vanishing_frequency(e.value("beta")); }),
-        certified("root", "certified root of xi_s(Omega) = 1, Eq. (20)",
-                  [](ConstantEngine& e) { return saddle_vanishing_frequency_root(e.value("beta")); })}});
+      {Constant::Omega_hat, "Omega_hat", "Omega_hat", "Eq. (21)", "frequency at which the saddle point reaches xi = 1",
+       {certified(Route::Omega_hat_eq21, "eq21", "3 / (2 beta)",
+                  [](ConstantEngine& e) { return saddle_vanishing_frequency(e.value(Constant::beta)); }),
+        certified(Route::Omega_hat_root, "root", "certified root of xi_s(Omega) = 1, Eq. (20)",
+                  [](ConstantEngine& e) { return saddle_vanishing_frequency_root(e.value(Constant::beta)); })}});
   specs.push_back(
-      {"f_hat", "f_hat", "Eq. (23)", "critical amplitude where the saddle mechanism ceases",
-       {certified("eq23", "1 / alpha", [](ConstantEngine& e) { return saddle_vanishing_amplitude(e.value("alpha")); }),
-        certified("f_s_at_Omega_hat", "f_s(Omega_hat), Eq. (22), Omega_hat by its root",
+      {Constant::f_hat, "f_hat", "f_hat", "Eq. (23)", "critical amplitude where the saddle mechanism ceases",
+       {certified(Route::f_hat_eq23, "eq23", "1 / alpha", [](ConstantEngine& e) { return saddle_vanishing_amplitude(e.value(Constant::alpha)); }),
+        certified(Route::f_hat_f_s_at_Omega_hat, "f_s_at_Omega_hat", "f_s(Omega_hat), Eq. (22), Omega_hat by its root",
                   [](ConstantEngine& e) {
-                    return critical_amplitude_saddle(e.route("Omega_hat", "root"), e.value("beta"),
-                                                     e.value("alpha"));
+                    return critical_amplitude_saddle(e.route(Route::Omega_hat_root), e.value(Constant::beta),
+                                                     e.value(Constant::alpha));
                   })}});
   specs.push_back(
-      {"Omega_star", "Omega*", "Eq. (31)", "frequency where MM0 and SM coexist",
-       {certified("cardano", "(3/beta)(c/2 - 1/(2c)), c = cbrt(1 + sqrt2)",
-                  [](ConstantEngine& e) { return coexistence_frequency(e.value("beta")); }),
-        certified("root", "certified root of f_m0(Omega) = f_s(Omega), Eqs. (29), (22)",
-                  [](ConstantEngine& e) { return coexistence_frequency_root(e.value("beta"), e.value("alpha")); })}});
+      {Constant::Omega_star, "Omega_star", "Omega*", "Eq. (31)", "frequency where MM0 and SM coexist",
+       {certified(Route::Omega_star_cardano, "cardano", "(3/beta)(c/2 - 1/(2c)), c = cbrt(1 + sqrt2)",
+                  [](ConstantEngine& e) { return coexistence_frequency(e.value(Constant::beta)); }),
+        certified(Route::Omega_star_root, "root", "certified root of f_m0(Omega) = f_s(Omega), Eqs. (29), (22)",
+                  [](ConstantEngine& e) { return coexistence_frequency_root(e.value(Constant::beta), e.value(Constant::alpha)); })}});
   specs.push_back(
-      {"f_star", "f*", "Eq. (32)", "critical amplitude where MM0 and SM coexist",
-       {certified("eq32", "(8/alpha)(c/2 - 1/(2c))^3",
-                  [](ConstantEngine& e) { return coexistence_amplitude(e.value("alpha")); }),
-        certified("f_s_at_Omega_star", "f_s(Omega*), Eq. (22), Omega* by its root",
+      {Constant::f_star, "f_star", "f*", "Eq. (32)", "critical amplitude where MM0 and SM coexist",
+       {certified(Route::f_star_eq32, "eq32", "(8/alpha)(c/2 - 1/(2c))^3",
+                  [](ConstantEngine& e) { return coexistence_amplitude(e.value(Constant::alpha)); }),
+        certified(Route::f_star_f_s_at_Omega_star, "f_s_at_Omega_star", "f_s(Omega*), Eq. (22), Omega* by its root",
                   [](ConstantEngine& e) {
-                    return critical_amplitude_saddle(e.route("Omega_star", "root"), e.value("beta"),
-                                                     e.value("alpha"));
+                    return critical_amplitude_saddle(e.route(Route::Omega_star_root), e.value(Constant::beta),
+                                                     e.value(Constant::alpha));
                   })}});
   return specs;
 }
@@ -184,17 +188,33 @@ const ConstantSpec* find_constant(std::string_view name) {
   return nullptr;
 }
 
+const ConstantSpec& constant_spec(Constant c) {
+  for (const auto& s : constant_specs())
+    if (s.handle == c) return s;
+  throw std::logic_error("a Constant without a spec");
+}
+
+namespace {
+std::pair<const ConstantSpec*, const RouteSpec*> route_spec(Route r) {
+  for (const auto& c : constant_specs())
+    for (const auto& route : c.routes)
+      if (route.kind == RouteKind::certified && route.handle == r) return {&c, &route};
+  throw std::logic_error("a Route without a spec");
+}
+}  // namespace
+
 struct ConstantEngine::Level {
-  std::map<std::string, Interval> routes;  // "name/route"
-  std::map<std::string, Interval> values;  // "name"
-  std::map<std::string, Interval> shared;  // intermediates
+  std::map<Route, Interval> routes;
+  std::map<Constant, Interval> values;
+  std::map<int, Interval> shared;
 };
 
-Interval ConstantEngine::shared(const std::string& key, const std::function<Interval()>& compute) {
+Interval ConstantEngine::shared(int intermediate, const std::function<Interval()>& compute) {
+  std::lock_guard lock(mutex_);
   auto& memo = level().shared;
-  if (auto it = memo.find(key); it != memo.end()) return it->second;
+  if (auto it = memo.find(intermediate); it != memo.end()) return it->second;
   Interval v = compute();
-  level().shared.emplace(key, v);
+  level().shared.emplace(intermediate, v);
   return v;
 }
 
@@ -209,46 +229,39 @@ ConstantEngine::Level& ConstantEngine::level() {
   return *levels_.back().second;
 }
 
-Interval ConstantEngine::route(std::string_view name, std::string_view route_id) {
-  const std::string key = std::string(name) + "/" + std::string(route_id);
+Interval ConstantEngine::route(Route r) {
+  std::lock_guard lock(mutex_);
   auto& memo = level().routes;
-  if (auto it = memo.find(key); it != memo.end()) return it->second;
-  const ConstantSpec* spec = find_constant(name);
-  if (!spec) throw std::logic_error("unknown constant " + std::string(name));
-  for (const auto& r : spec->routes) {
-    if (r.id == route_id && r.kind == RouteKind::certified) {
-      Interval v = r.enclose(*this);
-      level().routes.emplace(key, v);
-      return v;
-    }
-  }
-  throw std::logic_error("unknown certified route " + key);
+  if (auto it = memo.find(r); it != memo.end()) return it->second;
+  Interval v = route_spec(r).second->enclose(*this);
+  level().routes.emplace(r, v);
+  return v;
 }
 
-Interval ConstantEngine::value(std::string_view name) {
+Interval ConstantEngine::value(Constant c) {
+  std::lock_guard lock(mutex_);
   auto& memo = level().values;
-  if (auto it = memo.find(std::string(name)); it != memo.end()) return it->second;
-  const ConstantSpec* spec = find_constant(name);
-  if (!spec) throw std::logic_error("unknown constant " + std::string(name));
+  if (auto it = memo.find(c); it != memo.end()) return it->second;
+  const ConstantSpec& spec = constant_spec(c);
   bool have = false;
   Interval v;
-  for (const auto& r : spec->routes) {
+  for (const auto& r : spec.routes) {
     if (r.kind != RouteKind::certified || !route_runs(r, digits_)) continue;
-    Interval x = route(name, r.id);
+    Interval x = route(r.handle);
     if (have && !overlaps(v, x))
-      throw std::runtime_error("certified routes of " + spec->name + " disagree (route " + r.id + ")");
+      throw RoutesDisagree("certified routes of " + spec.name + " disagree (route " + r.id + ")");
     v = have ? Interval(boost::multiprecision::intersect(v, x)) : x;
     have = true;
   }
-  if (!have) throw std::logic_error("no certified route of " + spec->name + " runs at this precision");
-  level().values.emplace(std::string(name), v);
+  if (!have) throw std::logic_error("no certified route of " + spec.name + " runs at this precision");
+  level().values.emplace(c, v);
   return v;
 }
 
 ConstantReport ConstantEngine::evaluate(const ConstantSpec& spec) {
   ConstantReport report;
   report.spec = &spec;
-  report.value = certify([&] { return value(spec.name); }, digits_);
+  report.value = certify([&] { return value(spec.handle); }, digits_);
   PrecisionScope scope(report.value.bits);
   std::vector<std::pair<const RouteSpec*, Interval>> enclosures;
   for (const auto& r : spec.routes) {
@@ -256,7 +269,7 @@ ConstantReport ConstantEngine::evaluate(const ConstantSpec& spec) {
     rr.spec = &r;
     rr.ran = route_runs(r, digits_);
     if (rr.ran && r.kind == RouteKind::certified) {
-      Interval x = route(spec.name, r.id);
+      Interval x = route(r.handle);
       rr.digits = accurate_digits(x, digits_);
       enclosures.emplace_back(&r, x);
       ++report.certified_routes_run;
@@ -281,15 +294,17 @@ ConstantReport ConstantEngine::evaluate(const ConstantSpec& spec) {
 }
 
 ConstantEngine& shared_engine(long digits) {
-  static std::map<long, std::unique_ptr<ConstantEngine>> engines;
+  static std::mutex mutex;
+  static std::map<long, std::unique_ptr<ConstantEngine>> engines;  // never erased: references stay valid
+  std::lock_guard lock(mutex);
   auto it = engines.find(digits);
   if (it == engines.end()) it = engines.emplace(digits, std::make_unique<ConstantEngine>(digits)).first;
   return *it->second;
 }
 
-Interval constant_value(std::string_view name) {
+Interval constant_value(Constant c) {
   // The engine keeps one set of results per working precision itself.
-  return shared_engine(digits_for_bits(current_bits())).value(name);
+  return shared_engine(digits_for_bits(current_bits())).value(c);
 }
 
 }  // namespace qwell

@@ -9,6 +9,8 @@
 
 #include <functional>
 #include <memory>
+#include <mutex>
+#include <stdexcept>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -20,9 +22,34 @@ namespace qwell {
 
 class ConstantEngine;
 
+// Typed handles: a misspelt constant or route does not compile. The stable
+// text names (ConstantSpec::name, RouteSpec::id) are for output and input.
+enum class Constant { K_inv_sqrt2, K_i, eta, beta, omega_coef, alpha, Omega_hat, f_hat, Omega_star, f_star };
+
+// Every certified route, named constant_route.
+enum class Route {
+  K_inv_sqrt2_agm, K_inv_sqrt2_agm_sqrt2, K_inv_sqrt2_gamma, K_inv_sqrt2_theta,
+  K_i_agm, K_i_imaginary_modulus,
+  eta_complex_nome, eta_real_nome, eta_exp,
+  beta_eq12, beta_eq12_k_i,
+  omega_coef_eq13, omega_coef_dJ_dxi,
+  alpha_complex_nome, alpha_sd_series, alpha_eq16,
+  Omega_hat_eq21, Omega_hat_root,
+  f_hat_eq23, f_hat_f_s_at_Omega_hat,
+  Omega_star_cardano, Omega_star_root,
+  f_star_eq32, f_star_f_s_at_Omega_star,
+};
+
+// Certified routes of one constant whose enclosures do not overlap: a check
+// failure (exit 1), never an internal error.
+struct RoutesDisagree : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
 enum class RouteKind { certified, estimate };
 
 struct RouteSpec {
+  Route handle{};       // certified routes only
   std::string id;       // stable short name, e.g. "agm"
   std::string formula;  // what the route computes, for people
   RouteKind kind = RouteKind::certified;
@@ -33,6 +60,7 @@ struct RouteSpec {
 };
 
 struct ConstantSpec {
+  Constant handle{};
   std::string name;      // stable key: K_inv_sqrt2, beta, ...
   std::string symbol;    // K(1/sqrt2), beta, ...
   std::string equation;  // where the paper defines it: "Eq. (12)"
@@ -42,6 +70,8 @@ struct ConstantSpec {
 
 // All constants, in the paper's order.
 const std::vector<ConstantSpec>& constant_specs();
+const ConstantSpec& constant_spec(Constant c);
+// By stable name, for names that come from input (nullptr if unknown).
 const ConstantSpec* find_constant(std::string_view name);
 
 struct RouteReport {
@@ -61,7 +91,9 @@ struct ConstantReport {
 };
 
 // Evaluates certified constants at `digits` digits. Shares intermediate
-// results between constants (K feeds beta feeds Omega_hat ...).
+// results between constants (K feeds beta feeds Omega_hat ...), memoized per
+// working precision. Thread-safe: each thread's working precision is its own
+// (PrecisionScope), and the memo is guarded.
 class ConstantEngine {
  public:
   explicit ConstantEngine(long digits);
@@ -73,17 +105,20 @@ class ConstantEngine {
 
   // For routes and the model layer: the certified enclosure of a constant
   // (intersection of its certified routes) at the current working precision.
-  Interval value(std::string_view name);
+  // Throws RoutesDisagree if two of them do not overlap.
+  Interval value(Constant c);
   // One route's enclosure at the current working precision (memoized).
-  Interval route(std::string_view name, std::string_view route_id);
-  // An intermediate several routes share (the real nome), memoized by key.
-  Interval shared(const std::string& key, const std::function<Interval()>& compute);
+  Interval route(Route r);
+  // An intermediate several routes share (AGM(1, sqrt2), the real nome),
+  // memoized by the intermediate's index.
+  Interval shared(int intermediate, const std::function<Interval()>& compute);
   long digits() const { return digits_; }
 
  private:
   struct Level;
   Level& level();
   long digits_;
+  std::recursive_mutex mutex_;  // routes call value() and route() again
   std::vector<std::pair<long, std::unique_ptr<Level>>> levels_;
 };
 
@@ -93,7 +128,7 @@ ConstantEngine& shared_engine(long digits);
 
 // The certified value of a constant at the current working precision, for
 // callers outside the constants command (model functions, tables, verify).
-// Cached per precision.
-Interval constant_value(std::string_view name);
+// Cached per precision; thread-safe.
+Interval constant_value(Constant c);
 
 }  // namespace qwell

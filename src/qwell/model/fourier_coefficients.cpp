@@ -13,7 +13,7 @@ namespace qwell {
 Interval orbit_fourier_coefficient(long k) {
   if (k < 1) throw std::domain_error("k must be a positive integer");
   if (k % 2 == 0) return Interval(0);
-  const Interval K = constant_value("K_inv_sqrt2");
+  const Interval K = constant_value(Constant::K_inv_sqrt2);
   const Interval q = nome_inv_sqrt2(K, K);  // k' = k = 1/sqrt2: K' = K
   return fourier_coefficient_sd_series((k - 1) / 2, K, q);
 }

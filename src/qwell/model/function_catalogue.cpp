@@ -53,44 +53,59 @@ std::vector<std::string> closest_names(const std::string& name, const std::vecto
 
 namespace {
 
-constexpr long kMaxHarmonic = 100000;
+// What an argument must be. Evaluation relies on exactly these rules, and
+// `qwell check` validates its input with them, so the two never disagree.
+enum class Domain { any, positive, nonnegative, unit_interval, harmonic };
 
-// Exact-decimal domain checks by parameter name.
-void check_argument(const std::string& function, const std::string& param, const ExactDecimal& x) {
-  auto fail = [&](const std::string& expected) {
-    throw ExpressionError(function + ": argument " + param + " = " + x.text() + " is outside the domain; expected " +
-                          expected);
-  };
-  if (param == "Omega") {
-    if (x.negative() || x.is_zero()) fail("Omega > 0");
-  } else if (param == "f") {
-    if (x.negative()) fail("f >= 0");
-  } else if (param == "xi") {
-    if (x.negative() || x.compare(1) > 0) fail("0 <= xi <= 1");
-  } else if (param == "k") {
-    const std::string r = x.rational_string();
-    if (r.find('/') != std::string::npos || x.negative() || x.is_zero())
-      fail("a positive whole number");
-    if (x.compare(kMaxHarmonic) > 0) fail("k <= " + std::to_string(kMaxHarmonic));
+struct Param {
+  std::string name;
+  Domain domain;
+};
+
+std::string domain_text(const Param& p) {
+  switch (p.domain) {
+    case Domain::any: return "";
+    case Domain::positive: return p.name + " > 0";
+    case Domain::nonnegative: return p.name + " >= 0";
+    case Domain::unit_interval: return "0 <= " + p.name + " <= 1";
+    case Domain::harmonic: return p.name + " whole, 1 <= " + p.name + " <= " + std::to_string(kMaxHarmonic);
   }
+  return "";
+}
+
+bool in_domain(Domain d, const ExactDecimal& x) {
+  switch (d) {
+    case Domain::any: return true;
+    case Domain::positive: return !x.negative() && !x.is_zero();
+    case Domain::nonnegative: return !x.negative();
+    case Domain::unit_interval: return !x.negative() && x.compare(1) <= 0;
+    case Domain::harmonic:
+      return x.rational_string().find('/') == std::string::npos && x.compare(1) >= 0 && x.compare(kMaxHarmonic) <= 0;
+  }
+  return false;
 }
 
 Interval arg(const std::vector<ExactDecimal>& a, std::size_t i) { return a.at(i).to_interval(); }
 long integer_arg(const std::vector<ExactDecimal>& a, std::size_t i) { return std::stol(a.at(i).rational_string()); }
 
-FunctionSpec make(std::string name, std::vector<std::string> params, std::string equation, std::string domain,
-                  std::string description, std::function<Evaluation(const std::vector<ExactDecimal>&)> f) {
+FunctionSpec make(std::string name, std::vector<Param> params, std::string equation, std::string description,
+                  std::function<Evaluation(const std::vector<ExactDecimal>&)> f) {
   FunctionSpec s;
   s.name = std::move(name);
-  s.params = std::move(params);
+  for (const Param& p : params) {
+    s.params.push_back(p.name);
+    const std::string d = domain_text(p);
+    if (!d.empty()) s.domain += (s.domain.empty() ? "" : ", ") + d;
+  }
   s.equation = std::move(equation);
-  s.domain = std::move(domain);
   s.description = std::move(description);
   s.evaluate = std::move(f);
-  const std::string fn = s.name;
-  const std::vector<std::string> ps = s.params;
-  s.validate = [fn, ps](const std::vector<ExactDecimal>& a) {
-    for (std::size_t i = 0; i < ps.size(); ++i) check_argument(fn, ps[i], a[i]);
+  const std::string signature = s.signature();
+  s.validate = [signature, params](const std::vector<ExactDecimal>& a) {
+    for (std::size_t i = 0; i < params.size(); ++i)
+      if (!in_domain(params[i].domain, a.at(i)))
+        throw ExpressionError(signature + ": " + params[i].name + " must satisfy " + domain_text(params[i]) +
+                              ", got " + a[i].text());
   };
   return s;
 }
@@ -100,69 +115,71 @@ Evaluation plain(Interval v) { return {std::move(v), {}, false}; }
 std::vector<FunctionSpec> build() {
   std::vector<FunctionSpec> v;
   const Interval one(1);
-  v.push_back(make("J", {"xi"}, "Eq. (12)", "0 <= xi <= 1", "averaged action J = beta xi^(3/4)",
+  const Param xi_{"xi", Domain::unit_interval}, Omega_{"Omega", Domain::positive}, f_{"f", Domain::nonnegative},
+      f_positive_{"f", Domain::positive}, k_{"k", Domain::harmonic}, nu_{"nu", Domain::any};
+  v.push_back(make("J", {xi_}, "Eq. (12)", "averaged action J = beta xi^(3/4)",
                    [](const auto& a) { return plain(averaged_action(arg(a, 0), well_parameters().beta)); }));
-  v.push_back(make("omega", {"xi"}, "Eq. (13)", "0 <= xi <= 1", "response frequency (pi/K(1/sqrt2)) xi^(1/4)",
+  v.push_back(make("omega", {xi_}, "Eq. (13)", "response frequency (pi/K(1/sqrt2)) xi^(1/4)",
                    [](const auto& a) { return plain(response_frequency(arg(a, 0), well_parameters().beta)); }));
-  v.push_back(make("a1", {"xi"}, "Eq. (16)", "0 <= xi <= 1", "first Fourier amplitude alpha xi^(1/4)",
+  v.push_back(make("a1", {xi_}, "Eq. (16)", "first Fourier amplitude alpha xi^(1/4)",
                    [](const auto& a) { return plain(first_fourier_amplitude(arg(a, 0), well_parameters().alpha)); }));
-  v.push_back(make("a", {"k", "xi"}, "(A.7)", "k >= 1 whole, 0 <= xi <= 1",
+  v.push_back(make("a", {k_, xi_}, "(A.7)",
                    "amplitude of sin(k theta) in q(theta, xi): b(k) xi^(1/4)",
                    [](const auto& a) { return plain(orbit_fourier_amplitude(integer_arg(a, 0), arg(a, 1))); }));
-  v.push_back(make("b", {"k"}, "(A.5)", "k >= 1 whole",
+  v.push_back(make("b", {k_}, "(A.5)",
                    "coefficient of sin(k theta) in q(theta, 1) (zero for even k)",
                    [](const auto& a) { return plain(orbit_fourier_coefficient(integer_arg(a, 0))); }));
-  v.push_back(make("C", {"nu", "xi", "Omega", "f"}, "Eq. (17)", "0 <= xi <= 1, Omega > 0, f >= 0",
+  v.push_back(make("C", {nu_, xi_, Omega_, f_}, "Eq. (17)",
                    "resonance manifold xi - (f/2) a1(xi) cos(nu) - Omega J(xi)", [](const auto& a) {
                      return plain(resonance_manifold(arg(a, 0), arg(a, 1), arg(a, 2), arg(a, 3), well_parameters()));
                    }));
-  v.push_back(make("xi_s", {"Omega"}, "Eq. (20)", "Omega > 0", "saddle energy (2 beta/3)^4 Omega^4",
+  v.push_back(make("xi_s", {Omega_}, "Eq. (20)", "saddle energy (2 beta/3)^4 Omega^4",
                    [](const auto& a) { return plain(saddle_energy(arg(a, 0), well_parameters().beta)); }));
-  v.push_back(make("f_s", {"Omega"}, "Eq. (22)", "Omega > 0", "saddle-mechanism amplitude 8 beta^3 Omega^3/(27 alpha)",
+  v.push_back(make("f_s", {Omega_}, "Eq. (22)", "saddle-mechanism amplitude 8 beta^3 Omega^3/(27 alpha)",
                    [](const auto& a) {
                      auto w = well_parameters();
                      return plain(critical_amplitude_saddle(arg(a, 0), w.beta, w.alpha));
                    }));
-  v.push_back(make("f_m0", {"Omega"}, "Eq. (29)", "Omega > 0", "MM0 escape amplitude (2/alpha)(1 - beta Omega)",
+  v.push_back(make("f_m0", {Omega_}, "Eq. (29)", "MM0 escape amplitude (2/alpha)(1 - beta Omega)",
                    [one](const auto& a) {
                      auto w = well_parameters();
                      return plain(critical_amplitude_maximum_zero(arg(a, 0), one, w.beta, w.alpha));
                    }));
-  v.push_back(make("f_m0", {"Omega", "xi"}, "Eq. (25)", "Omega > 0, 0 <= xi <= 1",
+  v.push_back(make("f_m0", {Omega_, xi_}, "Eq. (25)",
                    "MM0 amplitude reaching xi: (2/alpha)(xi^(3/4) - beta Omega xi^(1/2))", [](const auto& a) {
                      auto w = well_parameters();
                      return plain(critical_amplitude_maximum_zero(arg(a, 0), arg(a, 1), w.beta, w.alpha));
                    }));
-  v.push_back(make("f_mpi", {"Omega"}, "Eq. (30)", "Omega > 0", "MMpi escape amplitude -(2/alpha)(1 - beta Omega)",
+  v.push_back(make("f_mpi", {Omega_}, "Eq. (30)", "MMpi escape amplitude -(2/alpha)(1 - beta Omega)",
                    [one](const auto& a) {
                      auto w = well_parameters();
                      return plain(critical_amplitude_maximum_pi(arg(a, 0), one, w.beta, w.alpha));
                    }));
-  v.push_back(make("f_mpi", {"Omega", "xi"}, "Eq. (27)", "Omega > 0, 0 <= xi <= 1",
+  v.push_back(make("f_mpi", {Omega_, xi_}, "Eq. (27)",
                    "MMpi amplitude reaching xi: -(2/alpha)(xi^(3/4) - beta Omega xi^(1/2))", [](const auto& a) {
                      auto w = well_parameters();
                      return plain(critical_amplitude_maximum_pi(arg(a, 0), arg(a, 1), w.beta, w.alpha));
                    }));
-  v.push_back(make("f_esc", {"Omega"}, "Sec. 5", "Omega > 0",
+  v.push_back(make("f_esc", {Omega_}, "Sec. 5",
                    "escape envelope: max(f_m0, f_s) for Omega <= Omega_hat, f_mpi beyond", [](const auto& a) {
                      EscapeThreshold t = escape_amplitude(arg(a, 0), well_parameters());
                      return Evaluation{t.f, mechanism_name(t.mechanism), false};
                    }));
-  v.push_back(make("xi_tilde", {"Omega", "f"}, "Eq. (28)", "Omega > 0, f >= 0",
+  v.push_back(make("xi_tilde", {Omega_, f_}, "Eq. (28)",
                    "maximal transient energy (clipped at 1: escape)", [](const auto& a) {
                      MaximalEnergy m = maximal_transient_energy(arg(a, 0), arg(a, 1), well_parameters());
                      return Evaluation{m.xi, mechanism_name(m.mechanism), m.escaped};
                    }));
-  v.push_back(make("Omega_jump", {"f"}, "Sec. 6", "f > 0",
+  v.push_back(make("Omega_jump", {f_positive_}, "Sec. 6",
                    "frequency of the saddle-mechanism jump of the response at amplitude f: f_s(Omega) = f",
                    [](const auto& a) { return plain(saddle_jump_frequency(arg(a, 0), well_parameters())); }));
-  v.push_back(make("xi_jump_saddle", {"f"}, "Sec. 6", "f > 0",
+  v.push_back(make("xi_jump_saddle", {f_positive_}, "Sec. 6",
                    "response energy on the MMpi side of the jump: xi_s(Omega_jump(f)) (not clipped)",
                    [](const auto& a) {
                      auto w = well_parameters();
                      return plain(saddle_energy(saddle_jump_frequency(arg(a, 0), w), w.beta));
                    }));
-  v.push_back(make("xi_jump_mm0", {"f"}, "Sec. 6", "f > 0",
+  v.push_back(make("xi_jump_mm0", {f_positive_}, "Sec. 6",
                    "response energy on the MM0 side of the jump: the MM0 root at Omega_jump(f), clipped at 1",
                    [](const auto& a) {
                      auto w = well_parameters();
@@ -172,12 +189,12 @@ std::vector<FunctionSpec> build() {
                      Interval s2 = s * s;
                      return Evaluation{escaped ? Interval(1) : Interval(s2 * s2), "MM0", escaped};
                    }));
-  v.push_back(make("Omega_m0_zero", {}, "Eq. (29)", "", "the zero of f_m0: Omega = 1/beta",
+  v.push_back(make("Omega_m0_zero", {}, "Eq. (29)", "the zero of f_m0: Omega = 1/beta",
                    [](const auto&) { return plain(1 / well_parameters().beta); }));
   for (const auto& c : constant_specs()) {
-    const std::string name = c.name;
-    v.push_back(make(c.name, {}, c.equation, "", c.description,
-                     [name](const auto&) { return plain(constant_value(name)); }));
+    const Constant handle = c.handle;
+    v.push_back(make(c.name, {}, c.equation, c.description,
+                     [handle](const auto&) { return plain(constant_value(handle)); }));
   }
   return v;
 }
@@ -225,7 +242,8 @@ CallResult evaluate_call(const Call& call, long digits) {
         },
         digits);
   } catch (const std::domain_error& e) {
-    throw ExpressionError(call.text + ": " + e.what());
+    // The validator above applies every domain rule: reaching here is a bug.
+    throw std::logic_error(call.text + ": domain rule missing from the validator: " + e.what());
   }
   return result;
 }

@@ -17,6 +17,11 @@
 
 namespace qwell {
 
+// Limits of the arguments (also in `qwell eval --list`): the largest
+// harmonic index of a(k, xi) and b(k); decimal exponents of any argument are
+// limited by ExactDecimal (kMaxDecimalExponent).
+constexpr long kMaxHarmonic = 100000;
+
 struct Evaluation {
   Interval value;
   std::string mechanism;  // empty where it does not apply

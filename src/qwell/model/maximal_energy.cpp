@@ -1,6 +1,5 @@
 #include "qwell/model/maximal_energy.hpp"
 
-#include <cmath>
 #include <stdexcept>
 
 #include "qwell/model/mechanisms.hpp"
@@ -24,15 +23,17 @@ Interval branch_root(const Interval& Omega, const Interval& f, Mechanism branch,
     return s * (3 * s - 2 * b * Omega);
   };
   if (pi_branch) {
-    Interval s = certified_root(g, dg, 0.0, to_double(s_c));
+    // g(0) = (alpha/2) f > 0 and g(s_c) < 0 below f_s; g' < 0 on (0, s_c).
+    Interval s = certified_root(g, dg, hull(Interval(0), s_c), "the MMpi root of Eq. (28)");
     // g is strictly decreasing on (0, s_c): a root there is the smaller one.
     if (certified_compare(s, s_c, "whether the MMpi root lies below the saddle") > 0)
       throw PrecisionTooLow("MMpi root not separated from the saddle");
     return s;
   }
-  // g < 0 on (0, s_c]; one root above, below s_c + (alpha f / 2)^(1/3) + 1.
-  const double high = to_double(s_c) + std::cbrt(to_double(w.alpha * f / 2)) + 1.0;
-  return certified_root(g, dg, to_double(s_c), high);
+  // g < 0 on (0, beta Omega] and increasing beyond s_c; g > 0 at
+  // beta Omega + (alpha f / 2)^(1/3) + 1, so the one root lies between.
+  const Interval high = w.beta * Omega + cbrt(w.alpha * f / 2) + 1;
+  return certified_root(g, dg, hull(s_c, high), "the MM0 root of Eq. (28)");
 }
 
 LptEnd limiting_phase_trajectory_end(const Interval& Omega, const Interval& f, const WellParameters& w) {

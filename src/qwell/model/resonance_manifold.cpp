@@ -1,5 +1,7 @@
 #include "qwell/model/resonance_manifold.hpp"
 
+#include <stdexcept>
+
 #include "qwell/model/action_angle.hpp"
 #include "qwell/model/maximal_energy.hpp"
 #include "qwell/precision/certified_root.hpp"
@@ -11,7 +13,7 @@ namespace qwell {
 Interval resonance_manifold(const Interval& nu, const Interval& xi, const Interval& Omega, const Interval& f,
                             const WellParameters& w) {
   require_energy_in_well(xi);
-  return xi - f / 2 * first_fourier_amplitude(xi, w.alpha) * cos(nu) - Omega * averaged_action(xi, w.beta);
+  return xi - f / 2 * first_fourier_amplitude(xi, w.alpha) * cos_enclosure(nu) - Omega * averaged_action(xi, w.beta);
 }
 
 Interval resonance_manifold_dxi(const Interval& nu, const Interval& xi, const Interval& Omega,
@@ -21,7 +23,7 @@ Interval resonance_manifold_dxi(const Interval& nu, const Interval& xi, const In
   // a_1' = alpha / (4 xi^(3/4)), J' = (3/4) beta xi^(-1/4).
   const Interval quarter = sqrt(sqrt(xi));
   const Interval three_quarter = quarter * quarter * quarter;
-  return 1 - f / 2 * w.alpha / (4 * three_quarter) * cos(nu) - Omega * 3 * w.beta / (4 * quarter);
+  return 1 - f / 2 * w.alpha / (4 * three_quarter) * cos_enclosure(nu) - Omega * 3 * w.beta / (4 * quarter);
 }
 
 namespace {
@@ -55,19 +57,25 @@ std::vector<StationaryPoint> stationary_points(const Interval& Omega, const Inte
       return s * (3 * s - 3 * b * Omega / 2);
     };
     auto value_at = [&](const Interval& s) { return g(s, current_bits()); };
-    std::vector<std::pair<double, double>> brackets;
+    // Above s_m, g increases and is positive at (3/4) beta Omega + (f alpha / 8)^(1/3) + 1.
+    const Interval above = 3 * w.beta * Omega / 4 + cbrt(f * w.alpha / 8) + 1;
+    // g < 0 on all of s_m's enclosure where it is certified so, hence each
+    // root lies strictly on its bracket's side of s_m: -1 below, +1 above.
+    std::vector<std::pair<Interval, int>> brackets;
     if (at_pi) {
       // g(0) > 0; two roots iff g(s_m) < 0, one on each side of s_m.
       if (certified_compare(value_at(s_m), Interval(0), "the number of stationary points on nu = pi") < 0) {
-        brackets.emplace_back(0.0, to_double(s_m));
-        brackets.emplace_back(to_double(s_m), to_double(s_m) + 2.0);
+        brackets.emplace_back(hull(Interval(0), s_m), -1);
+        brackets.emplace_back(hull(s_m, above), 1);
       }
     } else {
       // g < 0 on (0, s_m]: one root above s_m.
-      brackets.emplace_back(to_double(s_m), to_double(s_m) + std::cbrt(to_double(f * w.alpha / 8)) + 2.0);
+      brackets.emplace_back(hull(s_m, above), 1);
     }
-    for (auto [lo, hi] : brackets) {
-      Interval s = certified_root(g, dg, lo, hi);
+    for (const auto& [bracket, side] : brackets) {
+      Interval s = certified_root(g, dg, bracket, "a stationary point, Eq. (18)");
+      if (certified_compare(s, s_m, "which side of s_m a stationary point lies") != side)
+        throw std::logic_error("a stationary point on the wrong side of s_m");
       if (certified_compare(s, Interval(1), "whether a stationary point lies inside the well") > 0) continue;
       Interval s2 = s * s;
       out.push_back({at_pi, s2 * s2, is_saddle(at_pi, s, Omega, f, w)});

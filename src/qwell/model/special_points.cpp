@@ -25,7 +25,7 @@ Interval saddle_vanishing_frequency_root(const Interval& beta) {
     Interval b = at_precision(beta, bits);
     return 4 * saddle_energy(w, b) / w;
   };
-  return certified_root(g, dg, 0.5, 4.0);
+  return certified_root(g, dg, hull(rational(1, 2), Interval(4)), "xi_s(Omega) = 1");
 }
 
 Interval saddle_vanishing_amplitude(const Interval& alpha) { return 1 / alpha; }
@@ -42,7 +42,7 @@ Interval coexistence_frequency_root(const Interval& beta, const Interval& alpha)
     Interval b = at_precision(beta, bits), a = at_precision(alpha, bits);
     return -2 * b / a - 3 * critical_amplitude_saddle(w, b, a) / w;
   };
-  return certified_root(g, dg, 0.5, 2.0);
+  return certified_root(g, dg, hull(rational(1, 2), Interval(2)), "f_m0(Omega) = f_s(Omega)");
 }
 
 Interval coexistence_amplitude(const Interval& alpha) {

@@ -6,7 +6,7 @@
 
 namespace qwell {
 
-WellParameters well_parameters() { return {constant_value("beta"), constant_value("alpha")}; }
+WellParameters well_parameters() { return {constant_value(Constant::beta), constant_value(Constant::alpha)}; }
 
 std::string mechanism_name(Mechanism m) {
   switch (m) {

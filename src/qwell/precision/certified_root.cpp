@@ -1,12 +1,9 @@
 #include "qwell/precision/certified_root.hpp"
 
-#include <boost/math/tools/roots.hpp>
-
 #include <algorithm>
-#include <cstdint>
-#include <stdexcept>
-#include <utility>
+#include <string>
 
+#include "qwell/precision/certify.hpp"
 #include "qwell/precision/interval_ops.hpp"
 #include "qwell/precision/working_precision.hpp"
 
@@ -19,50 +16,147 @@ Interval at_precision(const Interval& x, long bits) {
 }
 
 namespace {
+
+const mpfr_t& lo_of(const Interval& x) { return reinterpret_cast<const mpfr_t&>(x.backend().data()->left); }
+const mpfr_t& hi_of(const Interval& x) { return reinterpret_cast<const mpfr_t&>(x.backend().data()->right); }
+
+// +1 or -1 when every point of v has that sign, 0 when v contains 0.
 int strict_sign(const Interval& v) {
-  const auto* d = v.backend().data();
-  if (mpfr_sgn(&d->left) > 0) return 1;
-  if (mpfr_sgn(&d->right) < 0) return -1;
+  if (mpfr_sgn(lo_of(v)) > 0) return 1;
+  if (mpfr_sgn(hi_of(v)) < 0) return -1;
   return 0;
 }
+
+bool strictly_inside(const Interval& inner, const Interval& outer) {
+  return mpfr_cmp(lo_of(inner), lo_of(outer)) > 0 && mpfr_cmp(hi_of(inner), hi_of(outer)) < 0;
+}
+
+// |x| * 2^-k for the magnitude of an interval endpoint: the scale of a step.
+Real scaled(const mpfr_t& x, long k) {
+  Real r;
+  mpfr_set_prec(r.backend().data(), mpfr_get_prec(x));
+  mpfr_abs(r.backend().data(), x, MPFR_RNDU);
+  mpfr_mul_2si(r.backend().data(), r.backend().data(), -k, MPFR_RNDU);
+  return r;
+}
+
+Real endpoint(const mpfr_t& x) {
+  Real r;
+  mpfr_set_prec(r.backend().data(), mpfr_get_prec(x));
+  mpfr_set(r.backend().data(), x, MPFR_RNDN);  // exact: same precision
+  return r;
+}
+
+// Width of x relative to its magnitude, as a binary exponent (-inf ~ point).
+long relative_width_exponent(const Interval& x) {
+  Real w;
+  mpfr_set_prec(w.backend().data(), 64);
+  mpfi_diam(w.backend().data(), x.backend().data());
+  if (mpfr_zero_p(w.backend().data())) return -(1L << 40);
+  return static_cast<long>(mpfr_get_exp(w.backend().data()));
+}
+
+struct Search {
+  const BitsFunction& g;
+  const BitsFunction& dg;
+  const char* what;
+  long bits;
+
+  int sign_at(const Real& x) const { return strict_sign(g(point(x), bits)); }
+
+  // A split point of [lo, hi]: geometric where the bracket spans many
+  // binades (an exponential search from 0), arithmetic otherwise.
+  Real split(const Interval& x, long& zero_search) const {
+    const mpfr_t& lo = lo_of(x);
+    const mpfr_t& hi = hi_of(x);
+    if (mpfr_sgn(lo) == 0 && mpfr_sgn(hi) > 0) {
+      zero_search = std::min(2 * zero_search, 1L << 24);
+      return scaled(hi, zero_search);
+    }
+    if (mpfr_sgn(lo) > 0 && mpfr_get_exp(hi) - mpfr_get_exp(lo) > 4) {
+      // 2^((e_lo + e_hi) / 2): the geometric mean to within a factor 2.
+      Real m;
+      mpfr_set_prec(m.backend().data(), static_cast<mpfr_prec_t>(bits));
+      mpfr_set_ui_2exp(m.backend().data(), 1, (mpfr_get_exp(lo) + mpfr_get_exp(hi)) / 2, MPFR_RNDN);
+      return m;
+    }
+    return midpoint(x);
+  }
+
+  // Narrows x, which contains a root, by interval Newton steps where g' has
+  // a sign and by bisection elsewhere. Every step keeps every root of x.
+  Interval narrow(Interval x, int sign_lo) const {
+    long zero_search = 1;
+    for (int iteration = 0; iteration < 20000; ++iteration) {
+      const long before = relative_width_exponent(x);
+      if (before < 8 - bits) return x;  // at the working precision
+      const Interval slope = dg(x, bits);
+      if (strict_sign(slope) != 0) {
+        const Real m = midpoint(x);
+        Interval n = point(m) - g(point(m), bits) / slope;
+        Interval next;
+        mpfi_intersect(next.backend().data(), n.backend().data(), x.backend().data());
+        if (mpfi_is_empty(next.backend().data()))
+          throw PrecisionTooLow(std::string("no root of ") + what + " where the bracket says");
+        x = next;
+        if (relative_width_exponent(x) < before) continue;  // at least halved: Newton is converging
+      }
+      // g' undecided on x, or Newton too slow while g' varies much over x.
+      const Real m = split(x, zero_search);
+      const int s = sign_at(m);
+      if (s == 0) return x;  // m is a root to within rounding: the proof decides
+      x = s == sign_lo ? from_bounds(m, endpoint(hi_of(x))) : from_bounds(endpoint(lo_of(x)), m);
+      if (s != sign_lo) zero_search = 1;
+    }
+    return x;
+  }
+
+  // Existence and uniqueness: an epsilon-inflated Y with N(Y) inside Y.
+  Interval prove(const Interval& x) const {
+    for (long k = 0; k < 4; ++k) {
+      Real w;
+      mpfr_set_prec(w.backend().data(), 64);
+      mpfi_diam_abs(w.backend().data(), x.backend().data());
+      const Real magnitude = scaled(mpfr_cmpabs(lo_of(x), hi_of(x)) > 0 ? lo_of(x) : hi_of(x), bits - 4 - 8 * k);
+      Real inflate = w > magnitude ? w : magnitude;
+      mpfr_mul_2si(inflate.backend().data(), inflate.backend().data(), 4 * k, MPFR_RNDU);
+      Interval y = ball(midpoint(x), Real(inflate + w));
+      const Interval slope = dg(y, bits);
+      if (strict_sign(slope) == 0) continue;
+      const Real m = midpoint(y);
+      Interval n = point(m) - g(point(m), bits) / slope;
+      if (strictly_inside(n, y)) return n;
+    }
+    throw PrecisionTooLow(std::string("cannot yet prove a unique root of ") + what);
+  }
+};
+
 }  // namespace
 
-Interval certified_root(const BitsFunction& g, const BitsFunction& dg, double lo, double hi) {
+Interval certified_root(const BitsFunction& g, const BitsFunction& dg, const Interval& bracket, const char* what) {
   const long target = current_bits();
-  Real x((lo + hi) / 2);
-  for (long bits = 64;; bits = std::min(2 * bits, target)) {
+  Interval x = bracket;
+  int sign_lo = 0;  // the sign of g left of the root, once the bracket's ends decide it
+  for (long bits = std::min(64L, target);; bits = std::min(2 * bits, target)) {
     PrecisionScope scope(bits);
-    // Every number of this level at `bits`: a guess carried at a higher
-    // precision would drag each operation up to it.
-    Real guess = x, low(lo), high(hi);
-    mpfr_prec_round(guess.backend().data(), static_cast<mpfr_prec_t>(bits), MPFR_RNDN);
-    auto f = [&](const Real& t) -> std::pair<Real, Real> {
-      Interval at = point(t);
-      return {midpoint(g(at, bits)), midpoint(dg(at, bits))};
-    };
-    // Boost forms its tolerance as ldexp(1.0, 1 - digits) in double, which
-    // underflows to 0 beyond ~1000 bits and would never stop. From the
-    // previous level's root (good to bits/2) one Newton step reaches `bits`
-    // (quadratic convergence), so past 1000 bits one step is taken and the
-    // tolerance is not relied on; the certification below widens its bracket
-    // if that step fell short.
-    const bool wide = bits > 1000;
-    std::uintmax_t iterations = wide ? 1 : 50;
-    const int tolerance_digits = static_cast<int>(wide ? 1000 : bits - 20);
-    x = boost::math::tools::newton_raphson_iterate(f, guess, low, high, tolerance_digits, iterations);
-    if (bits == target) break;
+    const Search search{g, dg, what, bits};
+    Interval level = at_precision(x, bits);
+    if (sign_lo == 0) {
+      const int at_lo = search.sign_at(endpoint(lo_of(level)));
+      const int at_hi = search.sign_at(endpoint(hi_of(level)));
+      if (at_lo != 0 && at_lo == at_hi)
+        throw PrecisionTooLow(std::string("no sign change of ") + what + " across its bracket");
+      if (at_lo == 0 || at_hi == 0) {
+        // An end too close to a root to tell at this precision: try the next.
+        if (bits == target) throw PrecisionTooLow(std::string("cannot yet bracket ") + what);
+        continue;
+      }
+      sign_lo = at_lo;
+    }
+    // Every step of narrow keeps the root, so the next level starts from x.
+    x = search.narrow(level, sign_lo);
+    if (bits == target) return search.prove(x);
   }
-  // Prove a sign change on [x - delta, x + delta].
-  const mpfr_exp_t e = mpfr_get_exp(x.backend().data());
-  for (long slack = 8; slack < 8 + 5 * 24; slack += 24) {
-    Real delta;
-    mpfr_set_ui_2exp(delta.backend().data(), 1, e - static_cast<mpfr_exp_t>(target) + slack, MPFR_RNDN);
-    Real left = x - delta, right = x + delta;
-    const int sl = strict_sign(g(point(left), target));
-    const int sr = strict_sign(g(point(right), target));
-    if (sl != 0 && sr != 0 && sl != sr) return from_bounds(left, right);
-  }
-  throw std::runtime_error("certified_root: could not certify a sign change");
 }
 
 }  // namespace qwell

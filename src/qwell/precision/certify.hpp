@@ -23,14 +23,22 @@ struct CertifiedValue {
   std::string value;    // N significant digits; correctly rounded iff certified
   std::string radius;   // the true value lies in [value - radius, value + radius]
   bool certified = false;
+  bool enclosed = false;  // an enclosure was obtained (value and radius are set)
+  std::string reason;     // why not certified, when not
   long bits = 0;        // working precision of the final attempt
-  Interval enclosure;   // the final enclosure (at `bits`)
+  Interval enclosure;   // the final enclosure (at `bits`), when enclosed
 };
 
+// The precision budget of one certified evaluation: the bits for the digits
+// asked (bits_for_digits) plus kPrecisionBudgetExtraBits, tried in
+// kPrecisionAttempts steps of growing size (64, 256, 1024, 4096, 16384 bits).
+constexpr int kPrecisionAttempts = 6;
+constexpr long kPrecisionBudgetExtraBits = 21824;
+
 // `evaluate` is called inside a PrecisionScope and must return an enclosure of
-// the same true value at every precision.
-CertifiedValue certify(const std::function<Interval()>& evaluate, long digits,
-                       int max_attempts = 6);
+// the same true value at every precision. Never throws PrecisionTooLow: past
+// the budget the result is not certified and `reason` says why.
+CertifiedValue certify(const std::function<Interval()>& evaluate, long digits);
 
 // Rounds an enclosure already in hand (no retry).
 CertifiedValue describe(const Interval& enclosure, long digits);

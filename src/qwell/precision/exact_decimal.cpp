@@ -8,7 +8,6 @@
 namespace qwell {
 
 namespace {
-constexpr long kMaxExponent = 100000;
 
 bool is_digit(char c) { return c >= '0' && c <= '9'; }
 
@@ -78,7 +77,7 @@ std::optional<ExactDecimal> ExactDecimal::parse(std::string_view text) {
     for (; i < n; ++i) {
       if (!is_digit(text[i])) return std::nullopt;
       exponent = exponent * 10 + (text[i] - '0');
-      if (exponent > kMaxExponent) return std::nullopt;
+      if (exponent > kMaxDecimalExponent) return std::nullopt;
     }
     if (exp_negative) exponent = -exponent;
   }

@@ -10,10 +10,13 @@
 
 namespace qwell {
 
+// The largest decimal exponent magnitude an input may carry (1e100000).
+constexpr long kMaxDecimalExponent = 100000;
+
 class ExactDecimal {
  public:
   // Accepts [+-]digits[.digits][(e|E)[+-]digits], at least one digit in the
-  // mantissa, exponent magnitude at most 100000. Returns nullopt otherwise.
+  // mantissa, exponent magnitude at most kMaxDecimalExponent. Returns nullopt otherwise.
   static std::optional<ExactDecimal> parse(std::string_view text);
 
   // The exact value as a reduced fraction "p/q" (or "p"), for exact algebra.

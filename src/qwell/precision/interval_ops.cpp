@@ -107,10 +107,29 @@ Interval gamma_of_rational(long p, long q) {
   return r;
 }
 
+Interval cos_enclosure(const Interval& x) {
+  mpfr_t w;
+  mpfr_init2(w, 64);
+  mpfi_diam_abs(w, x.backend().data());
+  const bool undetermined = mpfr_cmp_ui(w, 3) > 0;
+  mpfr_clear(w);
+  if (undetermined)
+    throw PrecisionTooLow("cos of an argument of binary exponent " +
+                          std::to_string(mpfr_get_exp(&x.backend().data()->right)) +
+                          " needs at least that many bits");
+  return cos(x);
+}
+
 int certified_compare(const Interval& a, const Interval& b, const char* what) {
   if (boost::multiprecision::upper(a) < boost::multiprecision::lower(b)) return -1;
   if (boost::multiprecision::lower(a) > boost::multiprecision::upper(b)) return 1;
   throw PrecisionTooLow(std::string("cannot yet decide ") + what);
+}
+
+Interval hull(const Interval& a, const Interval& b) {
+  Interval r;
+  mpfi_union(r.backend().data(), a.backend().data(), b.backend().data());
+  return r;
 }
 
 Interval interval_max(const Interval& x, const Interval& y) {

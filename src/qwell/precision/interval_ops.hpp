@@ -35,9 +35,18 @@ Interval exp_ball(const Interval& x);
 // mpfr_gamma with downward and upward rounding on an exact-argument bracket.
 Interval gamma_of_rational(long p, long q);
 
+// cos(x), enclosed. Throws PrecisionTooLow when x is known only to within
+// more than pi, where any enclosure is [-1, 1]: a huge argument needs as
+// many bits as its exponent, and MPFR's reduction of it would cost time in
+// that exponent only to return [-1, 1].
+Interval cos_enclosure(const Interval& x);
+
 // -1 if a < b, +1 if a > b, for every pair of points; throws PrecisionTooLow
 // (certify.hpp) when the enclosures overlap, naming `what`.
 int certified_compare(const Interval& a, const Interval& b, const char* what);
+
+// The smallest interval containing a and b.
+Interval hull(const Interval& a, const Interval& b);
 
 // The pointwise maximum: encloses max(a, b) for every a in x, b in y.
 Interval interval_max(const Interval& x, const Interval& y);
