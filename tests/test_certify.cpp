@@ -1,5 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <random>
+#include <string>
+
 #include "qwell/precision/certify.hpp"
 #include "qwell/precision/decimal_output.hpp"
 #include "qwell/precision/interval_ops.hpp"
@@ -42,6 +45,37 @@ TEST(Certify, TheRadiusCoversThePrintedRounding) {
   Real r(third.radius);
   EXPECT_GE(r, Real("3.33333333333e-11"));
   EXPECT_LE(r, Real("1e-10"));
+}
+
+TEST(DecimalOutput, OnePassRoundingAgreesWithTheTwoPassOne) {
+  // Random enclosures of random magnitude and width, positive and negative,
+  // including values that round up to a power of ten: the one-pass value is
+  // the two-pass value, and its radius is no smaller and at most one unit of
+  // its second digit larger.
+  std::mt19937_64 rng(5000);
+  std::uniform_int_distribution<int> exponent(-40, 40), digits(1, 80), width_bits(8, 60), coin(0, 3);
+  int decided = 0;
+  for (int i = 0; i < 400; ++i) {
+    const long n = digits(rng);
+    PrecisionScope scope(bits_for_digits(n + 30));
+    Interval x = sqrt(Interval(2 + i)) * pow(Interval(10), exponent(rng));
+    if (coin(rng) == 0) x = Interval(1) - pow(Interval(10), Interval(-n - 2));  // 0.99..9: rounds to 1
+    if (coin(rng) == 0) x = -x;
+    Interval w = abs(x) * pow(Interval(2), Interval(-(n * 10) / 3 - width_bits(rng)));
+    x = x + hull(-w, w);
+    const auto two_pass = round_to_digits(x, n);
+    const auto one_pass = round_with_radius(x, n);
+    ASSERT_EQ(two_pass.has_value(), one_pass.has_value()) << i;
+    if (!two_pass) continue;
+    ++decided;
+    EXPECT_EQ(*two_pass, one_pass->value) << i;
+    const std::string r = radius_string(x, *two_pass);
+    PrecisionScope wide(bits_for_digits(n + 60));
+    const Real r2(r), r1(one_pass->radius);
+    EXPECT_GE(r1, r2) << i << ": " << one_pass->radius << " vs " << r;
+    EXPECT_LE(r1, r2 * Real("1.11") + Real("1e-300")) << i << ": " << one_pass->radius << " vs " << r;
+  }
+  EXPECT_GT(decided, 200);
 }
 
 }  // namespace qwell

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <chrono>
 #include <iostream>
 #include <nlohmann/json.hpp>
 
@@ -16,14 +17,17 @@ void setup_constants(CLI::App& app, ConstantsOptions& options) {
   app.add_option("--digits", options.digits, "significant digits, 1 to 1000000 (default 50)");
   app.add_option("--format", options.format, "text, csv or json (default text)");
   app.add_option("--only", options.only, "constant names to print (default: all)");
+  app.add_option("--routes", options.routes,
+                 "all: every certified route, cross-checked (default); primary: one certified route per constant");
+  app.add_flag("--estimates", options.estimates, "also run the uncertified estimate routes (quadrature, integration)");
+  app.add_flag("--timings", options.timings, "per-route and per-phase seconds on stderr");
 }
 
 namespace {
 
 std::string route_summary(const RouteReport& r) {
   const std::string kind = r.spec->kind == RouteKind::estimate ? " (estimate)" : "";
-  if (!r.ran)
-    return fmt::format("{}{}: not run (runs up to {} digits)", r.spec->id, kind, r.spec->max_digits);
+  if (!r.ran) return fmt::format("{}{}: not run ({})", r.spec->id, kind, r.not_run);
   if (r.spec->kind == RouteKind::estimate)
     return fmt::format("{}{}: agrees to {} digits", r.spec->id, kind, r.digits);
   return fmt::format("{}: {} digits{}", r.spec->id, r.digits, r.consistent ? "" : " DISAGREES");
@@ -70,13 +74,28 @@ int run_constants(const ConstantsOptions& options) {
     }
   }
 
-  ConstantEngine engine(digits);
+  if (options.routes != "all" && options.routes != "primary")
+    throw UsageError("--routes: expected all or primary, got '" + options.routes + "'");
+  const bool primary = options.routes == "primary";
+  const long routes_needed = primary ? 1 : 2;
+  ConstantEngine engine(digits, primary ? RouteSelection::primary : RouteSelection::all);
   std::vector<ConstantReport> reports;
+  std::vector<double> seconds;
   bool ok = true;
   for (const ConstantSpec* s : selected) {
-    reports.push_back(engine.evaluate(*s));
+    const auto start = std::chrono::steady_clock::now();
+    reports.push_back(engine.evaluate(*s, options.estimates));
+    seconds.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
     const auto& r = reports.back();
-    ok = ok && r.value.certified && r.consistent && r.certified_routes_run >= 2;
+    ok = ok && r.value.certified && r.consistent && r.certified_routes_run >= routes_needed;
+  }
+  if (options.timings) {
+    std::string t = fmt::format("qwell constants --timings ({} digits, routes {}):\n", digits, options.routes);
+    for (const auto& rt : engine.timings())
+      t += fmt::format("  route   {:<36} {:>8} bits {:>9.3f} s\n", rt.name, rt.bits, rt.seconds);
+    for (std::size_t i = 0; i < reports.size(); ++i)
+      t += fmt::format("  total   {:<36} {:>9.3f} s (routes, rounding, report)\n", reports[i].spec->name, seconds[i]);
+    std::cerr << t;
   }
 
   std::string out;
@@ -113,7 +132,8 @@ int run_constants(const ConstantsOptions& options) {
                          r.value.certified ? "" : "   (NOT CERTIFIED: enclosure too wide for these digits)");
       out += fmt::format("  radius  {}\n", r.value.radius);
       for (const auto& route : r.routes) out += fmt::format("  route   {}\n", route_summary(route));
-      if (r.certified_routes_run < 2) out += "  WARNING fewer than two certified routes ran at these digits\n";
+      if (r.certified_routes_run < routes_needed)
+        out += "  WARNING fewer than two certified routes ran at these digits\n";
     }
   }
   std::cout << out;

@@ -12,6 +12,9 @@ struct ConstantsOptions {
   std::string digits = "50";
   std::string format = "text";
   std::vector<std::string> only;
+  std::string routes = "all";
+  bool estimates = false;
+  bool timings = false;
 };
 
 void setup_constants(CLI::App& app, ConstantsOptions& options);

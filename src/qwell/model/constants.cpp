@@ -1,6 +1,7 @@
 #include "qwell/model/constants.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <map>
 #include <stdexcept>
 
@@ -24,7 +25,7 @@ namespace {
 // project's 2-core machine; see bench/).
 constexpr long kGammaMaxDigits = 3000;       // mpfr_gamma: ~40 s at 10^4 digits
 constexpr long kThetaMaxDigits = 200000;     // ~sqrt(N) full products
-constexpr long kComplexNomeMaxDigits = 200000;  // needs cos and sin at full precision
+constexpr long kComplexNomeMaxDigits = 10000;  // cos and sin at full precision: 1.2 s of 3 s at 10^5
 
 RouteSpec certified(Route handle, std::string id, std::string formula, std::function<Interval(ConstantEngine&)> f,
                     long max_digits = 0) {
@@ -35,6 +36,11 @@ RouteSpec certified(Route handle, std::string id, std::string formula, std::func
   r.kind = RouteKind::certified;
   r.max_digits = max_digits;
   r.enclose = std::move(f);
+  return r;
+}
+
+RouteSpec primary(RouteSpec r) {
+  r.primary = true;
   return r;
 }
 
@@ -53,6 +59,7 @@ Interval sqrt2() { return sqrt(Interval(2)); }
 
 // Intermediates several routes share, memoized by the engine.
 enum Intermediate { agm_1_sqrt2, nome_inv_sqrt2_value };
+const char* const kIntermediateNames[] = {"agm_1_sqrt2", "nome_inv_sqrt2"};
 
 // AGM(1, sqrt2), which K(i) = K(m = -1) and the second route to K(1/sqrt2)
 // both use: one full-precision AGM instead of two.
@@ -73,8 +80,8 @@ std::vector<ConstantSpec> build_specs() {
   specs.push_back(
       {Constant::K_inv_sqrt2, "K_inv_sqrt2", "K(1/sqrt2)", "Eq. (12)",
        "complete elliptic integral of the first kind at modulus 1/sqrt2",
-       {certified(Route::K_inv_sqrt2_agm, "agm", "pi / (2 AGM(1, 1/sqrt2))",
-                  [](ConstantEngine&) { return complete_k_agm(rational(1, 2)); }),
+       {primary(certified(Route::K_inv_sqrt2_agm, "agm", "pi / (2 AGM(1, 1/sqrt2))",
+                  [](ConstantEngine&) { return complete_k_agm(rational(1, 2)); })),
         certified(Route::K_inv_sqrt2_agm_sqrt2, "agm_sqrt2", "sqrt2 pi / (2 AGM(1, sqrt2)) (AGM homogeneity)",
                   [](ConstantEngine& e) { return sqrt2() * pi_interval() / (2 * agm_one_sqrt2(e)); }),
         certified(Route::K_inv_sqrt2_gamma, "gamma", "Gamma(1/4)^2 / (4 sqrt(pi))",
@@ -85,8 +92,8 @@ std::vector<ConstantSpec> build_specs() {
                  [](long) { return complete_k_inv_sqrt2_boost_estimate(); }, kBoostEstimateDigits)}});
   specs.push_back(
       {Constant::K_i, "K_i", "K(i)", "Eq. (16)", "complete elliptic integral at modulus i (parameter m = -1)",
-       {certified(Route::K_i_agm, "agm", "pi / (2 AGM(1, sqrt2))",
-                  [](ConstantEngine& e) { return pi_interval() / (2 * agm_one_sqrt2(e)); }),
+       {primary(certified(Route::K_i_agm, "agm", "pi / (2 AGM(1, sqrt2))",
+                  [](ConstantEngine& e) { return pi_interval() / (2 * agm_one_sqrt2(e)); })),
         certified(Route::K_i_imaginary_modulus, "imaginary_modulus", "K(1/sqrt2) / sqrt2 (DLMF 19.7.2), K(1/sqrt2) by AGM(1, 1/sqrt2)",
                   [](ConstantEngine& e) { return complete_k_i_from_inv_sqrt2(e.route(Route::K_inv_sqrt2_agm)); }),
         estimate("boost_carlson", "Boost.Math ellint_rf(0, 2, 1), 110-digit type",
@@ -101,19 +108,19 @@ std::vector<ConstantSpec> build_specs() {
                   kComplexNomeMaxDigits),
         certified(Route::eta_real_nome, "real_nome", "sqrt(q(1/sqrt2)), |Q(i)| = q(1/sqrt2) by the imaginary-modulus transformation",
                   [](ConstantEngine& e) { return sqrt(real_nome(e)); }),
-        certified(Route::eta_exp, "exp", "exp(-pi/2)", [](ConstantEngine&) { return exp_ball(-pi_interval() / 2); })}});
+        primary(certified(Route::eta_exp, "exp", "exp(-pi/2)", [](ConstantEngine&) { return exp_ball(-pi_interval() / 2); }))}});
   specs.push_back(
       {Constant::beta, "beta", "beta", "Eq. (12)", "J(xi) = beta xi^(3/4)",
-       {certified(Route::beta_eq12, "eq12", "4 K(1/sqrt2) / (3 pi)",
-                  [](ConstantEngine& e) { return beta_from_k(e.value(Constant::K_inv_sqrt2)); }),
+       {primary(certified(Route::beta_eq12, "eq12", "4 K(1/sqrt2) / (3 pi)",
+                  [](ConstantEngine& e) { return beta_from_k(e.value(Constant::K_inv_sqrt2)); })),
         certified(Route::beta_eq12_k_i, "eq12_k_i", "4 sqrt2 K(i) / (3 pi)",
                   [](ConstantEngine& e) { return beta_from_k(sqrt2() * e.route(Route::K_i_agm)); }),
         estimate("action_integral", "(A.1): (2 sqrt2/pi) int_0^1 sqrt(1-u^4) du, tanh-sinh",
                  [](long) { return beta_action_integral_estimate(); }, kQuadratureDigits)}});
   specs.push_back(
       {Constant::omega_coef, "omega_coef", "pi/K(1/sqrt2)", "Eq. (13)", "omega(xi) = omega_coef xi^(1/4)",
-       {certified(Route::omega_coef_eq13, "eq13", "pi / K(1/sqrt2)",
-                  [](ConstantEngine& e) { return omega_coefficient_from_k(e.value(Constant::K_inv_sqrt2)); }),
+       {primary(certified(Route::omega_coef_eq13, "eq13", "pi / K(1/sqrt2)",
+                  [](ConstantEngine& e) { return omega_coefficient_from_k(e.value(Constant::K_inv_sqrt2)); })),
         certified(Route::omega_coef_dJ_dxi, "dJ_dxi", "(dJ/dxi)^-1 at xi = 1: 4 / (3 beta)",
                   [](ConstantEngine& e) { return response_frequency(Interval(1), e.value(Constant::beta)); }),
         estimate("period", "2 pi / T, T the period of q'' = -4q^3 at energy 1 (Taylor integration)",
@@ -134,8 +141,8 @@ std::vector<ConstantSpec> build_specs() {
                   [](ConstantEngine& e) {
                     return fourier_coefficient_sd_series(0, e.value(Constant::K_inv_sqrt2), real_nome(e));
                   }),
-        certified(Route::alpha_eq16, "eq16", "2 pi eta / (K(i) (1 + eta^2))",
-                  [](ConstantEngine& e) { return alpha_closed_form(e.value(Constant::K_i), e.value(Constant::eta)); }),
+        primary(certified(Route::alpha_eq16, "eq16", "2 pi eta / (K(i) (1 + eta^2))",
+                  [](ConstantEngine& e) { return alpha_closed_form(e.value(Constant::K_i), e.value(Constant::eta)); })),
         estimate("dft", "trapezoidal DFT of the integrated free orbit (no elliptic functions)",
                  [](long d) {
                    return free_orbit_spectrum(std::min(d + 5, kFreeOrbitMaxDigits), 1).coefficients.at(0);
@@ -143,13 +150,13 @@ std::vector<ConstantSpec> build_specs() {
                  kFreeOrbitMaxDigits - 10)}});
   specs.push_back(
       {Constant::Omega_hat, "Omega_hat", "Omega_hat", "Eq. (21)", "frequency at which the saddle point reaches xi = 1",
-       {certified(Route::Omega_hat_eq21, "eq21", "3 / (2 beta)",
-                  [](ConstantEngine& e) { return saddle_vanishing_frequency(e.value(Constant::beta)); }),
+       {primary(certified(Route::Omega_hat_eq21, "eq21", "3 / (2 beta)",
+                  [](ConstantEngine& e) { return saddle_vanishing_frequency(e.value(Constant::beta)); })),
         certified(Route::Omega_hat_root, "root", "certified root of xi_s(Omega) = 1, Eq. (20)",
                   [](ConstantEngine& e) { return saddle_vanishing_frequency_root(e.value(Constant::beta)); })}});
   specs.push_back(
       {Constant::f_hat, "f_hat", "f_hat", "Eq. (23)", "critical amplitude where the saddle mechanism ceases",
-       {certified(Route::f_hat_eq23, "eq23", "1 / alpha", [](ConstantEngine& e) { return saddle_vanishing_amplitude(e.value(Constant::alpha)); }),
+       {primary(certified(Route::f_hat_eq23, "eq23", "1 / alpha", [](ConstantEngine& e) { return saddle_vanishing_amplitude(e.value(Constant::alpha)); })),
         certified(Route::f_hat_f_s_at_Omega_hat, "f_s_at_Omega_hat", "f_s(Omega_hat), Eq. (22), Omega_hat by its root",
                   [](ConstantEngine& e) {
                     return critical_amplitude_saddle(e.route(Route::Omega_hat_root), e.value(Constant::beta),
@@ -157,14 +164,14 @@ std::vector<ConstantSpec> build_specs() {
                   })}});
   specs.push_back(
       {Constant::Omega_star, "Omega_star", "Omega*", "Eq. (31)", "frequency where MM0 and SM coexist",
-       {certified(Route::Omega_star_cardano, "cardano", "(3/beta)(c/2 - 1/(2c)), c = cbrt(1 + sqrt2)",
-                  [](ConstantEngine& e) { return coexistence_frequency(e.value(Constant::beta)); }),
+       {primary(certified(Route::Omega_star_cardano, "cardano", "(3/beta)(c/2 - 1/(2c)), c = cbrt(1 + sqrt2)",
+                  [](ConstantEngine& e) { return coexistence_frequency(e.value(Constant::beta)); })),
         certified(Route::Omega_star_root, "root", "certified root of f_m0(Omega) = f_s(Omega), Eqs. (29), (22)",
                   [](ConstantEngine& e) { return coexistence_frequency_root(e.value(Constant::beta), e.value(Constant::alpha)); })}});
   specs.push_back(
       {Constant::f_star, "f_star", "f*", "Eq. (32)", "critical amplitude where MM0 and SM coexist",
-       {certified(Route::f_star_eq32, "eq32", "(8/alpha)(c/2 - 1/(2c))^3",
-                  [](ConstantEngine& e) { return coexistence_amplitude(e.value(Constant::alpha)); }),
+       {primary(certified(Route::f_star_eq32, "eq32", "(8/alpha)(c/2 - 1/(2c))^3",
+                  [](ConstantEngine& e) { return coexistence_amplitude(e.value(Constant::alpha)); })),
         certified(Route::f_star_f_s_at_Omega_star, "f_s_at_Omega_star", "f_s(Omega*), Eq. (22), Omega* by its root",
                   [](ConstantEngine& e) {
                     return critical_amplitude_saddle(e.route(Route::Omega_star_root), e.value(Constant::beta),
@@ -174,6 +181,14 @@ std::vector<ConstantSpec> build_specs() {
 }
 
 bool route_runs(const RouteSpec& r, long digits) { return r.max_digits == 0 || digits <= r.max_digits; }
+
+bool selected(const RouteSpec& r, RouteSelection selection) {
+  return selection == RouteSelection::all || r.primary;
+}
+
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
 
 }  // namespace
 
@@ -213,12 +228,19 @@ Interval ConstantEngine::shared(int intermediate, const std::function<Interval()
   std::lock_guard lock(mutex_);
   auto& memo = level().shared;
   if (auto it = memo.find(intermediate); it != memo.end()) return it->second;
+  const auto start = std::chrono::steady_clock::now();
   Interval v = compute();
+  timings_.push_back({std::string("shared/") + kIntermediateNames[intermediate], current_bits(), seconds_since(start)});
   level().shared.emplace(intermediate, v);
   return v;
 }
 
-ConstantEngine::ConstantEngine(long digits) : digits_(digits) {}
+ConstantEngine::ConstantEngine(long digits, RouteSelection selection) : digits_(digits), selection_(selection) {}
+
+std::vector<RouteTiming> ConstantEngine::timings() {
+  std::lock_guard lock(mutex_);
+  return timings_;
+}
 ConstantEngine::~ConstantEngine() = default;
 
 ConstantEngine::Level& ConstantEngine::level() {
@@ -233,7 +255,10 @@ Interval ConstantEngine::route(Route r) {
   std::lock_guard lock(mutex_);
   auto& memo = level().routes;
   if (auto it = memo.find(r); it != memo.end()) return it->second;
-  Interval v = route_spec(r).second->enclose(*this);
+  const auto [constant, spec] = route_spec(r);
+  const auto start = std::chrono::steady_clock::now();
+  Interval v = spec->enclose(*this);
+  timings_.push_back({constant->name + "/" + spec->id, current_bits(), seconds_since(start)});
   level().routes.emplace(r, v);
   return v;
 }
@@ -246,7 +271,7 @@ Interval ConstantEngine::value(Constant c) {
   bool have = false;
   Interval v;
   for (const auto& r : spec.routes) {
-    if (r.kind != RouteKind::certified || !route_runs(r, digits_)) continue;
+    if (r.kind != RouteKind::certified || !route_runs(r, digits_) || !selected(r, selection_)) continue;
     Interval x = route(r.handle);
     if (have && !overlaps(v, x))
       throw RoutesDisagree("certified routes of " + spec.name + " disagree (route " + r.id + ")");
@@ -258,7 +283,7 @@ Interval ConstantEngine::value(Constant c) {
   return v;
 }
 
-ConstantReport ConstantEngine::evaluate(const ConstantSpec& spec) {
+ConstantReport ConstantEngine::evaluate(const ConstantSpec& spec, bool estimates) {
   ConstantReport report;
   report.spec = &spec;
   report.value = certify([&] { return value(spec.handle); }, digits_);
@@ -267,7 +292,11 @@ ConstantReport ConstantEngine::evaluate(const ConstantSpec& spec) {
   for (const auto& r : spec.routes) {
     RouteReport rr;
     rr.spec = &r;
-    rr.ran = route_runs(r, digits_);
+    rr.ran = route_runs(r, digits_) && (r.kind == RouteKind::certified ? selected(r, selection_) : estimates);
+    if (!route_runs(r, digits_))
+      rr.not_run = "runs up to " + std::to_string(r.max_digits) + " digits";
+    else if (!rr.ran)
+      rr.not_run = r.kind == RouteKind::certified ? "not with --routes primary" : "with --estimates";
     if (rr.ran && r.kind == RouteKind::certified) {
       Interval x = route(r.handle);
       rr.digits = accurate_digits(x, digits_);

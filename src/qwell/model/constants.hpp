@@ -54,6 +54,7 @@ struct RouteSpec {
   std::string formula;  // what the route computes, for people
   RouteKind kind = RouteKind::certified;
   long max_digits = 0;  // 0: no limit
+  bool primary = false;  // the one certified route RouteSelection::primary runs
   std::function<Interval(ConstantEngine&)> enclose;  // certified routes
   std::function<Real(long digits)> estimate;         // estimates, asked for `digits`
   long estimate_digits = 0;                          // digits an estimate is good to, about
@@ -77,6 +78,7 @@ const ConstantSpec* find_constant(std::string_view name);
 struct RouteReport {
   const RouteSpec* spec = nullptr;
   bool ran = false;
+  std::string not_run;      // why not, when not: "runs up to N digits", "--estimates", "--routes primary"
   long digits = 0;          // certified: digits its enclosure pins down; estimate: digits of agreement
   bool consistent = true;   // certified: overlaps every other certified route
   std::string value;        // estimate: its value, to the digits it agrees
@@ -90,18 +92,35 @@ struct ConstantReport {
   bool consistent = true;
 };
 
+// Which certified routes an engine runs. all: every route that runs at the
+// digits (each value is the intersection, each pair is checked for overlap).
+// primary: one certified route per constant (RouteSpec::primary), the
+// cheapest; still certified and correctly rounded, with no cross-check.
+enum class RouteSelection { all, primary };
+
+// Seconds spent computing one route or intermediate the first time, at one
+// precision; inclusive of the routes it calls.
+struct RouteTiming {
+  std::string name;  // "beta/eq12", or "shared/agm_1_sqrt2"
+  long bits = 0;
+  double seconds = 0;
+};
+
 // Evaluates certified constants at `digits` digits. Shares intermediate
 // results between constants (K feeds beta feeds Omega_hat ...), memoized per
 // working precision. Thread-safe: each thread's working precision is its own
 // (PrecisionScope), and the memo is guarded.
 class ConstantEngine {
  public:
-  explicit ConstantEngine(long digits);
+  explicit ConstantEngine(long digits, RouteSelection selection = RouteSelection::all);
   ~ConstantEngine();
   ConstantEngine(const ConstantEngine&) = delete;
   ConstantEngine& operator=(const ConstantEngine&) = delete;
 
-  ConstantReport evaluate(const ConstantSpec& spec);
+  // The certified value and a report of every route; estimate routes run
+  // only when `estimates` is true (they integrate or sum at fixed precision
+  // and dominate start-up at small digits).
+  ConstantReport evaluate(const ConstantSpec& spec, bool estimates = true);
 
   // For routes and the model layer: the certified enclosure of a constant
   // (intersection of its certified routes) at the current working precision.
@@ -113,11 +132,16 @@ class ConstantEngine {
   // memoized by the intermediate's index.
   Interval shared(int intermediate, const std::function<Interval()>& compute);
   long digits() const { return digits_; }
+  RouteSelection selection() const { return selection_; }
+  // Every first computation so far, in order.
+  std::vector<RouteTiming> timings();
 
  private:
   struct Level;
   Level& level();
   long digits_;
+  RouteSelection selection_;
+  std::vector<RouteTiming> timings_;
   std::recursive_mutex mutex_;  // routes call value() and route() again
   std::vector<std::pair<long, std::unique_ptr<Level>>> levels_;
 };

@@ -11,6 +11,15 @@ CertifiedValue describe(const Interval& enclosure, long digits) {
   out.enclosure = enclosure;
   out.bits = static_cast<long>(mpfi_get_prec(enclosure.backend().data()));
   out.enclosed = true;
+  if (digits >= kOnePassRoundingDigits) {
+    // Large outputs: one decimal conversion instead of three (see bench/).
+    if (auto rounded = round_with_radius(enclosure, digits)) {
+      out.value = rounded->value;
+      out.radius = rounded->radius;
+      out.certified = true;
+      return out;
+    }
+  }
   if (auto rounded = round_to_digits(enclosure, digits)) {
     out.value = *rounded;
     out.certified = true;

@@ -40,6 +40,11 @@ constexpr long kPrecisionBudgetExtraBits = 21824;
 // the budget the result is not certified and `reason` says why.
 CertifiedValue certify(const std::function<Interval()>& evaluate, long digits);
 
+// From this many digits on, describe decides the rounding and the radius in
+// one pass (round_with_radius); below it, as round_to_digits and
+// radius_string, whose outputs the committed tables record.
+constexpr long kOnePassRoundingDigits = 5000;
+
 // Rounds an enclosure already in hand (no retry).
 CertifiedValue describe(const Interval& enclosure, long digits);
 

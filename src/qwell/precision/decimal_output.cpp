@@ -1,6 +1,7 @@
 #include "qwell/precision/decimal_output.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <string>
 
 namespace qwell {
@@ -99,6 +100,77 @@ std::string radius_string(const Interval& x, const std::string& printed_value) {
   mpfr_clears(a, b, static_cast<mpfr_ptr>(nullptr));
   mpfi_clear(v);
   return out;
+}
+
+namespace {
+// RAII for the few GMP/MPFR temporaries of round_with_radius.
+struct Scaled {
+  mpfi_t y;
+  mpz_t lo, hi, power;
+  explicit Scaled(mpfr_prec_t p) {
+    mpfi_init2(y, p);
+    mpz_inits(lo, hi, power, nullptr);
+  }
+  ~Scaled() {
+    mpfi_clear(y);
+    mpz_clears(lo, hi, power, nullptr);
+  }
+  Scaled(const Scaled&) = delete;
+  Scaled& operator=(const Scaled&) = delete;
+};
+}  // namespace
+
+std::optional<RoundedDecimal> round_with_radius(const Interval& x, long digits) {
+  const auto* v = x.backend().data();
+  if (mpfi_has_zero(v) > 0) return std::nullopt;
+  const bool negative = mpfr_sgn(&v->left) < 0;
+  // Decimal exponent of |x| to within one: corrected below by the digit count.
+  long lead = static_cast<long>(std::floor(static_cast<double>(mpfr_get_exp(&v->right) - 1) * 0.30102999566398120));
+  Scaled s(mpfi_get_prec(v) + 64);
+  for (int attempt = 0; attempt < 3; ++attempt) {
+    const long k = digits - 1 - lead;  // |x| 10^k has `digits` digits before the point
+    mpz_ui_pow_ui(s.power, 10, static_cast<unsigned long>(k >= 0 ? k : -k));
+    if (k >= 0)
+      mpfi_mul_z(s.y, v, s.power);
+    else
+      mpfi_div_z(s.y, v, s.power);
+    if (negative) mpfi_neg(s.y, s.y);
+    mpfr_get_z(s.lo, &s.y->left, MPFR_RNDN);  // ties to even, as mpfr_get_str
+    mpfr_get_z(s.hi, &s.y->right, MPFR_RNDN);
+    if (mpz_cmp(s.lo, s.hi) != 0) return std::nullopt;
+    const long n = static_cast<long>(mpz_sizeinbase(s.lo, 10));  // exact or one too many
+    std::string text(static_cast<std::size_t>(n + 2), '\0');
+    mpz_get_str(text.data(), 10, s.lo);
+    text.resize(std::char_traits<char>::length(text.c_str()));
+    const long got = static_cast<long>(text.size());
+    if (got == digits + 1 && text.find_first_not_of('0', 1) == std::string::npos) {
+      // Rounded up to 10^digits: mpfr_get_str gives 1000...0 one exponent up.
+      text.resize(static_cast<std::size_t>(digits));
+      ++lead;
+    } else if (got != digits) {
+      lead += got - digits;
+      continue;
+    }
+    DigitString d;
+    d.negative = negative;
+    d.digits = text;
+    d.exponent = lead + 1;
+    // Radius in units of the last digit: max(sup y - M, M - inf y), rounded up.
+    mpfr_t a, b;
+    mpfr_inits2(64, a, b, static_cast<mpfr_ptr>(nullptr));
+    mpfr_sub_z(a, &s.y->right, s.lo, MPFR_RNDU);
+    mpfr_z_sub(b, s.lo, &s.y->left, MPFR_RNDU);
+    mpfr_max(a, a, b, MPFR_RNDU);
+    std::string radius = "0";
+    if (mpfr_sgn(a) > 0) {
+      DigitString r = digit_string(a, 2, MPFR_RNDU);
+      r.exponent -= k;  // back from units of 10^-k
+      radius = format(r);
+    }
+    mpfr_clears(a, b, static_cast<mpfr_ptr>(nullptr));
+    return RoundedDecimal{format(d), radius};
+  }
+  return std::nullopt;
 }
 
 std::string format_real(const Real& x, long digits) {

@@ -26,6 +26,18 @@ std::optional<std::string> truncate_to_digits(const Interval& x, long digits);
 // whole enclosure x lies within [v - r, v + r] for the printed decimal v.
 std::string radius_string(const Interval& x, const std::string& printed_value);
 
+// The correctly rounded N-digit decimal and its radius (as round_to_digits
+// and radius_string give them) decided in one pass: x is scaled once by an
+// exact power of ten and both endpoints are rounded to integers, so a
+// 10^6-digit value is converted to decimal once instead of three times. The
+// radius's two digits may exceed radius_string's by one unit (it is rounded
+// up from a scaled enclosure); it is never smaller than the true distance.
+struct RoundedDecimal {
+  std::string value;
+  std::string radius;
+};
+std::optional<RoundedDecimal> round_with_radius(const Interval& x, long digits);
+
 // Format a Real to N significant digits (round to nearest). For estimates and
 // diagnostics only: no claim of correctness beyond the Real itself.
 std::string format_real(const Real& x, long digits);
