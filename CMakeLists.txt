@@ -75,8 +75,14 @@ set_target_properties(qwell PROPERTIES EXPORT_NAME qwell POSITION_INDEPENDENT_CO
 file(READ ${CMAKE_CURRENT_SOURCE_DIR}/verify/claims.json QWELL_CLAIMS_JSON)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS verify/claims.json)
 configure_file(verify/claims_data.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/claims_data.cpp @ONLY)
+# The catalogue reader (no GiNaC): qwell check and qwell tables use only this.
+add_library(qwell_catalogue verify/catalogue.cpp ${CMAKE_CURRENT_BINARY_DIR}/generated/claims_data.cpp)
+add_library(qwell::catalogue ALIAS qwell_catalogue)
+target_include_directories(qwell_catalogue PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/verify>)
+target_link_libraries(qwell_catalogue PUBLIC qwell::qwell PRIVATE nlohmann_json::nlohmann_json)
+target_compile_options(qwell_catalogue PRIVATE ${QWELL_WARNINGS})
+
 add_library(qwell_verify
-  verify/catalogue.cpp
   verify/check_support.cpp
   verify/checker.cpp
   verify/independent_routes.cpp
@@ -89,11 +95,17 @@ add_library(qwell_verify
   verify/derivations/coexistence.cpp
   verify/derivations/envelope.cpp
   verify/derivations/appendix_a.cpp
-  ${CMAKE_CURRENT_BINARY_DIR}/generated/claims_data.cpp
+  verify/derivations/stationary_points.cpp
+  verify/derivations/root_statements.cpp
+  verify/derivations/citations.cpp
+  verify/derivations/monotonicity.cpp
+  verify/derivations/figure_regions.cpp
+  verify/derivations/response_curves.cpp
+  verify/derivations/abstract_conclusion.cpp
 )
 add_library(qwell::verify ALIAS qwell_verify)
 target_include_directories(qwell_verify PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/verify>)
-target_link_libraries(qwell_verify PUBLIC qwell::qwell GiNaC::GiNaC PRIVATE nlohmann_json::nlohmann_json fmt::fmt)
+target_link_libraries(qwell_verify PUBLIC qwell::qwell qwell::catalogue GiNaC::GiNaC PRIVATE nlohmann_json::nlohmann_json fmt::fmt)
 target_compile_options(qwell_verify PRIVATE ${QWELL_WARNINGS})
 
 # ---- the command line ----
@@ -106,7 +118,7 @@ add_executable(qwell_cli
   src/cli/verify_command.cpp
   src/cli/check_command.cpp
 )
-target_link_libraries(qwell_cli PRIVATE qwell::qwell qwell::verify CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
+target_link_libraries(qwell_cli PRIVATE qwell::qwell qwell::catalogue qwell::verify CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
 target_compile_options(qwell_cli PRIVATE ${QWELL_WARNINGS})
 set_target_properties(qwell_cli PROPERTIES OUTPUT_NAME qwell)
 

@@ -16,6 +16,12 @@ qwell_test(test_elliptic test_complete_k.cpp test_nome_series.cpp)
 qwell_test(test_constants test_constants.cpp)
 qwell_test(test_model test_model.cpp)
 qwell_test(test_verify test_verify.cpp)
+
+# The catalogue reader links without GiNaC: this target links only it.
+add_executable(test_catalogue test_catalogue.cpp)
+target_link_libraries(test_catalogue PRIVATE qwell::qwell qwell::catalogue GTest::gtest_main)
+target_compile_options(test_catalogue PRIVATE ${QWELL_WARNINGS})
+gtest_discover_tests(test_catalogue DISCOVERY_TIMEOUT 60)
 qwell_test(test_cli test_cli.cpp)
 add_dependencies(test_cli qwell_cli)
 

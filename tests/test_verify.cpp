@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <map>
 
 #include "catalogue.hpp"
 #include "checker.hpp"
@@ -94,7 +95,10 @@ TEST(Checker, PrintedDecimalsAreClassified) {
     c.printed = k.printed;
     ClaimResult r = check_claim(c, kContext);
     EXPECT_EQ(r.verdict, k.verdict) << k.printed << ": " << r.evidence;
-    EXPECT_EQ(r.erratum_class, k.cls) << k.printed;
+    EXPECT_EQ(r.detail, k.cls) << k.printed;
+    if (k.verdict == Verdict::erratum) {
+      EXPECT_EQ(r.erratum_class, k.cls == "wrong" ? "typo" : "wrong rounding") << k.printed;
+    }
     if (k.verdict == Verdict::erratum) {
       EXPECT_EQ(r.correction, "f_star ~ " + rounded);
     }
@@ -135,8 +139,162 @@ TEST(Checker, WholeCatalogueIsDecidedAndStableAcrossPrecisions) {
 }
 
 TEST(Checker, SimulationClaimsAwaitAndAreNotCountedAsHolding) {
-  for (const char* id : {"fig13-simulation", "fig14-simulation", "fig15-simulation"})
+  for (const char* id : {"fig13-simulation", "fig14-simulation", "fig15-simulation", "abstract-agreement",
+                         "sec8-agreement", "sec8-chaotic-saddle"})
     EXPECT_EQ(check_claim(claim(id), kContext).verdict, Verdict::awaiting) << id;
+}
+
+namespace {
+Verdict verdict_of(const Claim& c) {
+  const ClaimResult r = check_claim(c, kContext);
+  EXPECT_NE(r.verdict, Verdict::unverified) << c.id << ": " << r.evidence;
+  return r.verdict;
+}
+}  // namespace
+
+// Each new kind of check, fed a mutated record, must change its verdict.
+TEST(ProseChecks, StationaryPointCountsAreCounted) {
+  // On nu = pi at f = f_s the stationary condition is, in t = xi^(1/4)/(beta
+  // Omega), t^3 - (3/4) t^2 + 1/27 = (t - 2/3)(t^2 - t/12 - 1/18): two
+  // positive roots, so a "single" point is wrong and one centre plus one
+  // saddle is right.
+  Claim c = claim("sec41-single-stationary-point");
+  EXPECT_EQ(verdict_of(c), Verdict::erratum);
+  c.centres = 1;
+  EXPECT_EQ(verdict_of(c), Verdict::holds);
+  c.saddles = 2;  // a wrong count
+  EXPECT_EQ(verdict_of(c), Verdict::erratum);
+  Claim zero = claim("sec42-no-saddle-on-nu0");
+  EXPECT_EQ(verdict_of(zero), Verdict::holds);
+  zero.saddles = 1;
+  EXPECT_EQ(verdict_of(zero), Verdict::erratum);
+}
+
+TEST(ProseChecks, RootStatementsOfEq28) {
+  EXPECT_EQ(verdict_of(claim("eq28-plus-two-roots")), Verdict::holds);
+  EXPECT_EQ(verdict_of(claim("eq28-minus-one-root")), Verdict::holds);
+  Claim c = claim("eq28-plus-two-roots");
+  c.count = 1;
+  EXPECT_EQ(verdict_of(c), Verdict::erratum);
+  Claim larger = claim("eq28-larger-root");
+  EXPECT_EQ(verdict_of(larger), Verdict::erratum);
+  larger.region = "f<f_s";  // where both roots exist
+  EXPECT_EQ(verdict_of(larger), Verdict::holds);
+}
+
+TEST(ProseChecks, CitationsAreRederivedFromExactlyTheCitedEquations) {
+  EXPECT_EQ(verdict_of(claim("sec41-eq22-citation")), Verdict::holds);
+  EXPECT_EQ(verdict_of(claim("sec53-eq32-citation")), Verdict::holds);
+  EXPECT_EQ(verdict_of(claim("sec53-eq31-citation")), Verdict::holds);
+  // f_hat = f_s(Omega_hat): Eq. (21) into Eq. (22), not Eq. (22) into Eq. (20).
+  const ClaimResult wrong = check_claim(claim("sec41-eq23-citation"), kContext);
+  ASSERT_EQ(wrong.verdict, Verdict::erratum) << wrong.evidence;
+  EXPECT_EQ(wrong.erratum_class, "wrong citation");
+  EXPECT_NE(wrong.correction.find("Eq. (21) into Eq. (22)"), std::string::npos) << wrong.correction;
+  Claim fixed = claim("sec41-eq23-citation");
+  fixed.cites = {"eq21-Omega-hat", "eq22-saddle-amplitude"};
+  EXPECT_EQ(verdict_of(fixed), Verdict::holds);
+  Claim miscited = claim("sec41-eq22-citation");
+  miscited.cites = {"eq21-Omega-hat", "eq19-saddle-system"};  // a wrong citation
+  EXPECT_EQ(verdict_of(miscited), Verdict::erratum);
+  // Solving Eq. (24) gives Eq. (25); Eq. (27) comes from Eq. (26).
+  EXPECT_EQ(verdict_of(claim("sec42-eq25-citation")), Verdict::holds);
+  Claim eq27 = claim("sec43-eq27-citation");
+  EXPECT_EQ(verdict_of(eq27), Verdict::erratum);
+  eq27.cites = {"eq26-mmpi-conditions"};
+  EXPECT_EQ(verdict_of(eq27), Verdict::holds);
+  Claim signs = claim("eq28-inversion-citation");
+  EXPECT_EQ(verdict_of(signs), Verdict::holds);
+  signs.signs = {"+", "-"};
+  EXPECT_EQ(verdict_of(signs), Verdict::erratum);
+}
+
+TEST(ProseChecks, MonotonicityAndRegions) {
+  Claim hardening = claim("fig2-hardening");
+  EXPECT_EQ(verdict_of(hardening), Verdict::holds);
+  hardening.direction = "decreasing";
+  EXPECT_EQ(verdict_of(hardening), Verdict::erratum);
+  Claim descending = claim("sec43-fig8-descending");
+  EXPECT_EQ(verdict_of(descending), Verdict::holds);
+  descending.of = "eq27-mmpi-amplitude";
+  EXPECT_EQ(verdict_of(descending), Verdict::erratum);
+  // Yellow is the escape region in Sec. 4.3; Sec. 5 gives it to the safe basin.
+  Claim yellow = claim("sec43-fig8-yellow");
+  EXPECT_EQ(verdict_of(yellow), Verdict::holds);
+  yellow.region = "safe";  // a swapped region
+  EXPECT_EQ(verdict_of(yellow), Verdict::erratum);
+  Claim safe = claim("sec5-safe-basin-yellow");
+  EXPECT_EQ(verdict_of(safe), Verdict::erratum);
+  safe.colour = "blue";
+  EXPECT_EQ(verdict_of(safe), Verdict::holds);
+  safe.energy = "1";
+  EXPECT_EQ(verdict_of(safe), Verdict::erratum);
+}
+
+TEST(ProseChecks, ResponseCurveIntersections) {
+  // f* = 0.2217...: for f above it the jump at Omega_jump leaves the well
+  // (type I through the SM), below it the jump stays inside (type II).
+  EXPECT_EQ(verdict_of(claim("sec6-left-horizontal")), Verdict::holds);
+  Claim jump = claim("sec6-vertical-jump");
+  EXPECT_EQ(verdict_of(jump), Verdict::erratum);
+  jump.amplitudes = {"0.1"};
+  EXPECT_EQ(verdict_of(jump), Verdict::holds);
+  jump.amplitudes = {"0.25", "0.5"};
+  jump.bifurcation = "I";
+  EXPECT_EQ(verdict_of(jump), Verdict::holds);
+  Claim right = claim("sec6-right-vertical");
+  EXPECT_EQ(verdict_of(right), Verdict::erratum);
+  right.mechanism = "SM";
+  right.amplitudes = {"0.25", "0.5"};
+  EXPECT_EQ(verdict_of(right), Verdict::holds);
+}
+
+TEST(ProseChecks, EnvelopeSegmentsAndEqualities) {
+  Claim segments = claim("fig11-segments");
+  EXPECT_EQ(verdict_of(segments), Verdict::holds);
+  std::swap(segments.segments[0], segments.segments[2]);  // SM first, then MM0
+  EXPECT_EQ(verdict_of(segments), Verdict::erratum);
+  Claim first_term = claim("A6-first-term");
+  EXPECT_EQ(verdict_of(first_term), Verdict::holds);
+  first_term.relation = "=";
+  const ClaimResult r = check_claim(first_term, kContext);
+  EXPECT_EQ(r.verdict, Verdict::erratum);
+  EXPECT_EQ(r.erratum_class, "approximation stated as equality");
+  Claim injective = claim("eq28-injective");
+  EXPECT_EQ(verdict_of(injective), Verdict::erratum);
+}
+
+TEST(ProseChecks, SameAsLinksOnlyErrata) {
+  const auto& all = claims();
+  // The two records of one slip, run together: both errata, counted once.
+  std::vector<Claim> pair = {claim("eq24-mm0-conditions"), claim("eq26-mmpi-conditions")};
+  const auto results = run_checks(pair, kContext);
+  ASSERT_EQ(results.size(), 2u);
+  EXPECT_EQ(results[1].verdict, Verdict::erratum);
+  EXPECT_EQ(distinct_errata(results), 1);
+  // Linking an erratum to a record that holds is a catalogue error, surfaced.
+  std::vector<Claim> bad = {claim("eq22-saddle-amplitude"), claim("eq26-mmpi-conditions")};
+  bad[1].same_as = "eq22-saddle-amplitude";
+  EXPECT_EQ(run_checks(bad, kContext)[1].verdict, Verdict::unverified);
+  EXPECT_FALSE(all.empty());
+}
+
+TEST(ProseChecks, EveryErratumHasAClassAndAReplacementAndEvidenceIsItsOwn) {
+  const auto results = run_checks(claims(), kContext);
+  std::map<std::string, std::string> seen;
+  for (const auto& r : results) {
+    if (r.verdict == Verdict::erratum) {
+      EXPECT_NE(std::find(kErratumClasses.begin(), kErratumClasses.end(), r.erratum_class), kErratumClasses.end())
+          << r.claim->id << ": '" << r.erratum_class << "'";
+      EXPECT_FALSE(r.correction.empty()) << r.claim->id;
+    }
+    if (r.verdict == Verdict::awaiting) continue;  // the simulation owner's wording
+    auto [it, fresh] = seen.emplace(r.evidence, r.claim->id);
+    EXPECT_TRUE(fresh) << r.claim->id << " repeats the evidence of " << it->second;
+  }
+  const auto counts = count_verdicts(results);
+  EXPECT_LT(distinct_errata(results), counts.at(Verdict::erratum));
+  EXPECT_NE(summary_line(results).find(std::to_string(distinct_errata(results)) + " distinct errata"), std::string::npos);
 }
 
 }  // namespace qwell::verify

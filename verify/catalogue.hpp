@@ -1,36 +1,107 @@
-// The claims catalogue: what the paper states, one record per equation and
-// printed number (verify/claims.json, compiled into the library). Records
-// hold only what the paper says; verdicts are computed by the checker.
+// The claims catalogue: the paper as one data module (verify/claims.json,
+// compiled in). Every printed equation form, printed number, parameter set
+// and caption statement is a field of its record; records hold only what the
+// paper says, verdicts are computed by the checker. Each kind has its own
+// fields, validated when the catalogue loads.
+//
+// This reader does not use GiNaC: qwell check and qwell tables take the
+// figure parameter sets from here (target qwell_catalogue).
 #pragma once
 
 #include <optional>
+#include <stdexcept>
 #include <string>
+#include <string_view>
+#include <utility>
 #include <vector>
 
 #include "qwell/tables/reference_tables.hpp"
 
 namespace qwell::verify {
 
+struct Circle {
+  std::string colour;
+  std::vector<std::string> joins;  // the two mechanisms whose coexistence it marks
+};
+
 struct Claim {
+  // Every kind.
   std::string id;         // stable, never reused
   std::string source;     // "Eq. (22)", "Fig. 7", "(A.5)", "Sec. 5.3"
   std::string section;    // "Sec. 4.1"
-  std::string kind;       // derivation | constant | printed | parameter_set | simulation
+  std::string kind;       // see kKinds in catalogue.cpp
   std::string statement;  // what the paper says
-  std::string check;      // derivation: the route that decides it
-  std::string closed_form;  // derivation: the printed formula, in GiNaC syntax (xi, beta, alpha, Omega, f, K, Pi)
-  std::string constant;   // constant: its name in the constants catalogue
-  std::string quantity;   // printed: the qwell eval expression the number claims
-  std::string printed;    // printed: the decimal exactly as printed
-  std::string Omega, f;   // parameter_set / simulation: exact decimals as printed
-  std::string mechanism;  // parameter_set / simulation: MM0, SM or MMpi
+  std::string same_as;    // an erratum that is the same slip as this one's (earlier record)
+
+  // derivation: the route that decides it, and printed forms in GiNaC syntax
+  // (xi, beta, alpha, Omega, f, K, nu, sigma, Pi).
+  std::string check;
+  std::string closed_form;  // the printed right-hand side
+  std::string condition;    // a printed equation "expression = 0" (the first line of a system)
+  std::string defines;      // the symbol the closed form gives (f, xi, Omega)
+  std::vector<std::string> amplitudes;  // printed forcing amplitudes the statement is about
+
+  std::string constant;     // constant: its name in the constants catalogue
+  std::string paper_route;  // constant: the route that is the paper's own formula
+  std::string quantity;     // printed: the qwell eval expression the number claims
+  std::string printed;      // printed: the decimal exactly as printed
+  std::string Omega, f;     // parameter_set / simulation / derivation: exact decimals as printed
+  std::string mechanism;    // parameter_set / simulation / response_curve: MM0, SM or MMpi
   std::string coexistence;  // parameter_set: Omega_star or Omega_hat
   std::optional<bool> escape;
+
+  // citation: "<operation> cites[0] (into cites[1]) yields `yields`".
+  std::string operation;  // substitute | solve | equate | invert
+  std::vector<std::string> cites;
+  std::string yields;
+  std::vector<std::string> signs;  // invert: the sign of Eq. (28) the text gives each cited equation
+
+  // stationary_points: how many of each type the text says lie on a line.
+  std::string line;       // "0" or "pi" (stationary_points); "horizontal" or "vertical" (response_curve)
+  std::string amplitude;  // "f_s" (at the saddle mechanism's amplitude) or "any"
+  std::optional<long> saddles, centres;
+  std::vector<std::string> Omega_range, f_range;  // [lo, hi] exact decimals
+
+  // roots (Eq. (28)).
+  std::string sign;    // "+" or "-"
+  std::string region;  // roots: "f<f_s" | "f>f_s"; region: "escape" | "safe"
+  std::optional<long> count;
+  std::string root;    // "lower" | "larger"
+
+  // monotonicity: the closed form of record `of` in `variable` over `range`.
+  std::string of, variable, direction;
+  std::vector<std::string> range;
+
+  // region: a colour of a figure named as a region of the (Omega, f) plane.
+  std::string figure, colour, energy;  // energy: "1" or "<1"
+
+  // response_curve: which intersection of Fig. 12 is which bifurcation.
+  std::string branch;       // "left" | "right" | "" (the line itself)
+  std::string bifurcation;  // "I" | "II"
+
+  // envelope_segments: the mechanisms along the envelope, in order of Omega,
+  // separated by the special frequencies; the caption's colours and circles.
+  std::vector<std::string> segments;
+  std::vector<std::pair<std::string, std::string>> colours;
+  std::vector<Circle> circles;
+
+  // equality: "=" or "~" as printed, and how many harmonics the right side keeps.
+  std::string relation;
+  std::optional<long> terms;
 };
 
-// All claims in the paper's order. Throws std::runtime_error if the
-// catalogue is malformed (a build-time file, so this is a bug, not input).
+// A record that breaks its kind's schema; the message names the record.
+struct CatalogueError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// Parses and validates a catalogue document (throws CatalogueError).
+std::vector<Claim> parse_claims(std::string_view json);
+
+// All claims in the paper's order, from the compiled-in catalogue.
 const std::vector<Claim>& claims();
+// The record with this id, or nullptr.
+const Claim* find_claim(std::string_view id);
 
 // The (Omega, f) sets the figure captions use, for the reference tables.
 std::vector<ParameterSet> figure_parameter_sets();

@@ -5,6 +5,10 @@
 #include <vector>
 #include <stdexcept>
 
+#include "qwell/precision/decimal_output.hpp"
+#include "qwell/precision/exact_decimal.hpp"
+#include "qwell/precision/interval_ops.hpp"
+
 
 namespace qwell::verify {
 
@@ -26,11 +30,14 @@ ClaimResult holds(std::string evidence, long digits) {
   return r;
 }
 
-ClaimResult erratum(std::string evidence, std::string correction, long digits) {
+ClaimResult erratum(std::string evidence, std::string correction, std::string erratum_class, long digits) {
+  if (std::find(kErratumClasses.begin(), kErratumClasses.end(), erratum_class) == kErratumClasses.end())
+    throw std::logic_error("erratum class '" + erratum_class + "' is not one of kErratumClasses");
   ClaimResult r;
   r.verdict = Verdict::erratum;
   r.evidence = std::move(evidence);
   r.correction = std::move(correction);
+  r.erratum_class = std::move(erratum_class);
   r.digits = digits;
   return r;
 }
@@ -94,8 +101,8 @@ std::string sorted_text(const GiNaC::ex& e) {
 // numerator, but the expanded monomials are unique.
 std::string to_string(const GiNaC::ex& e) { return sorted_text(GiNaC::expand(e)); }
 
-GiNaC::ex printed_closed_form(const Claim& claim, const Symbols& y) {
-  if (claim.closed_form.empty()) throw std::runtime_error("claim " + claim.id + " has no closed form");
+GiNaC::ex parse_printed(const Claim& claim, const std::string& printed, const char* field, const Symbols& y) {
+  if (printed.empty()) throw std::runtime_error("record " + claim.id + " has no " + field);
   GiNaC::symtab table;
   table["beta"] = y.beta;
   table["alpha"] = y.alpha;
@@ -103,19 +110,74 @@ GiNaC::ex printed_closed_form(const Claim& claim, const Symbols& y) {
   table["f"] = y.f;
   table["K"] = y.K;
   table["s"] = y.s;
+  table["nu"] = y.nu;
+  table["sigma"] = y.sigma;
   table["Pi"] = GiNaC::Pi;
   GiNaC::parser reader(table, true);  // strict: an unknown name is an error
-  GiNaC::ex parsed;
   try {
     // xi enters through xi = s^4, so that xi^(3/4) = s^3 simplifies exactly.
-    std::string text = claim.closed_form;
+    std::string text = printed;
     for (std::size_t at = text.find("xi"); at != std::string::npos; at = text.find("xi", at + 6))
       text.replace(at, 2, "(s^4)");
-    parsed = reader(text);
+    return reader(text);
   } catch (const std::exception& e) {
-    throw std::runtime_error("closed form of " + claim.id + " does not parse: " + e.what());
+    throw std::runtime_error(std::string(field) + " of " + claim.id + " does not parse: " + e.what());
   }
-  return parsed;
+}
+
+GiNaC::ex printed_closed_form(const Claim& claim, const Symbols& y) {
+  return parse_printed(claim, claim.closed_form, "closed form", y);
+}
+GiNaC::ex printed_condition(const Claim& claim, const Symbols& y) {
+  return parse_printed(claim, claim.condition, "condition", y);
+}
+
+GiNaC::ex defined_symbol(const Claim& claim, const Symbols& y) {
+  if (claim.defines == "f") return y.f;
+  if (claim.defines == "xi") return y.xi();
+  if (claim.defines == "Omega") return y.Omega;
+  throw std::runtime_error("record " + claim.id + " defines no symbol");
+}
+
+const Claim& referenced(const Claim& from, const std::string& id) {
+  const Claim* c = find_claim(id);
+  if (!c) throw std::runtime_error("record " + from.id + " refers to the unknown record " + id);
+  return *c;
+}
+
+std::vector<Interval> range_grid(const Claim& claim, const std::vector<std::string>& range, int n, bool open_low) {
+  if (range.size() != 2 || n < 2) throw std::runtime_error("record " + claim.id + " has no [lo, hi] range");
+  const Interval lo = decimal_interval(claim, range[0]), hi = decimal_interval(claim, range[1]);
+  std::vector<Interval> out;
+  for (int k = open_low ? 1 : 0; k < n; ++k) out.push_back(lo + (hi - lo) * k / (n - 1));
+  return out;
+}
+
+GiNaC::ex simplify_positive_powers(const GiNaC::ex& e) {
+  using namespace GiNaC;
+  struct Walk : map_function {
+    ex operator()(const ex& x) override {
+      const ex y = x.map(*this);
+      if (!is_a<power>(y)) return y;
+      const ex base = y.op(0), exponent = y.op(1);
+      if (is_a<mul>(base) && base.info(info_flags::positive)) {
+        ex out = 1;
+        for (std::size_t i = 0; i < base.nops(); ++i) out *= (*this)(pow(base.op(i), exponent));
+        return out;
+      }
+      if (is_a<power>(base) && base.op(0).info(info_flags::positive)) return pow(base.op(0), base.op(1) * exponent);
+      return y;
+    }
+  } walk;
+  return walk(e);
+}
+
+std::string show(const Interval& x, long digits) { return format_real(midpoint(x), digits); }
+
+Interval decimal_interval(const Claim& claim, const std::string& text) {
+  const auto d = ExactDecimal::parse(text);
+  if (!d) throw std::runtime_error("record " + claim.id + ": '" + text + "' is not a decimal");
+  return d->to_interval();
 }
 
 ClaimResult compare_closed_form(const Claim& claim, const Symbols& y, const GiNaC::ex& derived,
@@ -125,7 +187,7 @@ ClaimResult compare_closed_form(const Claim& claim, const Symbols& y, const GiNa
   const GiNaC::ex in_xi = GiNaC::normal(derived);
   return erratum("GiNaC: the printed " + claim.closed_form + " differs from the derived " + to_string(in_xi) +
                      " (in s = xi^(1/4)); difference " + to_string(GiNaC::normal(printed - derived)),
-                 to_string(in_xi) + " (with s = xi^(1/4))", digits);
+                 to_string(in_xi) + " (with s = xi^(1/4))", "typo", digits);
 }
 
 

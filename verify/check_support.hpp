@@ -7,7 +7,9 @@
 #include <functional>
 #include <map>
 #include <string>
+#include <vector>
 
+#include "qwell/precision/types.hpp"
 #include "verdict.hpp"
 
 namespace qwell::verify {
@@ -16,7 +18,8 @@ using Check = std::function<ClaimResult(const Claim&, const CheckContext&)>;
 using CheckTable = std::map<std::string, Check>;
 
 ClaimResult holds(std::string evidence, long digits = 0);
-ClaimResult erratum(std::string evidence, std::string correction, long digits = 0);
+// `erratum_class` is one of kErratumClasses.
+ClaimResult erratum(std::string evidence, std::string correction, std::string erratum_class, long digits = 0);
 ClaimResult awaiting(std::string evidence);
 
 // True when normal(expand(e)) is exactly 0.
@@ -29,6 +32,7 @@ struct Symbols {
   GiNaC::possymbol beta{"beta"}, alpha{"alpha"}, Omega{"Omega"}, f{"f"}, K{"K"};
   GiNaC::realsymbol nu{"nu"}, q{"q"}, p{"p"}, tau{"tau"}, theta{"theta"};
   GiNaC::possymbol E{"E"}, u{"u"};
+  GiNaC::realsymbol sigma{"sigma"};  // the +- of Eq. (28)
   GiNaC::ex xi() const { return GiNaC::pow(s, 4); }
   // Eq. (12), (16): J(xi) = beta xi^(3/4), a_1(xi) = alpha xi^(1/4), in s.
   GiNaC::ex J() const { return beta * GiNaC::pow(s, 3); }
@@ -41,9 +45,31 @@ struct Symbols {
   }
 };
 
-// The claim's printed closed form, parsed with the paper's symbols (xi is
-// s^4). Throws std::runtime_error if the claim has none or it does not parse.
+// A printed form of `claim` (its closed_form or condition), parsed with the
+// paper's symbols (xi is s^4). Throws std::runtime_error naming the record if
+// the text is empty or does not parse (an unknown name is an error).
+GiNaC::ex parse_printed(const Claim& claim, const std::string& text, const char* field, const Symbols& y);
 GiNaC::ex printed_closed_form(const Claim& claim, const Symbols& y);
+GiNaC::ex printed_condition(const Claim& claim, const Symbols& y);
+// The symbol a record's `defines` names (f, xi as s^4, Omega).
+GiNaC::ex defined_symbol(const Claim& claim, const Symbols& y);
+
+// A record the checked one refers to (cites, of, same_as); throws if absent.
+const Claim& referenced(const Claim& from, const std::string& id);
+
+// An exact decimal field as an interval at the current precision.
+Interval decimal_interval(const Claim& claim, const std::string& text);
+
+// n >= 2 points lo + (hi - lo) k / (n - 1) of a [lo, hi] range field, exactly
+// enclosed; `open_low` drops k = 0 (for ranges that start at 0).
+std::vector<Interval> range_grid(const Claim& claim, const std::vector<std::string>& range, int n, bool open_low = false);
+
+// (x^a)^b = x^(a b) and (x y)^b = x^b y^b for the paper's positive symbols,
+// which GiNaC leaves alone: needed to take xi^(1/4) of a printed xi.
+GiNaC::ex simplify_positive_powers(const GiNaC::ex& e);
+
+// A short decimal of an enclosure's midpoint, for evidence.
+std::string show(const Interval& x, long digits = 8);
 
 // The printed closed form against the one the derivation produced: holds
 // with `evidence` when they agree exactly, else an erratum whose correction
@@ -60,5 +86,13 @@ void add_maximum_mechanism_checks(CheckTable& table);
 void add_coexistence_checks(CheckTable& table);
 void add_envelope_checks(CheckTable& table);
 void add_appendix_checks(CheckTable& table);
+// Kinds beyond derivation register under their kind's name.
+void add_stationary_point_checks(CheckTable& table);
+void add_root_statement_checks(CheckTable& table);
+void add_citation_checks(CheckTable& table);
+void add_monotonicity_checks(CheckTable& table);
+void add_figure_region_checks(CheckTable& table);
+void add_response_curve_checks(CheckTable& table);
+void add_abstract_conclusion_checks(CheckTable& table);
 
 }  // namespace qwell::verify

@@ -29,6 +29,13 @@ const CheckTable& derivation_checks() {
     add_coexistence_checks(t);
     add_envelope_checks(t);
     add_appendix_checks(t);
+    add_stationary_point_checks(t);
+    add_root_statement_checks(t);
+    add_citation_checks(t);
+    add_monotonicity_checks(t);
+    add_figure_region_checks(t);
+    add_response_curve_checks(t);
+    add_abstract_conclusion_checks(t);
     return t;
   }();
   return table;
@@ -37,6 +44,12 @@ const CheckTable& derivation_checks() {
 std::string brief(const Interval& x, long shown = 10) {
   CertifiedValue v = describe(x, shown);
   return v.certified ? v.value : format_real(midpoint(x), shown) + " (not certified to " + std::to_string(shown) + " digits)";
+}
+
+// Truncation and last-place slips are rounding errors; a number off by
+// more than that is a typo.
+std::string printed_erratum_class(const PrintedClass& cls) {
+  return cls.kind == PrintedClass::Kind::wrong ? "typo" : "wrong rounding";
 }
 
 // A printed decimal against the certified value of `quantity`.
@@ -53,12 +66,13 @@ PrintedCheck check_printed(const std::string& quantity, const std::string& print
 
 ClaimResult printed_claim(const Claim& c, const CheckContext& context) {
   const PrintedCheck p = check_printed(c.quantity, c.printed, context.digits);
-  const std::string evidence = "printed " + c.printed + "; certified " + c.quantity + " = " + p.value + "...";
+  const std::string evidence =
+      c.source + " prints " + c.printed + "; certified " + c.quantity + " = " + p.value + "...";
   if (p.cls.kind == PrintedClass::Kind::correctly_rounded)
     return holds(evidence + ", correctly rounded", context.digits);
   ClaimResult r = erratum(evidence + "; correctly rounded: " + p.cls.correct + " (" + p.cls.erratum_class() + ")",
-                          c.quantity + " ~ " + p.cls.correct, context.digits);
-  r.erratum_class = p.cls.erratum_class();
+                          c.quantity + " ~ " + p.cls.correct, printed_erratum_class(p.cls), context.digits);
+  r.detail = p.cls.erratum_class();
   return r;
 }
 
@@ -67,23 +81,30 @@ ClaimResult constant_claim(const Claim& c, const CheckContext& context) {
   if (!spec) throw std::runtime_error("unknown constant " + c.constant);
   ConstantEngine& engine = shared_engine(context.digits);
   ConstantReport report = engine.evaluate(*spec);
+  // Routes by what they compute; the paper's own formula is named as such,
+  // so a reader sees which agreements are independent of it.
+  if (!c.paper_route.empty() &&
+      std::none_of(spec->routes.begin(), spec->routes.end(), [&](const RouteSpec& r) { return r.id == c.paper_route; }))
+    throw std::runtime_error("record " + c.id + ": " + c.constant + " has no route '" + c.paper_route + "'");
   std::string routes;
   for (const auto& r : report.routes) {
     if (!r.ran) continue;
-    routes += (routes.empty() ? "" : ", ") + r.spec->id +
-              (r.spec->kind == RouteKind::estimate ? " (estimate) agrees to " : " ") + std::to_string(r.digits);
+    const bool paper = r.spec->id == c.paper_route;
+    routes += (routes.empty() ? "" : "; ") + r.spec->formula + (paper ? " [the paper's formula]" : "") +
+              (r.spec->kind == RouteKind::estimate ? " (estimate) agrees to " : ": ") + std::to_string(r.digits);
   }
   const std::string evidence = c.constant + " = " + brief(report.value.enclosure, 20) + "... certified to " +
                                std::to_string(context.digits) + " digits by " +
-                               std::to_string(report.certified_routes_run) + " certified routes; digits per route: " +
-                               routes;
+                               std::to_string(report.certified_routes_run) + " certified routes" +
+                               (c.paper_route.empty() ? "" : "; the other routes do not use the paper's formula") +
+                               "; digits per route: " + routes;
   if (!report.value.certified || report.certified_routes_run < 2) {
     ClaimResult r;
     r.verdict = Verdict::unverified;
     r.evidence = evidence;
     return r;
   }
-  if (!report.consistent) return erratum("routes disagree: " + evidence, "", context.digits);
+  if (!report.consistent) return erratum("routes disagree: " + evidence, "", "wrong claim", context.digits);
   return holds(evidence, context.digits);
 }
 
@@ -126,7 +147,7 @@ ClaimResult escape_parameter_claim(const Claim& c, const CheckContext& context) 
   else
     correction = "escape through the " + c.mechanism + " at Omega = " + c.Omega + " needs f >= " + brief(t.f, 6) +
                  "; at f = " + c.f + ", xi_tilde = " + brief(m.xi, 6);
-  return erratum(evidence, correction, context.digits);
+  return erratum(evidence, correction, "wrong claim", context.digits);
 }
 
 // A coexistence point printed as (Omega, f): both decimals classified.
@@ -142,10 +163,11 @@ ClaimResult coexistence_parameter_claim(const Claim& c, const CheckContext& cont
   if (w.cls.kind != PrintedClass::Kind::correctly_rounded) classes += c.coexistence + ": " + w.cls.erratum_class();
   if (f.cls.kind != PrintedClass::Kind::correctly_rounded)
     classes += std::string(classes.empty() ? "" : "; ") + amplitude + ": " + f.cls.erratum_class();
+  const bool typo = w.cls.kind == PrintedClass::Kind::wrong || f.cls.kind == PrintedClass::Kind::wrong;
   ClaimResult r = erratum(evidence + "; " + classes,
                           "(Omega, f) = (" + w.cls.correct + ", " + f.cls.correct + ") to the printed digits",
-                          context.digits);
-  r.erratum_class = classes;
+                          typo ? "typo" : "wrong rounding", context.digits);
+  r.detail = classes;
   return r;
 }
 
@@ -181,6 +203,8 @@ ClaimResult check_claim(const Claim& claim, const CheckContext& context) {
       r = claim.coexistence.empty() ? escape_parameter_claim(claim, context) : coexistence_parameter_claim(claim, context);
     } else if (claim.kind == "simulation") {
       r = simulation_claim(claim, context);
+    } else if (auto it = derivation_checks().find("kind:" + claim.kind); it != derivation_checks().end()) {
+      r = it->second(claim, context);
     } else {
       throw std::runtime_error("unknown claim kind '" + claim.kind + "'");
     }
@@ -200,7 +224,28 @@ std::vector<ClaimResult> run_checks(const std::vector<Claim>& claims, const Chec
     if (!only.empty() && std::find(only.begin(), only.end(), c.id) == only.end()) continue;
     out.push_back(check_claim(c, context));
   }
+  // A same_as link says two records are one slip: both must be errata.
+  for (auto& r : out) {
+    if (r.claim->same_as.empty()) continue;
+    auto target = std::find_if(out.begin(), out.end(), [&](const ClaimResult& x) { return x.claim->id == r.claim->same_as; });
+    const Verdict other = target != out.end() ? target->verdict : check_claim(referenced(*r.claim, r.claim->same_as), context).verdict;
+    if (r.verdict != Verdict::erratum || other != Verdict::erratum) {
+      r.evidence = "the catalogue links this record to " + r.claim->same_as + " as one slip, but the verdicts are " +
+                   verdict_name(r.verdict) + " and " + verdict_name(other) + "; " + r.evidence;
+      r.verdict = Verdict::unverified;
+    }
+  }
   return out;
+}
+
+long distinct_errata(const std::vector<ClaimResult>& results) {
+  return std::count_if(results.begin(), results.end(), [](const ClaimResult& r) {
+    return r.verdict == Verdict::erratum && r.claim->same_as.empty();
+  }) + std::count_if(results.begin(), results.end(), [&](const ClaimResult& r) {
+    // A linked erratum whose first record was not run (--only) still counts once.
+    return r.verdict == Verdict::erratum && !r.claim->same_as.empty() &&
+           std::none_of(results.begin(), results.end(), [&](const ClaimResult& x) { return x.claim->id == r.claim->same_as; });
+  });
 }
 
 std::map<Verdict, long> count_verdicts(const std::vector<ClaimResult>& results) {

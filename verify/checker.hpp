@@ -19,4 +19,7 @@ ClaimResult check_claim(const Claim& claim, const CheckContext& context);
 
 std::map<Verdict, long> count_verdicts(const std::vector<ClaimResult>& results);
 
+// Errata counted once per slip: records linked by same_as count as one.
+long distinct_errata(const std::vector<ClaimResult>& results);
+
 }  // namespace qwell::verify

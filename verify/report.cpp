@@ -20,9 +20,9 @@ std::string cell(std::string s) {
 
 std::string summary_line(const std::vector<ClaimResult>& results) {
   const auto counts = count_verdicts(results);
-  return fmt::format("{} claims: {} holds, {} erratum, {} awaiting, {} unverified", results.size(),
-                     counts.at(Verdict::holds), counts.at(Verdict::erratum), counts.at(Verdict::awaiting),
-                     counts.at(Verdict::unverified));
+  return fmt::format("{} claims: {} holds, {} erratum ({} distinct errata), {} awaiting, {} unverified", results.size(),
+                     counts.at(Verdict::holds), counts.at(Verdict::erratum), distinct_errata(results),
+                     counts.at(Verdict::awaiting), counts.at(Verdict::unverified));
 }
 
 std::string report_text(const std::vector<ClaimResult>& results) {
@@ -43,6 +43,7 @@ std::string report_json(const std::vector<ClaimResult>& results, long digits) {
   nlohmann::ordered_json summary;
   for (Verdict v : {Verdict::holds, Verdict::erratum, Verdict::awaiting, Verdict::unverified})
     summary[verdict_name(v)] = counts.at(v);
+  summary["distinct_errata"] = distinct_errata(results);
   doc["summary"] = summary;
   doc["claims"] = nlohmann::ordered_json::array();
   for (const auto& r : results) {
@@ -57,6 +58,8 @@ std::string report_json(const std::vector<ClaimResult>& results, long digits) {
     j["evidence"] = r.evidence;
     if (!r.correction.empty()) j["correction"] = r.correction;
     if (!r.erratum_class.empty()) j["class"] = r.erratum_class;
+    if (!r.detail.empty()) j["detail"] = r.detail;
+    if (!r.claim->same_as.empty()) j["same_as"] = r.claim->same_as;
     j["digits"] = r.digits;
     doc["claims"].push_back(j);
   }
@@ -71,7 +74,8 @@ std::string report_markdown(const std::vector<ClaimResult>& results, long digits
   md += "**" + summary_line(results) + "**\n\n";
   md += "Verdicts: `holds`; `erratum` (the paper's statement is wrong or inconsistent: the statement that holds is "
         "given); `awaiting` (needs integrating Eq. (2), not built yet); `unverified` (the checker could not "
-        "decide).\n";
+        "decide). Digits of agreement are capped at the run's digits, except where a route runs at its own fixed "
+        "precision (the integrated free orbit, 60 digits; quadrature, up to 90): the evidence says so.\n";
   std::string section;
   for (const auto& r : results) {
     if (r.claim->section != section) {
@@ -81,12 +85,16 @@ std::string report_markdown(const std::vector<ClaimResult>& results, long digits
     md += "| `" + r.claim->id + "` | " + r.claim->source + " | " + cell(r.claim->statement) + " | **" +
           verdict_name(r.verdict) + "** | " + cell(r.evidence) + " |\n";
   }
-  md += "\n## Errata\n\n";
+  md += "\n## Errata\n\nOne line per distinct slip, with its class and the statement that holds; records that are the "
+        "same slip (`same_as`) are listed under it.\n\n";
   for (const auto& r : results) {
-    if (r.verdict != Verdict::erratum) continue;
-    md += "- **" + r.claim->source + "** (`" + r.claim->id + "`)" +
-          (r.erratum_class.empty() ? "" : " - " + r.erratum_class) + ": " +
+    if (r.verdict != Verdict::erratum || !r.claim->same_as.empty()) continue;
+    md += "- **" + r.claim->source + "** (`" + r.claim->id + "`) - " + r.erratum_class +
+          (r.detail.empty() ? "" : " (" + r.detail + ")") + ": " +
           (r.correction.empty() ? r.evidence : "what holds: " + r.correction) + "\n";
+    for (const auto& linked : results)
+      if (linked.verdict == Verdict::erratum && linked.claim->same_as == r.claim->id)
+        md += "  - the same slip in **" + linked.claim->source + "** (`" + linked.claim->id + "`)\n";
   }
   return md;
 }

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "catalogue.hpp"
 
@@ -12,6 +13,11 @@ namespace qwell::verify {
 // capability qwell does not have yet. unverified: the checker could not
 // decide -- a failure of ours, never counted as a pass.
 enum class Verdict { holds, erratum, awaiting, unverified };
+
+// What kind of slip an erratum is.
+inline const std::vector<std::string> kErratumClasses = {
+    "typo", "sign", "missing factor", "wrong rounding", "wrong citation", "wrong claim",
+    "approximation stated as equality"};
 std::string verdict_name(Verdict v);
 
 struct ClaimResult {
@@ -19,7 +25,8 @@ struct ClaimResult {
   Verdict verdict = Verdict::unverified;
   std::string evidence;    // one line: a residual, a route agreement, a rounding class
   std::string correction;  // erratum: the statement that holds
-  std::string erratum_class;  // printed numbers: truncated, off by k units, wrong
+  std::string erratum_class;  // errata: one of kErratumClasses
+  std::string detail;         // printed numbers: truncated, off by k units, wrong
   long digits = 0;         // digits of the numeric verification (0: exact/symbolic only)
 };
 

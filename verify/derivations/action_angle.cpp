@@ -37,10 +37,10 @@ ClaimResult action_law(const Claim&, const CheckContext& context) {
   // are positive), equals 2 E^(3/2) (1 - u^4).
   const ex integrand = sqrt(2 * (y.E - pow(pow(y.E, numeric(1, 4)) * y.u, 4))) * pow(y.E, numeric(1, 4));
   if (!symbolically_zero(pow(integrand, 2) - 2 * pow(y.E, numeric(3, 2)) * (1 - pow(y.u, 4))))
-    return erratum("the substitution q = E^(1/4) u does not give sqrt2 E^(3/4) sqrt(1-u^4)", "");
+    return erratum("the substitution q = E^(1/4) u does not give sqrt2 E^(3/4) sqrt(1-u^4)", "", "wrong claim");
   // int_0^1 sqrt(1-u^4) du = sqrt2 K(1/sqrt2) / 3, so I(E) = (4/(2 pi)) sqrt2 E^(3/4) * that.
   const ex action = numeric(4) / (2 * Pi) * sqrt(ex(2)) * sqrt(ex(2)) * y.K / 3;
-  if (!symbolically_zero(action - 4 * y.K / (3 * Pi))) return erratum("coefficient mismatch", "");
+  if (!symbolically_zero(action - 4 * y.K / (3 * Pi))) return erratum("coefficient mismatch", "", "wrong claim");
   const auto [agree, digits] = action_quadrature_agreement(context);
   return holds("GiNaC: with q = E^(1/4) u, I(E) = (2 sqrt2/pi) E^(3/4) int_0^1 sqrt(1-u^4) du = 4K/(3 pi) E^(3/4) "
                "using int_0^1 sqrt(1-u^4) du = sqrt2 K(1/sqrt2)/3; tanh-sinh quadrature of (A.1) agrees with "
@@ -73,7 +73,7 @@ ClaimResult orbit_argument(const Claim&, const CheckContext& context) {
                      ", so it cannot be the 2 pi-periodic angle form of the orbit" +
                      (consistent ? "; (A.4)'s argument sqrt2 theta E^(1/4)/omega(E) is exactly 2 K(i) theta/pi (GiNaC)"
                                  : ""),
-                 "q(theta, xi) = xi^(1/4) sn(2 K(i) theta / pi, i), as in (A.4)", context.digits);
+                 "q(theta, xi) = xi^(1/4) sn(2 K(i) theta / pi, i), as in (A.4)", "missing factor", context.digits);
 }
 
 ClaimResult odd_harmonics(const Claim&, const CheckContext&) {
@@ -84,7 +84,7 @@ ClaimResult odd_harmonics(const Claim&, const CheckContext&) {
   if (!(s.largest_other < bound))
     return erratum("the integrated orbit has a mean, cosine or even-sine term of size " +
                        format_real(s.largest_other, 3),
-                   "");
+                   "", "wrong claim");
   return holds("the DFT of q'' = -4q^3 integrated over a period has mean, cosine and even-sine coefficients "
                "below 1e-40 (largest " + format_real(s.largest_other, 2) + ") up to k = 16; only odd sines remain",
                digits);

@@ -36,7 +36,7 @@ ClaimResult appendix_action(const Claim&, const CheckContext& context) {
                      " where q = E^(1/4) u gives 2 sqrt2/pi = " + format_real(midpoint(derived_coefficient), 8) +
                      "; the final result 4K(1/sqrt2)/(3 pi) E^(3/4) is right",
                  "I(E) = (4/(2 pi)) int_0^{E^(1/4)} sqrt(2(E - q^4)) dq = (2 sqrt2/pi) E^(3/4) int_0^1 sqrt(1-u^4) du "
-                 "= (4/(3 pi)) K(1/sqrt2) E^(3/4)",
+                 "= (4/(3 pi)) K(1/sqrt2) E^(3/4)", "missing factor",
                  context.digits);
 }
 
@@ -46,7 +46,7 @@ ClaimResult appendix_angle(const Claim&, const CheckContext&) {
   const ex derivative = diff(sqrt(2 * (y.E - U)), y.E);
   const ex printed = 1 / (sqrt(2 * y.E) * sqrt(1 - U / y.E));
   // Both sides positive: compare squares.
-  if (!symbolically_zero(pow(derivative, 2) - pow(printed, 2))) return erratum("d/dE sqrt(2(E-U)) differs", "");
+  if (!symbolically_zero(pow(derivative, 2) - pow(printed, 2))) return erratum("d/dE sqrt(2(E-U)) differs", "", "wrong claim");
   return holds("GiNaC: (d/dE sqrt(2(E-U)))^2 = (1/(sqrt(2E) sqrt(1-U/E)))^2 = 1/(2(E-U)), and d/dI = omega d/dE "
                "since dE/dI = omega");
 }
@@ -57,7 +57,7 @@ ClaimResult appendix_angle_elliptic(const Claim&, const CheckContext& context) {
   // x = E^(1/4) u: (omega/sqrt(2E)) dx / sqrt(1 - x^4/E) = (omega/sqrt2) E^(-1/4) du / sqrt(1 - u^4).
   const ex factor_of = omega / sqrt(2 * y.E) * pow(y.E, numeric(1, 4));
   if (!symbolically_zero(pow(factor_of, 2) - pow(omega / sqrt(ex(2)) * pow(y.E, numeric(-1, 4)), 2)))
-    return erratum("the substitution factor differs", "");
+    return erratum("the substitution factor differs", "", "wrong claim");
   const long digits = std::min(context.digits, kQuadratureDigits);
   PrecisionScope scope(bits_for_digits(digits + 10));
   const long agree = agreement_digits(quarter_period_integral_estimate(), constant_value("K_i"), digits);
@@ -74,7 +74,7 @@ ClaimResult appendix_inversion(const Claim&, const CheckContext&) {
   const ex sn_second = -(1 + k2) * S + 2 * k2 * pow(S, 3);
   const ex q = pow(y.E, numeric(1, 4)) * S;
   const ex q_second = pow(y.E, numeric(1, 4)) * pow(sqrt(ex(2)) * pow(y.E, numeric(1, 4)), 2) * sn_second;
-  if (!symbolically_zero(q_second + 4 * pow(q, 3))) return erratum("q'' + 4q^3 = " + to_string(normal(q_second + 4 * pow(q, 3))), "");
+  if (!symbolically_zero(q_second + 4 * pow(q, 3))) return erratum("q'' + 4q^3 = " + to_string(normal(q_second + 4 * pow(q, 3))), "", "wrong claim");
   // theta = omega t with omega = (pi/K) E^(1/4): the argument sqrt2 E^(1/4) t = sqrt2 theta E^(1/4)/omega.
   return holds("GiNaC: q = E^(1/4) sn(sqrt2 E^(1/4) t, i) satisfies q'' = -4 q^3 (sn'' = -2 sn^3 at k = i) with "
                "q(0) = 0, q'(0) = sqrt2 E^(1/2) (energy E); theta = omega(E) t gives the printed argument");
@@ -99,11 +99,16 @@ ClaimResult appendix_nome_series(const Claim&, const CheckContext& context) {
   if (!real || worst_routes < context.digits - 10 || worst_dft < 30)
     return erratum("the series and the integrated orbit disagree (routes " + std::to_string(worst_routes) +
                        " digits, DFT " + std::to_string(worst_dft) + " digits)",
-                   "");
+                   "", "wrong claim");
   return holds("for b_1 ... b_11: the complex-nome series (A.5) at k = i is real (imaginary parts enclose 0) and "
                "agrees with the real sd route to " + std::to_string(worst_routes) +
                    " digits, and with the DFT of the integrated orbit (no elliptic functions) to " +
-                   std::to_string(worst_dft) + " digits",
+                   std::to_string(worst_dft) + " digits" +
+                   (worst_dft > context.digits
+                        ? " (more than the run's " + std::to_string(context.digits) +
+                              ": the DFT runs at its own fixed " + std::to_string(dft_digits) +
+                              " digits and the certified coefficients carry 32 guard bits, about 9 digits)"
+                        : ""),
                context.digits);
 }
 
@@ -127,13 +132,42 @@ ClaimResult appendix_projection(const Claim&, const CheckContext&) {
   const ex check = expand(diff(antiderivative, y.theta) - pow(sin(y.theta), 2))
                        .subs(pow(cos(y.theta), 2) == 1 - pow(sin(y.theta), 2));
   const ex definite = antiderivative.subs(y.theta == Pi) - antiderivative.subs(y.theta == -Pi);
-  if (!symbolically_zero(check) || !symbolically_zero(definite - Pi)) return erratum("int sin^2 over a period differs from pi", "");
+  if (!symbolically_zero(check) || !symbolically_zero(definite - Pi)) return erratum("int sin^2 over a period differs from pi", "", "wrong claim");
   return holds("GiNaC: int_{-pi}^{pi} sin^2(theta) d theta = pi, so (1/pi) int gamma sin^2 = gamma");
+}
+
+// (A.6), (A.7): the orbit against its first `terms` harmonics. The neglected
+// harmonics are known in closed form (the sd series of (A.5)), so "=" is
+// decided exactly, and the size of the gap is certified.
+ClaimResult harmonic_truncation(const Claim& c, const CheckContext& context) {
+  if (*c.terms != 1) throw std::runtime_error("record " + c.id + ": only the one-harmonic truncation is decided");
+  PrecisionScope scope(bits_for_digits(context.digits));
+  const Interval b1 = orbit_fourier_coefficient(1), b3 = orbit_fourier_coefficient(3), b5 = orbit_fourier_coefficient(5);
+  // Closed form of the first neglected ratio from the sd series:
+  // b_3/b_1 = -eta^2 (1 + eta^2)/(1 + eta^6), eta = e^(-pi/2).
+  const Interval eta2 = constant_value("eta") * constant_value("eta");
+  const Interval closed = -eta2 * (1 + eta2) / (1 + eta2 * eta2 * eta2);
+  const long agree = agreement_digits(closed, b3 / b1, context.digits);
+  // At theta = pi/2 the orbit is at its turning point, q = E^(1/4) exactly
+  // (sn(K, i) = 1), while the first harmonic gives b_1 E^(1/4).
+  const Interval gap = 1 - b1;
+  const std::string size = "the first neglected harmonic is a_3 = " + show(b3 / b1, 6) + " a_1 (closed form -eta^2(1 + "
+                           "eta^2)/(1 + eta^6) from the sd series, agreeing with the certified coefficient to " +
+                           std::to_string(agree) + " digits), the next a_5 = " + show(b5 / b1, 6) +
+                           " a_1; at theta = pi/2 the orbit is at its turning point q = E^(1/4) exactly while the first "
+                           "harmonic gives alpha E^(1/4) = " + show(b1, 6) + " E^(1/4), short by " + show(gap, 4) +
+                           " E^(1/4)";
+  if (c.relation == "~") return holds("'" + c.statement + "' is printed as an approximation, and it is one: " + size, context.digits);
+  return erratum("'" + c.statement + "' is printed with '=', but the orbit has nonzero higher harmonics: " + size,
+                 "q(E, theta) ~ gamma(E) sin(theta), the first harmonic of q = sum over odd n of a_n sin(n theta), "
+                 "with relative error about " + show(gap, 2) + " at the turning point",
+                 "approximation stated as equality", context.digits);
 }
 
 }  // namespace
 
 void add_appendix_checks(CheckTable& table) {
+  table["kind:equality"] = harmonic_truncation;
   table["appendix_action"] = appendix_action;
   table["appendix_angle"] = appendix_angle;
   table["appendix_angle_elliptic"] = appendix_angle_elliptic;

@@ -29,7 +29,7 @@ ClaimResult coexistence_cardano(const Claim&, const CheckContext& context) {
   const ex cubic = 4 * pow(3 * y_of_c, 3) / 27 + 3 * y_of_c - 1;
   const ex reduced = rem(expand(numer(normal(cubic))), pow(c, 6) - 2 * pow(c, 3) - 1, c);
   if (!reduced.is_zero())
-    return erratum("GiNaC: the Cardano value leaves the remainder " + to_string(reduced), "");
+    return erratum("GiNaC: the Cardano value leaves the remainder " + to_string(reduced), "", "wrong claim");
   // Numerically: the certified Cardano form and the certified root of
   // f_m0 = f_s agree (the Omega_star routes).
   PrecisionScope scope(bits_for_digits(context.digits));
@@ -49,7 +49,7 @@ ClaimResult coexistence_amplitude(const Claim&, const CheckContext&) {
   realsymbol yy("y");  // y = c/2 - 1/(2c), Omega* = 3y/beta
   const ex f_s = 8 * pow(y.beta * y.Omega, 3) / (27 * y.alpha);
   if (!symbolically_zero(f_s.subs(y.Omega == 3 * yy / y.beta) - 8 / y.alpha * pow(yy, 3)))
-    return erratum("f_s(Omega*) differs from (8/alpha) y^3", "");
+    return erratum("f_s(Omega*) differs from (8/alpha) y^3", "", "wrong claim");
   return holds("GiNaC: f_s(3y/beta) = (8/alpha) y^3 exactly, y = cbrt(1+sqrt2)/2 - 1/(2 cbrt(1+sqrt2))");
 }
 

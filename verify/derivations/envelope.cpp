@@ -3,6 +3,7 @@
 #include <ginac/ginac.h>
 
 #include "check_support.hpp"
+#include "qwell/model/constants.hpp"
 #include "qwell/model/envelope.hpp"
 #include "qwell/model/frequency_response.hpp"
 #include "qwell/model/maximal_energy.hpp"
@@ -19,27 +20,29 @@ namespace qwell::verify {
 namespace {
 
 Interval dec(const char* s) { return ExactDecimal::parse(s)->to_interval(); }
-std::string show(const Interval& x) { return format_real(midpoint(x), 8); }
 
-ClaimResult envelope_max_formula(const Claim&, const CheckContext& context) {
+ClaimResult envelope_max_formula(const Claim& c, const CheckContext& context) {
   PrecisionScope scope(bits_for_digits(context.digits));
   const WellParameters w = well_parameters();
   // Beyond Omega_hat the formula picks f_s, though the saddle is outside the
   // well there; the envelope built from the mechanisms that exist is f_mpi.
-  const Interval Omega = dec("2");
+  const Interval Omega = decimal_interval(c, c.Omega);
   const Interval paper = escape_amplitude_paper_max(Omega, w);
   const EscapeThreshold built = escape_amplitude(Omega, w);
-  if (overlaps(paper, built.f)) return holds("max{f_m0, f_s, f_mpi} matches the envelope at Omega = 2", context.digits);
+  if (overlaps(paper, built.f)) return holds("max{f_m0, f_s, f_mpi} matches the envelope at Omega = " + c.Omega, context.digits);
   const Interval xi_s = saddle_energy(Omega, w.beta);
   const bool escapes_above = maximal_transient_energy(Omega, built.f * rational(1001, 1000), w).escaped;
   const bool safe_below = !maximal_transient_energy(Omega, built.f * rational(999, 1000), w).escaped;
-  if (!escapes_above || !safe_below) return erratum("the envelope at Omega = 2 is not f_mpi", "");
-  return erratum("at Omega = 2 > Omega_hat the formula gives f_s(2) = " + show(paper) + ", but the saddle energy "
-                     "there is xi_s = " + show(xi_s) + " > 1 (outside the well) and the LPT escapes through the MMpi "
-                     "already at f_mpi(2) = " + show(built.f) + " (certified: xi_tilde(2, f) < 1 at 0.999 f_mpi(2) and = 1 at 1.001 f_mpi(2)); since "
+  if (!escapes_above || !safe_below) return erratum("the envelope at Omega = " + c.Omega + " is not f_mpi", "", "wrong claim");
+  const std::string W = c.Omega;
+  return erratum("at Omega = " + W + " > Omega_hat the formula gives f_s(" + W + ") = " + show(paper) +
+                     ", but the saddle energy there is xi_s = " + show(xi_s) +
+                     " > 1 (outside the well) and the LPT escapes through the MMpi already at f_mpi(" + W + ") = " +
+                     show(built.f) + " (certified: xi_tilde(" + W + ", f) < 1 at 0.999 f_mpi(" + W +
+                     ") and = 1 at 1.001 f_mpi(" + W + ")); since "
                      "f_s >= f_mpi for every Omega (see sec52-mmpi-beyond-Omega-hat), the max never selects the MMpi",
                  "f_esc(Omega) = max{f_m0(Omega), f_s(Omega)} for Omega <= Omega_hat and f_mpi(Omega) for "
-                 "Omega > Omega_hat: the maximum over the mechanisms that exist at Omega",
+                 "Omega > Omega_hat: the maximum over the mechanisms that exist at Omega", "wrong claim",
                  context.digits);
 }
 
@@ -55,35 +58,127 @@ ClaimResult envelope_minimum(const Claim&, const CheckContext& context) {
                      escape_amplitude(star + d, w).mechanism == Mechanism::saddle &&
                      certified_compare(left, Interval(0), "left slope") < 0 &&
                      certified_compare(right, Interval(0), "right slope") > 0;
-  if (!shape) return erratum("no corner minimum at Omega*", "");
+  if (!shape) return erratum("no corner minimum at Omega*", "", "wrong claim");
   return holds("the envelope decreases along f_m0 (slope " + show(left) + ") up to Omega* = " + show(star) +
                    " and increases along f_s (slope " + show(right) + ") after it: a corner minimum, f* = f_s(Omega*)",
                context.digits);
 }
 
-ClaimResult response_branches(const Claim&, const CheckContext& context) {
+ClaimResult response_branches(const Claim& c, const CheckContext& context) {
   PrecisionScope scope(bits_for_digits(context.digits));
   const WellParameters w = well_parameters();
   std::string evidence;
-  for (const char* amplitude : {"0.1", "0.25", "0.5"}) {
-    const Interval f = dec(amplitude);
+  for (const std::string& amplitude : c.amplitudes) {
+    const Interval f = decimal_interval(c, amplitude);
     const Interval jump = saddle_jump_frequency(f, w);
     const Interval d = dec("0.01");
     const Mechanism below = maximal_transient_energy(jump - d, f, w).mechanism;
     const Mechanism above = maximal_transient_energy(jump + d, f, w).mechanism;
     if (below != Mechanism::maximum_zero || above != Mechanism::maximum_pi)
-      return erratum(std::string("at f = ") + amplitude + " the branches are " + mechanism_name(below) + " / " +
+      return erratum("at f = " + amplitude + " the branches are " + mechanism_name(below) + " / " +
                          mechanism_name(above),
-                     "");
+                     "", "wrong claim");
     evidence += std::string(evidence.empty() ? "" : "; ") + "f = " + amplitude + ": MM0 below, MMpi above Omega_jump = " +
                 show(jump);
   }
   return holds(evidence, context.digits);
 }
 
+Mechanism mechanism_named(const std::string& name) {
+  for (Mechanism m : {Mechanism::maximum_zero, Mechanism::saddle, Mechanism::maximum_pi})
+    if (mechanism_name(m) == name) return m;
+  throw std::runtime_error("no mechanism named " + name);
+}
+
+// Fig. 11's caption: the mechanisms along the envelope and the circles.
+ClaimResult envelope_segments(const Claim& c, const CheckContext& context) {
+  PrecisionScope scope(bits_for_digits(context.digits));
+  const WellParameters w = well_parameters();
+  std::vector<Interval> bounds{Interval(0)};
+  for (std::size_t i = 1; i < c.segments.size(); i += 2) bounds.push_back(constant_value(c.segments[i]));
+  std::string evidence, wrong;
+  for (std::size_t k = 0; 2 * k < c.segments.size(); ++k) {
+    const Mechanism stated = mechanism_named(c.segments[2 * k]);
+    const bool last = k + 1 == bounds.size();
+    const Interval lo = bounds[k];
+    const Interval hi = last ? bounds[k] * 2 : bounds[k + 1];
+    std::string seen;
+    for (int j = 1; j <= 3; ++j) {
+      const Interval Omega = lo + (hi - lo) * j / 4;
+      const Mechanism m = escape_amplitude(Omega, w).mechanism;
+      seen += (seen.empty() ? "" : ", ") + mechanism_name(m);
+      if (m != stated) wrong += (wrong.empty() ? "" : "; ") + std::string("at Omega = ") + show(Omega, 5) + " the envelope is " +
+                                mechanism_name(m) + ", not " + c.segments[2 * k];
+    }
+    evidence += (evidence.empty() ? "" : "; ") + std::string("Omega in (") + (k == 0 ? "0" : c.segments[2 * k - 1]) + ", " +
+                (last ? "2 " + c.segments[2 * k - 1] : c.segments[2 * k + 1]) + "): " + seen;
+  }
+  for (const Circle& circle : c.circles) {
+    bool adjacent = false;
+    for (std::size_t i = 1; i + 1 < c.segments.size(); i += 2) {
+      const auto& a = c.segments[i - 1];
+      const auto& b = c.segments[i + 1];
+      adjacent = adjacent || (a == circle.joins[0] && b == circle.joins[1]) || (a == circle.joins[1] && b == circle.joins[0]);
+    }
+    if (!adjacent) wrong += (wrong.empty() ? "" : "; ") + std::string("the ") + circle.colour + " circle joins " +
+                            circle.joins[0] + " and " + circle.joins[1] + ", which do not meet on the envelope";
+  }
+  evidence = "certified escape thresholds at three frequencies inside each stretch: " + evidence;
+  if (wrong.empty()) return holds(evidence + "; each circle sits where its two mechanisms meet", context.digits);
+  return erratum(evidence, wrong, "wrong claim", context.digits);
+}
+
+// Abstract: three mechanisms, two of them maximum mechanisms, set the envelope.
+ClaimResult three_mechanisms(const Claim&, const CheckContext& context) {
+  PrecisionScope scope(bits_for_digits(context.digits));
+  const WellParameters w = well_parameters();
+  long zero = 0, saddle = 0, pi = 0;
+  for (int k = 1; k <= 29; ++k) {
+    const Mechanism m = escape_amplitude(rational(k, 10), w).mechanism;
+    ++(m == Mechanism::maximum_zero ? zero : m == Mechanism::saddle ? saddle : pi);
+  }
+  const std::string evidence = "at the 29 frequencies Omega = 0.1, 0.2, ..., 2.9 the escape threshold is set by MM0 at " +
+                               std::to_string(zero) + ", SM at " + std::to_string(saddle) + ", MMpi at " +
+                               std::to_string(pi) + ": three distinct mechanisms, two of them maximum mechanisms";
+  if (zero > 0 && saddle > 0 && pi > 0) return holds(evidence, context.digits);
+  return erratum(evidence, "", "wrong claim", context.digits);
+}
+
+// Abstract: the minimum is sharp (a corner where MM0 and SM intersect).
+ClaimResult envelope_corner(const Claim&, const CheckContext& context) {
+  PrecisionScope scope(bits_for_digits(context.digits));
+  const WellParameters w = well_parameters();
+  const Interval star = constant_value("Omega_star");
+  const Interval h = rational(1, 100000);
+  const Interval f0 = critical_amplitude_saddle(star, w.beta, w.alpha);  // = f_m0(Omega*), Eq. (31)
+  const Interval left = (f0 - escape_amplitude(star - h, w).f) / h;
+  const Interval right = (escape_amplitude(star + h, w).f - f0) / h;
+  if (certified_compare(left, Interval(0), "left slope") >= 0 || certified_compare(right, Interval(0), "right slope") <= 0)
+    return erratum("no corner at Omega*", "", "wrong claim", context.digits);
+  return holds("certified difference quotients of the envelope over h = 1e-5 at Omega* are " + show(left, 6) + " (left, "
+               "on MM0) and " + show(right, 6) + " (right, on SM): the slope jumps by " + show(right - left, 6) +
+               " at the minimum, a corner where two mechanisms intersect, not a smooth minimum",
+               context.digits);
+}
+
+// Sec. 5.3: the dip lies to the right of Omega = 1.
+ClaimResult dip_right_of_unity(const Claim&, const CheckContext& context) {
+  PrecisionScope scope(bits_for_digits(context.digits));
+  const Interval star = constant_value("Omega_star");
+  if (certified_compare(star, Interval(1), "Omega* against 1") <= 0)
+    return erratum("Omega* <= 1", "", "wrong claim", context.digits);
+  return holds("certified Omega* = " + show(star, 10) + " > 1, the frequency the isolated-resonance analysis is built "
+               "around (Omega ~ 1); that hardening causes the shift is an interpretation, not computed",
+               context.digits);
+}
+
 }  // namespace
 
 void add_envelope_checks(CheckTable& table) {
+  table["kind:envelope_segments"] = envelope_segments;
+  table["three_mechanisms"] = three_mechanisms;
+  table["envelope_corner"] = envelope_corner;
+  table["dip_right_of_unity"] = dip_right_of_unity;
   table["envelope_max_formula"] = envelope_max_formula;
   table["envelope_minimum"] = envelope_minimum;
   table["response_branches"] = response_branches;

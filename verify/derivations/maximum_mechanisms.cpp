@@ -24,14 +24,18 @@ ex solved_amplitude(const Symbols& y, int sign) {
 
 // Eq. (24) (sign +1, nu = 0) or (26) (sign -1, nu = pi): the first equation
 // gives the amplitude; the second must then hold too, but does not.
-ClaimResult tangency_conditions(int sign) {
+ClaimResult tangency_conditions(const Claim& c, int sign) {
   Symbols y;
   const ex angle = sign > 0 ? ex(0) : ex(Pi);
   const ex C = y.C(angle, y.f);
+  if (!symbolically_zero(printed_condition(c, y) - C))
+    return erratum("GiNaC: the printed first condition " + c.condition + " differs from Eq. (17) at " +
+                       (sign > 0 ? "nu = 0" : "nu = pi") + ", " + to_string(C),
+                   to_string(C) + " = 0", "typo");
   const ex f_solved = solved_amplitude(y, sign);
   const ex second = normal(y.d_dxi(C).subs(y.f == f_solved));
   const ex expected = numeric(3, 4) - y.beta * y.Omega / (2 * y.s);
-  if (!symbolically_zero(second - expected)) return erratum("GiNaC: dC/dxi on the solution = " + to_string(second), "");
+  if (!symbolically_zero(second - expected)) return erratum("GiNaC: dC/dxi on the solution = " + to_string(second), "", "wrong claim");
   // Its value at xi = 1, Omega = 1, with the certified beta.
   PrecisionScope scope(bits_for_digits(30));
   const Interval residual = Interval(3) / 4 - well_parameters().beta / 2;
@@ -43,18 +47,18 @@ ClaimResult tangency_conditions(int sign) {
                  "the LPT is tangent to xi = xi_tilde at " + line +
                      " when C = 0 and dC/dnu = 0; dC/dnu = (f/2) a_1 sin(nu) vanishes there identically, so the "
                      "condition is C(" + (sign > 0 ? std::string("0") : std::string("pi")) +
-                     ", xi_tilde) = 0 alone");
+                     ", xi_tilde) = 0 alone", "wrong claim");
 }
 
-ClaimResult mm0_conditions(const Claim&, const CheckContext&) { return tangency_conditions(+1); }
-ClaimResult mmpi_conditions(const Claim&, const CheckContext&) { return tangency_conditions(-1); }
+ClaimResult mm0_conditions(const Claim& c, const CheckContext&) { return tangency_conditions(c, +1); }
+ClaimResult mmpi_conditions(const Claim& c, const CheckContext&) { return tangency_conditions(c, -1); }
 
 ClaimResult amplitude_form(const Claim& c, int sign) {
   Symbols y;
   const ex f_solved = solved_amplitude(y, sign);
   const ex middle = sign * 2 / y.a1() * (y.xi() - y.Omega * y.J());
   if (!symbolically_zero(middle - f_solved))
-    return erratum("GiNaC: the middle form differs from f solved from C = 0: " + to_string(f_solved), "");
+    return erratum("GiNaC: the middle form differs from f solved from C = 0: " + to_string(f_solved), "", "wrong claim");
   return compare_closed_form(c, y, f_solved,
                              "GiNaC: solving C(" + std::string(sign > 0 ? "0" : "pi") +
                                  ", xi) = 0 for f gives both printed forms exactly (with xi = s^4)");
@@ -73,20 +77,20 @@ ClaimResult escape_form(const Claim& c, int sign) {
 ClaimResult mm0_escape(const Claim& c, const CheckContext&) { return escape_form(c, +1); }
 ClaimResult mmpi_escape(const Claim& c, const CheckContext&) { return escape_form(c, -1); }
 
-ClaimResult fig7_below_saddle(const Claim&, const CheckContext& context) {
+ClaimResult fig7_below_saddle(const Claim& c, const CheckContext& context) {
   PrecisionScope scope(bits_for_digits(context.digits));
   const WellParameters w = well_parameters();
-  const Interval Omega = ExactDecimal::parse("1.184")->to_interval(), f = ExactDecimal::parse("0.25")->to_interval();
+  const Interval Omega = decimal_interval(c, c.Omega), f = decimal_interval(c, c.f);
   const MaximalEnergy m = maximal_transient_energy(Omega, f, w);
   const Interval xi_s = saddle_energy(Omega, w.beta);
   if (certified_compare(m.xi, xi_s, "xi_tilde against xi_s") < 0)
     return holds("certified: xi_tilde = " + format_real(midpoint(m.xi), 10) + " < xi_s = " +
                      format_real(midpoint(xi_s), 10),
                  context.digits);
-  return erratum("xi_tilde >= xi_s", "");
+  return erratum("xi_tilde >= xi_s", "", "wrong claim");
 }
 
-ClaimResult maximal_energy_roots(const Claim&, const CheckContext& context) {
+ClaimResult maximal_energy_roots(const Claim& c, const CheckContext& context) {
   Symbols y;
   possymbol d("d");
   // s^3 + b s^2 + d with b = -beta Omega: discriminant -4 b^3 d - 27 d^2.
@@ -98,20 +102,20 @@ ClaimResult maximal_energy_roots(const Claim&, const CheckContext& context) {
   const ex f_s = 8 * pow(y.beta * y.Omega, 3) / (27 * y.alpha);
   // plus = (alpha f / 4)(8 beta^3 Omega^3 - 27 alpha f) = (27 alpha^2 f / 4)(f_s - f).
   if (!symbolically_zero(plus - 27 * pow(y.alpha, 2) * y.f / 4 * (f_s - y.f)))
-    return erratum("GiNaC: discriminant = " + to_string(factor(plus)), "");
+    return erratum("GiNaC: discriminant = " + to_string(factor(plus)), "", "wrong claim");
   // The LPT ends at the smaller root: check at the Fig. 7 point that the
   // certified end lies below the saddle s_c = 2 beta Omega / 3.
   PrecisionScope scope(bits_for_digits(context.digits));
   const WellParameters w = well_parameters();
-  const Interval Omega = ExactDecimal::parse("1.184")->to_interval(), f = ExactDecimal::parse("0.25")->to_interval();
+  const Interval Omega = decimal_interval(c, c.Omega), f = decimal_interval(c, c.f);
   const LptEnd end = limiting_phase_trajectory_end(Omega, f, w);
   const bool lower = end.mechanism == Mechanism::maximum_pi &&
                      certified_compare(end.s, 2 * w.beta * Omega / 3, "root against the saddle") < 0;
-  if (!lower) return erratum("the LPT does not end at the lower root", "");
+  if (!lower) return erratum("the LPT does not end at the lower root", "", "wrong claim");
   return holds("GiNaC: with the plus sign the cubic in s = xi^(1/4) has discriminant (27 alpha^2 f/4)(f_s - f): "
                "three real roots iff f < f_s, two positive (signs +,-,+; product of roots -alpha f/2 < 0); with the "
                "minus sign one sign change, one positive root. The LPT, s^3 - beta Omega s^2 = (alpha f/2) cos(nu), "
-               "meets cos(nu) = -1 first at the lower root (certified at Omega = 1.184, f = 0.25)",
+               "meets cos(nu) = -1 first at the lower root (certified at Omega = " + c.Omega + ", f = " + c.f + ")",
                context.digits);
 }
 
@@ -121,7 +125,7 @@ ClaimResult mmpi_region(const Claim&, const CheckContext&) {
   const ex difference = 8 * pow(x, 3) / (27 * y.alpha) + 2 / y.alpha * (1 - x);  // f_s - f_mpi
   const ex factored = factor(normal(difference * 27 * y.alpha / 2));
   if (!symbolically_zero(factored - pow(2 * x - 3, 2) * (x + 3)))
-    return erratum("GiNaC: (27 alpha/2)(f_s - f_mpi) = " + to_string(factored), "");
+    return erratum("GiNaC: (27 alpha/2)(f_s - f_mpi) = " + to_string(factored), "", "wrong claim");
   return holds("GiNaC: (27 alpha/2)(f_s - f_mpi) = (2 beta Omega - 3)^2 (beta Omega + 3) >= 0, zero only at "
                "Omega_hat: MMpi escape (f = f_mpi < f_s) needs the MMpi root to reach xi = 1, which lies below the "
                "saddle only when the saddle is outside the well, Omega > Omega_hat");

@@ -14,7 +14,7 @@ ClaimResult potential_continuous(const Claim&, const CheckContext&) {
   Symbols y;
   const ex inside = pow(y.q, 4);
   if (!symbolically_zero(inside.subs(y.q == 1) - 1) || !symbolically_zero(inside.subs(y.q == -1) - 1))
-    return erratum("q^4 differs from 1 at |q| = 1", "");
+    return erratum("q^4 differs from 1 at |q| = 1", "", "wrong claim");
   return holds("GiNaC: q^4 - 1 = 0 at q = +-1, so U is continuous at the truncation; U < 1 inside");
 }
 
@@ -25,7 +25,7 @@ ClaimResult eom_from_hamiltonian(const Claim&, const CheckContext&) {
   // Hamilton: q' = dH/dp = p, p' = -dH/dq, so q'' + 4q^3 = -dH/dq + 4q^3.
   const ex forcing = -diff(H, y.q) + 4 * pow(y.q, 3);
   const ex printed = y.f * cos(y.Omega * y.tau);
-  if (diff(H, y.p) != y.p) return erratum("dH/dp != p", "");
+  if (diff(H, y.p) != y.p) return erratum("dH/dp != p", "", "wrong claim");
   if (symbolically_zero(forcing - printed)) return holds("GiNaC: -dH/dq + 4 q^3 = f cos(Omega tau)");
   const ex corrected = H0 - y.f * y.q * cos(y.Omega * y.tau);
   const bool fixed = symbolically_zero(-diff(corrected, y.q) + 4 * pow(y.q, 3) - printed);
@@ -33,7 +33,7 @@ ClaimResult eom_from_hamiltonian(const Claim&, const CheckContext&) {
                      ", not f cos(Omega tau); at tau = 0 they differ by f",
                  fixed ? "Eq. (2) follows from H = p^2/2 + q^4 - f q cos(Omega tau); with sin, the forcing is "
                          "f sin(Omega tau) (a time shift of pi/(2 Omega), immaterial for the escape thresholds)"
-                       : "");
+                       : "", "typo");
 }
 
 ClaimResult escape_criterion(const Claim&, const CheckContext&) {
@@ -41,7 +41,7 @@ ClaimResult escape_criterion(const Claim&, const CheckContext&) {
   // U(q) = q^4 reaches 1 exactly at |q| = 1 (and U = 1 beyond): max|q| = 1 <=> U = 1.
   const ex roots = pow(y.q, 4) - 1;
   if (!symbolically_zero(factor(roots) - (y.q - 1) * (y.q + 1) * (pow(y.q, 2) + 1)))
-    return erratum("q^4 - 1 does not factor as expected", "");
+    return erratum("q^4 - 1 does not factor as expected", "", "wrong claim");
   return holds("GiNaC: q^4 - 1 = (q-1)(q+1)(q^2+1) has the real roots q = +-1 only, so U(q) = 1 <=> |q| = 1");
 }
 
@@ -63,11 +63,11 @@ ClaimResult fourier_hamiltonian(const Claim&, const CheckContext&) {
     corrected += I * y.f / 2 * qn * (e(n, 1) - e(n, -1));
   }
   if (symbolically_zero(printed - lhs)) return holds("GiNaC: both sides agree for q = a sin(theta)");
-  if (!symbolically_zero(corrected - lhs)) return erratum("neither the printed nor the corrected form holds", "");
+  if (!symbolically_zero(corrected - lhs)) return erratum("neither the printed nor the corrected form holds", "", "wrong claim");
   return erratum("GiNaC: for q = a sin(theta) the printed right side is " + to_string(normal(expand(printed))) +
                      " (not real), while -f q sin(Omega tau) = " + to_string(lhs) +
                      "; with e^{i(n theta - Omega tau)} in the second term the two agree exactly",
-                 "-f q sin(Omega tau) = (i f/2) sum_n q_n (e^{i(n theta + Omega tau)} - e^{i(n theta - Omega tau)})");
+                 "-f q sin(Omega tau) = (i f/2) sum_n q_n (e^{i(n theta + Omega tau)} - e^{i(n theta - Omega tau)})", "sign");
 }
 
 // Eq. (11) is conserved by (10), for generic q_1(J) = u(J) + i v(J) and
@@ -83,32 +83,36 @@ ClaimResult first_integral(const Claim&, const CheckContext&) {
   const ex J_dot = -y.f / 2 * (q1 * e_plus + q1bar * e_minus);
   const ex nu_dot = diff(H0, J) - I * y.f / 2 * (diff(q1, J) * e_plus - diff(q1bar, J) * e_minus) - y.Omega;
   const ex dC_dtau = diff(C, J) * J_dot + diff(C, y.nu) * nu_dot;
-  if (!symbolically_zero(dC_dtau)) return erratum("GiNaC: dC/dtau along (10) = " + to_string(normal(expand(dC_dtau))), "");
+  if (!symbolically_zero(dC_dtau)) return erratum("GiNaC: dC/dtau along (10) = " + to_string(normal(expand(dC_dtau))), "", "wrong claim");
   return holds("GiNaC: dC/dtau = C_J J' + C_nu nu' = 0 identically along (10), for generic q_1(J) and H0(J); "
                "(10) is Hamiltonian with J' = -dC/dnu, nu' = dC/dJ");
 }
 
-ClaimResult resonance_manifold_form(const Claim&, const CheckContext&) {
+ClaimResult resonance_manifold_form(const Claim& c, const CheckContext&) {
   Symbols y;
+  if (!symbolically_zero(printed_closed_form(c, y) - y.C(y.nu, y.f)))
+    return erratum("GiNaC: the printed " + c.closed_form + " differs from Eq. (11) with q_1 = -i a_1/2, " +
+                       to_string(y.C(y.nu, y.f)),
+                   to_string(y.C(y.nu, y.f)), "typo");
   const ex q1 = -I * y.a1() / 2, q1bar = I * y.a1() / 2;  // a_1 real
   const ex e_plus = cos(y.nu) + I * sin(y.nu), e_minus = cos(y.nu) - I * sin(y.nu);
   const ex from11 = y.xi() - I * y.f / 2 * (q1 * e_plus - q1bar * e_minus) - y.Omega * y.J();
   if (!symbolically_zero(from11 - y.C(y.nu, y.f)))
-    return erratum("GiNaC: (11) with q_1 = -i a_1/2 minus (17) = " + to_string(normal(expand(from11 - y.C(y.nu, y.f)))), "");
+    return erratum("GiNaC: (11) with q_1 = -i a_1/2 minus (17) = " + to_string(normal(expand(from11 - y.C(y.nu, y.f)))), "", "wrong claim");
   return holds("GiNaC: substituting q_1 = -i a_1/2 and H0 = xi into (11) gives (17) exactly");
 }
 
 ClaimResult stationary_lines(const Claim&, const CheckContext&) {
   Symbols y;
   const ex dC = diff(y.C(y.nu, y.f), y.nu);
-  if (!symbolically_zero(dC - y.f / 2 * y.a1() * sin(y.nu))) return erratum("dC/dnu = " + to_string(dC), "");
+  if (!symbolically_zero(dC - y.f / 2 * y.a1() * sin(y.nu))) return erratum("dC/dnu = " + to_string(dC), "", "wrong claim");
   return holds("GiNaC: dC/dnu = (f/2) a_1(xi) sin(nu), zero for f a_1 != 0 exactly at nu = 0, pi");
 }
 
 ClaimResult hamiltonian_energy(const Claim&, const CheckContext&) {
   Symbols y;
   const ex H0 = pow(y.p, 2) / 2 + pow(y.q, 4), U = pow(y.q, 4);  // Eq. (1) inside the well
-  if (!symbolically_zero(H0 - (pow(y.p, 2) / 2 + U))) return erratum("H0 differs from p^2/2 + U", "");
+  if (!symbolically_zero(H0 - (pow(y.p, 2) / 2 + U))) return erratum("H0 differs from p^2/2 + U", "", "wrong claim");
   return holds("GiNaC: H0 - (p^2/2 + U(q)) = 0 for |q| < 1, U from Eq. (1); dH0/dp = p = q'");
 }
 
@@ -116,7 +120,7 @@ ClaimResult energy_of_action(const Claim&, const CheckContext&) {
   Symbols y;
   possymbol action("I");
   const ex energy = pow(action / y.beta, numeric(4, 3));
-  if (!symbolically_zero(y.beta * pow(energy, numeric(3, 4)) - action)) return erratum("E(I) does not invert I(E)", "");
+  if (!symbolically_zero(y.beta * pow(energy, numeric(3, 4)) - action)) return erratum("E(I) does not invert I(E)", "", "wrong claim");
   return holds("GiNaC: inverting Eq. (12), H0 = E = (I/beta)^(4/3) depends on I alone, so H = H0(I) - f q sin(Omega tau)");
 }
 
@@ -125,7 +129,7 @@ ClaimResult angle_frequency(const Claim&, const CheckContext&) {
   // With E = s^4: I = beta s^3 and H0 = s^4, so dH0/dI = (dH0/ds)/(dI/ds).
   const ex dH0_dI = diff(y.xi(), y.s) / diff(y.J(), y.s);
   if (!symbolically_zero(dH0_dI - 4 * y.s / (3 * y.beta)))
-    return erratum("GiNaC: dH0/dI = " + to_string(dH0_dI), "");
+    return erratum("GiNaC: dH0/dI = " + to_string(dH0_dI), "", "wrong claim");
   return holds("GiNaC: theta' = dH0/dI = 4 xi^(1/4)/(3 beta) = omega(xi) of Eq. (13), the frequency of the free orbit");
 }
 
@@ -148,13 +152,13 @@ ClaimResult hamilton_equations_fourier(const Claim&, const CheckContext&) {
   const ex H = H0 + H1;
   const bool first = symbolically_zero(printed_I + diff(H, y.theta));
   const ex second_gap = normal(expand(printed_theta - diff(H, action)));
-  if (!first) return erratum("GiNaC: the first line differs from -dH/dtheta even with m = n", "");
-  if (symbolically_zero(second_gap)) return erratum("the exponents use an unbound index m; with m = n both lines hold", "");
+  if (!first) return erratum("GiNaC: the first line differs from -dH/dtheta even with m = n", "", "wrong claim");
+  if (symbolically_zero(second_gap)) return erratum("the exponents use an unbound index m; with m = n both lines hold", "", "wrong claim");
   return erratum("GiNaC: with m read as n (the exponents use an index m that nothing binds) the first line is exactly "
                      "-dH/dtheta of Eq. (7) with e^{i(n theta - Omega tau)}; the second line minus dH/dI is " +
                      to_string(second_gap) + ": it is nu' = theta' - Omega, not theta'",
                  "I' = (f/2) sum_n n q_n (e^{i(n theta + Omega tau)} - e^{i(n theta - Omega tau)}), theta' = dH0/dI + "
-                 "(i f/2) sum_n dq_n/dI (e^{i(n theta + Omega tau)} - e^{i(n theta - Omega tau)}), and nu' = theta' - Omega");
+                 "(i f/2) sum_n dq_n/dI (e^{i(n theta + Omega tau)} - e^{i(n theta - Omega tau)}), and nu' = theta' - Omega", "typo");
 }
 
 // Eq. (10): keep the terms of Eq. (9) (n = +-1) that do not oscillate in tau
@@ -175,14 +179,58 @@ ClaimResult slow_flow_average(const Claim&, const CheckContext&) {
   const ex J_dot = -y.f / 2 * (q1 * X + q1bar / X);
   const ex nu_wave = -GiNaC::I * y.f / 2 * (dq1 * X - dq1bar / X);
   if (!symbolically_zero(average(I_dot) - J_dot) || !symbolically_zero(average(theta_wave) - nu_wave))
-    return erratum("GiNaC: the tau-average of (9) is J' = " + to_string(average(I_dot)), "");
+    return erratum("GiNaC: the tau-average of (9) is J' = " + to_string(average(I_dot)), "", "wrong claim");
   return holds("GiNaC: with theta = nu + Omega tau, the tau-independent part of (9) (n = +-1, q_-1 = conj(q_1)) is "
                "exactly (10): J' = -(f/2)(q_1 e^{i nu} + conj(q_1) e^{-i nu}) and the forcing part of nu'");
+}
+
+// Sec. 2: Eq. (2) is Newton's law in the potential of Eq. (1).
+ClaimResult eom_from_potential(const Claim&, const CheckContext&) {
+  Symbols y;
+  const ex U = pow(y.q, 4);  // Eq. (1) inside the well
+  const ex lhs_minus_rhs = -diff(U, y.q) + y.f * cos(y.Omega * y.tau) - (-4 * pow(y.q, 3) + y.f * cos(y.Omega * y.tau));
+  if (!symbolically_zero(lhs_minus_rhs)) return erratum("-U'(q) differs from -4 q^3", "", "wrong claim");
+  return holds("GiNaC: q'' = -dU/dq + f cos(Omega tau) with U = q^4 (Eq. (1), |q| < 1) is q'' + 4 q^3 = f cos(Omega tau)");
+}
+
+// Fig. 1: free motion at energy E < 1 turns at |q| = E^(1/4) < 1.
+ClaimResult bounded_below_one(const Claim&, const CheckContext&) {
+  Symbols y;
+  const ex turning = pow(y.E, numeric(1, 4));
+  if (!symbolically_zero(pow(turning, 4) - y.E)) return erratum("U(E^(1/4)) != E", "", "wrong claim");
+  return holds("GiNaC: the free particle of energy E turns where U(q) = q^4 = E, at |q| = E^(1/4), which is < 1 "
+               "exactly when E < 1; at E >= 1 it reaches the truncation |q| = 1, where U = 1 (escape, Eq. (3))");
+}
+
+// Sec. 3: q_1 = -i a_1/2, the e^{i theta} coefficient of a_1 sin(theta).
+ClaimResult first_coefficient_relation(const Claim&, const CheckContext&) {
+  Symbols y;
+  symbol X("X"), a1("a1");  // X = e^{i theta}
+  const ex q = a1 * (X - 1 / X) / (2 * I);  // a_1 sin(theta)
+  const ex q1 = expand(q * X).coeff(X, 2);  // coefficient of X^1 in q
+  if (!symbolically_zero(q1 + I * a1 / 2)) return erratum("GiNaC: q_1 = " + to_string(q1), "", "wrong claim");
+  return holds("GiNaC: a_1 sin(theta) = a_1 (e^{i theta} - e^{-i theta})/(2i) has e^{i theta} coefficient q_1 = " +
+               to_string(q1) + " = -i a_1/2, and q_-1 = conj(q_1)");
+}
+
+// Sec. 8: the reduced resonance manifold lives on a cylinder.
+ClaimResult cylindrical_manifold(const Claim& c, const CheckContext&) {
+  Symbols y;
+  const Claim& rm = referenced(c, "eq17-resonance-manifold");
+  const ex C = printed_closed_form(rm, y);
+  const ex shifted = C.subs(y.nu == y.nu + 2 * Pi).subs(cos(wild(0) + 2 * Pi) == cos(wild(0)));
+  if (!symbolically_zero(shifted - C)) return erratum("C(nu + 2 pi) != C(nu)", "", "wrong claim");
+  return holds("GiNaC: the printed Eq. (17) depends on nu only through cos(nu), so C(nu + 2 pi, xi) = C(nu, xi): the "
+               "phase space of the slow flow is the cylinder (nu mod 2 pi) x xi");
 }
 
 }  // namespace
 
 void add_model_equation_checks(CheckTable& table) {
+  table["eom_from_potential"] = eom_from_potential;
+  table["bounded_below_one"] = bounded_below_one;
+  table["first_coefficient_relation"] = first_coefficient_relation;
+  table["cylindrical_manifold"] = cylindrical_manifold;
   table["hamiltonian_energy"] = hamiltonian_energy;
   table["energy_of_action"] = energy_of_action;
   table["angle_frequency"] = angle_frequency;

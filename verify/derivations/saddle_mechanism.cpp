@@ -32,28 +32,28 @@ ClaimResult saddle_energy_check(const Claim& c, const CheckContext& context) {
   const ex at_saddle = sys.second.subs(y.s == 2 * y.beta * y.Omega / 3);
   const ex numerator = numer(sys.second);
   if (!symbolically_zero(at_saddle) || numerator.degree(y.s) != 1)
-    return erratum("GiNaC: eliminating f from (19) leaves " + to_string(sys.second), "");
+    return erratum("GiNaC: eliminating f from (19) leaves " + to_string(sys.second), "", "wrong claim");
   PrecisionScope scope(bits_for_digits(context.digits));
   const WellParameters w = well_parameters();
-  const Interval Omega = ExactDecimal::parse("1.184")->to_interval();
+  const Interval Omega = decimal_interval(c, c.Omega);
   const Interval numeric_xi = saddle_by_root_of_system19(Omega, w).first;
   const long agree = agreement_digits(numeric_xi, saddle_energy(Omega, w.beta), context.digits);
   const ex root = lsolve(numerator == 0, y.s);
   return compare_closed_form(c, y, pow(root, 4),
                              "GiNaC: eliminating f (linear) from (19) leaves a numerator of degree 1 in "
                                  "s = xi^(1/4), whose only root is s = " + to_string(root) +
-                                 ", i.e. xi_s = (2 beta/3)^4 Omega^4; at Omega = 1.184 a certified root of (19) agrees with Eq. (20) to " +
+                                 ", i.e. xi_s = (2 beta/3)^4 Omega^4; at Omega = " + c.Omega + " a certified root of (19) agrees with Eq. (20) to " +
                                  std::to_string(agree) + " digits",
                              context.digits);
 }
 
-ClaimResult saddle_system(const Claim&, const CheckContext&) {
+ClaimResult saddle_system(const Claim& c, const CheckContext&) {
   Symbols y;
   const ex C = y.C(Pi, y.f);
-  const ex printed_C = y.xi() + y.f / 2 * y.a1() - y.Omega * y.J();
+  const ex printed_C = printed_condition(c, y);
   const ex printed_dC = 1 + y.f / 2 * y.d_dxi(y.a1()) - y.Omega * y.d_dxi(y.J());
   if (!symbolically_zero(C - printed_C) || !symbolically_zero(y.d_dxi(C) - printed_dC))
-    return erratum("GiNaC: C(pi, xi) or its xi-derivative differs from (19)", "");
+    return erratum("GiNaC: C(pi, xi) or its xi-derivative differs from (19)", "", "wrong claim");
   return holds("GiNaC: Eq. (17) at nu = pi (cos(pi) = -1) and its xi-derivative are exactly the two lines of (19)");
 }
 
@@ -72,7 +72,7 @@ ClaimResult saddle_type(const Claim&, const CheckContext&) {
   if (!symbolically_zero(c_nx) || !symbolically_zero(scaled - pow(y.beta * y.Omega, 3) / 18))
     return erratum("GiNaC: Hessian at the stationary point: C_nunu = " + to_string(c_nn_at) + ", C_xixi = " +
                        to_string(c_xx_at),
-                   "");
+                   "", "wrong claim");
   return holds("GiNaC: at nu = pi, xi = xi_s, f = f_s: C_nunu = " + to_string(c_nn_at) +
                " < 0, C_nuxi = 0, C_xixi = (beta Omega)^3 / (18 s^7) > 0: the Hessian determinant is negative, a saddle");
 }
@@ -82,7 +82,7 @@ ClaimResult saddle_vanishing_frequency(const Claim& c, const CheckContext&) {
   // xi_s = 1 <=> (2 beta Omega / 3)^4 = 1 <=> 2 beta Omega / 3 = 1 for Omega > 0.
   const ex Omega_hat = lsolve(2 * y.beta * y.Omega / 3 == 1, y.Omega);
   if (!symbolically_zero((pow(2 * y.beta / 3, 4) * pow(y.Omega, 4)).subs(y.Omega == Omega_hat) - 1))
-    return erratum("xi_s(Omega_hat) != 1", "");
+    return erratum("xi_s(Omega_hat) != 1", "", "wrong claim");
   return compare_closed_form(c, y, Omega_hat,
                              "GiNaC: xi_s(3/(2 beta)) = 1, and xi_s is increasing in Omega > 0, so Omega_hat = "
                              "3/(2 beta) is the only positive solution");
@@ -95,15 +95,15 @@ ClaimResult saddle_amplitude(const Claim& c, const CheckContext& context) {
   const ex f_at = normal(sys.f_solved.subs(y.s == s_c));
   const ex middle = 2 / y.a1() * (y.Omega * y.J() - y.xi());
   if (!symbolically_zero(middle.subs(y.s == s_c) - f_at))
-    return erratum("GiNaC: the middle form of (22) differs from f at xi_s: " + to_string(f_at), "");
+    return erratum("GiNaC: the middle form of (22) differs from f at xi_s: " + to_string(f_at), "", "wrong claim");
   PrecisionScope scope(bits_for_digits(context.digits));
   const WellParameters w = well_parameters();
-  const Interval Omega = ExactDecimal::parse("1.184")->to_interval();
+  const Interval Omega = decimal_interval(c, c.Omega);
   const long agree = agreement_digits(saddle_by_root_of_system19(Omega, w).second,
                                       critical_amplitude_saddle(Omega, w.beta, w.alpha), context.digits);
   return compare_closed_form(c, y, f_at,
                              "GiNaC: (2/a_1(xi_s))(Omega J(xi_s) - xi_s) = 8 beta^3 Omega^3/(27 alpha) exactly; at "
-                             "Omega = 1.184 the certified root of (19) agrees with Eq. (22) to " +
+                             "Omega = " + c.Omega + " the certified root of (19) agrees with Eq. (22) to " +
                                  std::to_string(agree) + " digits",
                              context.digits);
 }
@@ -120,7 +120,7 @@ ClaimResult saddle_independent_of_energy(const Claim&, const CheckContext&) {
   System19 sys;
   const ex f_at = normal(sys.f_solved.subs(sys.y.s == 2 * sys.y.beta * sys.y.Omega / 3));
   possymbol xi_tilde("xi_tilde");
-  if (f_at.has(xi_tilde) || f_at.has(sys.y.s)) return erratum("f_s depends on the energy level", "");
+  if (f_at.has(xi_tilde) || f_at.has(sys.y.s)) return erratum("f_s depends on the energy level", "", "wrong claim");
   return holds("GiNaC: f_s = " + to_string(f_at) + " involves Omega, beta and alpha only: system (19) fixes the "
                "saddle's energy, so no xi_tilde enters");
 }

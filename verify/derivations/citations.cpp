@@ -1,0 +1,137 @@
+// Cross-references: "substituting Eq. (a) into Eq. (b) yields Eq. (c)",
+// "solving Eq. (a) yields Eq. (c)", re-derived with GiNaC from exactly the
+// printed forms of the cited records. A citation that does not derive its
+// claim is a `wrong citation`; the catalogue is searched for the equations
+// that do.
+#include <ginac/ginac.h>
+
+#include "check_support.hpp"
+
+namespace qwell::verify {
+
+using namespace GiNaC;
+
+namespace {
+
+bool has_form(const Claim& c) { return !c.closed_form.empty() || !c.condition.empty(); }
+
+// What a record gives for the symbol it defines: its closed form, or its
+// printed condition solved for that symbol (it is linear in f).
+ex given_value(const Claim& c, const Symbols& y) {
+  if (!c.closed_form.empty()) return printed_closed_form(c, y);
+  return lsolve(printed_condition(c, y) == 0, GiNaC::ex_to<symbol>(defined_symbol(c, y)));
+}
+
+// Substituting record `a` (defines X = value) into record `b`: b's value with
+// X replaced. xi enters the forms as s^4, so xi = v becomes s = v^(1/4).
+ex substituted(const Claim& a, const Claim& b, const Symbols& y) {
+  const ex value = given_value(a, y), into = given_value(b, y);
+  if (a.defines == "xi") return normal(into.subs(y.s == simplify_positive_powers(pow(value, numeric(1, 4)))));
+  return normal(into.subs(defined_symbol(a, y) == value));
+}
+
+bool same(const ex& a, const ex& b) { return symbolically_zero(simplify_positive_powers(a) - simplify_positive_powers(b)); }
+
+std::string cite(const Claim& c) { return c.source; }
+
+// Which pairs of records, substituted, give `target`.
+std::string substitutions_giving(const Claim& target, const Symbols& y) {
+  const ex want = given_value(target, y);
+  std::string found;
+  for (const Claim& a : claims()) {
+    if (a.defines.empty() || !has_form(a) || a.id == target.id) continue;
+    for (const Claim& b : claims()) {
+      if (b.defines.empty() || !has_form(b) || b.id == a.id || b.id == target.id) continue;
+      try {
+        const ex into = given_value(b, y);
+        if (a.defines == "xi" ? !into.has(y.s) : !into.has(defined_symbol(a, y))) continue;
+        if (same(substituted(a, b, y), want))
+          found += (found.empty() ? "" : "; ") + cite(a) + " into " + cite(b) + " (" + a.id + " into " + b.id + ")";
+      } catch (const std::exception&) {
+        // A pair whose forms do not combine is not a candidate.
+      }
+    }
+  }
+  return found;
+}
+
+std::string conditions_giving(const Claim& target, const Symbols& y) {
+  const ex want = given_value(target, y);
+  std::string found;
+  for (const Claim& a : claims()) {
+    if (a.condition.empty() || a.id == target.id) continue;
+    if (same(given_value(a, y), want)) found += (found.empty() ? "" : "; ") + cite(a) + " (" + a.id + ")";
+  }
+  return found;
+}
+
+ClaimResult citation_check(const Claim& c, const CheckContext&) {
+  Symbols y;
+  const Claim& yields = referenced(c, c.yields);
+  std::vector<const Claim*> cited;
+  for (const auto& id : c.cites) cited.push_back(&referenced(c, id));
+  if (c.operation == "substitute") {
+    const Claim &a = *cited[0], &b = *cited[1];
+    const ex into = given_value(b, y);
+    const bool contains = a.defines == "xi" ? into.has(y.s) : into.has(defined_symbol(a, y));
+    const ex result = substituted(a, b, y);
+    const std::string what = "GiNaC: substituting " + cite(a) + " (" + a.defines + " = " + to_string(given_value(a, y)) +
+                             ") into " + cite(b) + " (" + to_string(into) + ")";
+    if (contains && same(result, given_value(yields, y)))
+      return holds(what + " gives " + to_string(result) + ", exactly " + cite(yields));
+    const std::string right = substitutions_giving(yields, y);
+    return erratum(what + (contains ? " gives " + to_string(result) : std::string(" changes nothing: ") + cite(b) +
+                                                                          " does not contain " + a.defines) +
+                       ", not " + cite(yields) + " = " + to_string(given_value(yields, y)),
+                   right.empty() ? "no pair of the catalogue's printed equations gives " + cite(yields) + " by substitution"
+                                 : cite(yields) + " follows by substituting " + right,
+                   "wrong citation");
+  }
+  if (c.operation == "solve") {
+    const Claim& a = *cited[0];
+    const ex solved = given_value(a, y);
+    const std::string what = "GiNaC: solving the printed " + cite(a) + ", " + a.condition + " = 0, for " + a.defines +
+                             " gives " + to_string(solved);
+    if (same(solved, given_value(yields, y)))
+      return holds(what + ", exactly " + cite(yields) + " (the first condition of the system; its second is judged in " +
+                   a.id + ")");
+    const std::string right = conditions_giving(yields, y);
+    return erratum(what + ", not " + cite(yields) + " = " + to_string(given_value(yields, y)),
+                   right.empty() ? "no printed condition of the catalogue solves to " + cite(yields)
+                                 : cite(yields) + " follows by solving " + right,
+                   "wrong citation");
+  }
+  if (c.operation == "equate") {
+    const ex difference = normal(given_value(*cited[0], y) - given_value(*cited[1], y));
+    const ex ratio = normal(difference / printed_closed_form(yields, y));
+    const std::string what = "GiNaC: " + cite(*cited[0]) + " - " + cite(*cited[1]) + " = " + to_string(difference);
+    if (!ratio.is_zero() && !ratio.has(y.Omega) && !ratio.has(y.s) && !ratio.has(y.f))
+      return holds(what + " = (" + to_string(ratio) + ") times the cubic of " + cite(yields) + ": they vanish together");
+    return erratum(what + ", not a multiple of " + cite(yields), "", "wrong citation");
+  }
+  // invert: each cited f = F(xi) rearranged is Eq. (28) with one sign.
+  const ex form = printed_closed_form(yields, y);
+  std::string evidence = "GiNaC:", wrong;
+  for (std::size_t i = 0; i < cited.size(); ++i) {
+    const ex rearranged = y.alpha / 2 * (given_value(*cited[i], y) - y.f);
+    std::string derived;
+    for (int sigma : {+1, -1}) {
+      const ex with_sign = form.subs(y.sigma == sigma);
+      if (symbolically_zero(with_sign - rearranged) || symbolically_zero(with_sign + rearranged))
+        derived = sigma > 0 ? "+" : "-";
+    }
+    if (derived.empty()) return erratum(cite(*cited[i]) + " rearranged is not Eq. (28) with either sign", "", "wrong citation");
+    evidence += std::string(i ? ";" : "") + " (alpha/2)(f from " + cite(*cited[i]) + " - f) = " + to_string(rearranged) +
+                ", Eq. (28) with the " + (derived == "+" ? "plus" : "minus") + " sign";
+    if (derived != c.signs[i])
+      wrong += (wrong.empty() ? "" : "; ") + cite(*cited[i]) + " gives the " + (derived == "+" ? "plus" : "minus") + " sign";
+  }
+  if (wrong.empty()) return holds(evidence);
+  return erratum(evidence, wrong, "sign");
+}
+
+}  // namespace
+
+void add_citation_checks(CheckTable& table) { table["kind:citation"] = citation_check; }
+
+}  // namespace qwell::verify

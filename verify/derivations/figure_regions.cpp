@@ -1,0 +1,164 @@
+// Fig. 8 and its description (Secs. 4.3, 5): which region of the (Omega, f)
+// plane is escape and which safe, the curve dividing the MM0 and MMpi
+// regions, the iso-energy lines and the escape level line.
+#include <ginac/ginac.h>
+
+#include <algorithm>
+#include <cstdio>
+
+#include "check_support.hpp"
+#include "qwell/model/constants.hpp"
+#include "qwell/model/envelope.hpp"
+#include "qwell/model/maximal_energy.hpp"
+#include "qwell/model/mechanisms.hpp"
+#include "qwell/model/well_parameters.hpp"
+#include "qwell/precision/certified_root.hpp"
+#include "qwell/precision/interval_ops.hpp"
+#include "qwell/precision/working_precision.hpp"
+
+namespace qwell::verify {
+
+using namespace GiNaC;
+
+namespace {
+
+// A colour of a figure named as a region: the region's energy must be the
+// one the text gives, and no earlier record may give that colour to the
+// other, disjoint, region.
+ClaimResult region_statement(const Claim& c, const CheckContext& context) {
+  PrecisionScope scope(bits_for_digits(context.digits));
+  const WellParameters w = well_parameters();
+  long escape = 0, safe = 0, energy_right = 0;
+  for (const Interval& Omega : range_grid(c, c.Omega_range, 8)) {
+    const Interval f_esc = escape_amplitude(Omega, w).f;
+    for (const Interval& f : range_grid(c, c.f_range, 8)) {
+      const bool above = certified_compare(f, f_esc, "f against the escape envelope") > 0;
+      const MaximalEnergy m = maximal_transient_energy(Omega, f, w);
+      ++(above ? escape : safe);
+      // The region the record names, and whether xi_tilde there is as stated.
+      if (above != (c.region == "escape")) continue;
+      const bool is_one = m.escaped;
+      energy_right += (is_one == (c.energy == "1")) ? 1 : 0;
+    }
+  }
+  const long in_region = c.region == "escape" ? escape : safe;
+  const std::string grid = "on an 8 x 8 grid of Omega in [" + c.Omega_range[0] + ", " + c.Omega_range[1] + "], f in [" +
+                           c.f_range[0] + ", " + c.f_range[1] + "]: " + std::to_string(escape) +
+                           " points above the escape envelope (escape basin), " + std::to_string(safe) +
+                           " below (safe basin)";
+  const std::string energy_text = c.energy == "1" ? "xi_tilde = 1" : "xi_tilde < 1";
+  if (in_region == 0) throw std::runtime_error("no grid point lies in the " + c.region + " region");
+  if (energy_right != in_region)
+    return erratum(grid + "; " + energy_text + " at only " + std::to_string(energy_right) + " of the " +
+                       std::to_string(in_region) + " points of the " + c.region + " basin",
+                   std::string("the escape basin (above the envelope) has xi_tilde = 1, the safe basin xi_tilde < 1"),
+                   "wrong claim", context.digits);
+  for (const Claim& other : claims()) {
+    if (other.id == c.id) break;  // earlier records only
+    if (other.kind != "region" || other.figure != c.figure || other.colour != c.colour || other.region == c.region) continue;
+    return erratum(other.source + " (" + other.id + ") gives the " + c.colour + " of " + c.figure + " to the " +
+                       other.region + " region; " + grid + ", disjoint, with " + energy_text + " throughout the " +
+                       c.region + " basin, so one colour cannot mark both (the text contradicts itself; which colour "
+                       "the figure shows cannot be read from the text)",
+                   "the " + c.region + " basin (" + energy_text + ") is the complement of the " + c.colour + " " +
+                       other.region + " region of " + other.source,
+                   "wrong claim", context.digits);
+  }
+  return holds(grid + "; " + energy_text + " at every point of the " + c.region + " basin, as the text gives for the " +
+                   c.colour + " region",
+               context.digits);
+}
+
+std::string fmt_ratio(double x) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.2f", x);
+  return buffer;
+}
+
+// Fig. 8: f_s(Omega) divides the plane into the MM0 and MMpi regions, with
+// a jump of xi_tilde across it.
+ClaimResult mechanism_boundary(const Claim&, const CheckContext& context) {
+  PrecisionScope scope(bits_for_digits(context.digits));
+  const WellParameters w = well_parameters();
+  double smallest = 0, largest = 0;
+  for (int k = 1; k <= 8; ++k) {
+    const Interval Omega = rational(k, 5);  // 0.2 ... 1.6
+    const Interval f_s = critical_amplitude_saddle(Omega, w.beta, w.alpha);
+    const MaximalEnergy above = maximal_transient_energy(Omega, f_s * rational(1001, 1000), w);
+    const MaximalEnergy below = maximal_transient_energy(Omega, f_s * rational(999, 1000), w);
+    if (above.mechanism != Mechanism::maximum_zero || below.mechanism != Mechanism::maximum_pi)
+      return erratum("at Omega = " + show(Omega, 3) + " the mechanisms across f_s are " + mechanism_name(below.mechanism) +
+                         " / " + mechanism_name(above.mechanism),
+                     "", "wrong claim", context.digits);
+    // For display only: the ratio is the same wherever both ends are inside
+    // the well (Eq. (28) scales with beta Omega), so it is not compared.
+    const double ratio = to_double(above.xi / below.xi);
+    smallest = k == 1 ? ratio : std::min(smallest, ratio);
+    largest = k == 1 ? ratio : std::max(largest, ratio);
+  }
+  return holds("at Omega = 0.2, 0.4, ..., 1.6 the certified xi_tilde is on the MM0 branch at 1.001 f_s(Omega) and on "
+               "the MMpi branch at 0.999 f_s(Omega), xi_tilde jumping across f_s by a factor between " +
+                   fmt_ratio(smallest) + " and " + fmt_ratio(largest) + ": f_s is the dividing curve",
+               context.digits);
+}
+
+// The real root of t^3 - t^2 - 4/27 (the MM0 root at f = f_s, in units of beta Omega).
+Interval corner_t() {
+  auto g = [](const Interval& t, long) -> Interval { return t * t * (t - 1) - rational(4, 27); };
+  auto dg = [](const Interval& t, long) -> Interval { return t * (3 * t - 2); };
+  return certified_root(g, dg, 1.0, 1.5);
+}
+
+// Fig. 8: the minimum of each iso-energy line is where its MM0 part
+// f_m0(Omega | xi) meets f_s; it moves right with xi and is Omega* at xi = 1.
+ClaimResult isoline_minimum_shift(const Claim&, const CheckContext& context) {
+  Symbols y;
+  realsymbol t("t");  // beta Omega = s / t
+  const ex f_m0 = 2 / y.alpha * (pow(y.s, 3) - y.beta * y.Omega * pow(y.s, 2));
+  const ex f_s = 8 * pow(y.beta * y.Omega, 3) / (27 * y.alpha);
+  const ex meet = normal((f_m0 - f_s).subs(y.Omega == y.s / (t * y.beta)) * y.alpha * pow(t, 3) / (2 * pow(y.s, 3)));
+  if (meet.has(y.s) || meet.has(y.beta) || meet.has(y.alpha))
+    return erratum("GiNaC: f_m0(Omega|xi) = f_s(Omega) depends on more than t: " + to_string(meet), "", "wrong claim");
+  PrecisionScope scope(bits_for_digits(context.digits));
+  const Interval tt = corner_t(), beta = constant_value("beta");
+  const Interval at_one = 1 / (tt * beta);
+  const long agree = agreement_digits(at_one, constant_value("Omega_star"), context.digits);
+  return holds("GiNaC: with beta Omega = xi^(1/4)/t, f_m0(Omega | xi) = f_s(Omega) becomes " + to_string(meet) +
+                   " = 0 for every xi, so the corner of the iso-energy line xi (descending f_m0 to its left, the "
+                   "increasing f_s to its right) is at Omega_min(xi) = xi^(1/4)/(t beta), t = " + show(tt, 10) +
+                   ": it moves right as xi grows; at xi = 1 it is 1/(t beta) = " + show(at_one, 10) +
+                   ", agreeing with the certified Omega* to " + std::to_string(agree) + " digits",
+               context.digits);
+}
+
+// Fig. 8's caption: the level line xi_tilde = 1 is the escape curve.
+ClaimResult escape_level_line(const Claim&, const CheckContext& context) {
+  PrecisionScope scope(bits_for_digits(context.digits));
+  const WellParameters w = well_parameters();
+  long n = 0;
+  for (int k = 1; k <= 12; ++k) {
+    const Interval Omega = rational(k, 5);  // 0.2 ... 2.4
+    const Interval f_esc = escape_amplitude(Omega, w).f;
+    const bool below = !maximal_transient_energy(Omega, f_esc * rational(999, 1000), w).escaped;
+    const bool above = maximal_transient_energy(Omega, f_esc * rational(1001, 1000), w).escaped;
+    if (!below || !above)
+      return erratum("at Omega = " + show(Omega, 3) + " the level xi_tilde = 1 does not begin at the envelope", "",
+                     "wrong claim", context.digits);
+    ++n;
+  }
+  return holds("at " + std::to_string(n) + " frequencies Omega = 0.2, 0.4, ..., 2.4 the certified xi_tilde(Omega, f) is "
+               "below 1 at 0.999 f_esc(Omega) and equal to 1 at 1.001 f_esc(Omega): the level set xi_tilde = 1 starts "
+               "exactly at the escape envelope",
+               context.digits);
+}
+
+}  // namespace
+
+void add_figure_region_checks(CheckTable& table) {
+  table["kind:region"] = region_statement;
+  table["mechanism_boundary"] = mechanism_boundary;
+  table["isoline_minimum_shift"] = isoline_minimum_shift;
+  table["escape_level_line"] = escape_level_line;
+}
+
+}  // namespace qwell::verify
