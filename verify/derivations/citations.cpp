@@ -80,8 +80,9 @@ ClaimResult citation_check(const Claim& c, const CheckContext&) {
     if (contains && same(result, given_value(yields, y)))
       return holds(what + " gives " + to_string(result) + ", exactly " + cite(yields));
     const std::string right = substitutions_giving(yields, y);
-    return erratum(what + (contains ? " gives " + to_string(result) : std::string(" changes nothing: ") + cite(b) +
-                                                                          " does not contain " + a.defines) +
+    return erratum(what + (contains ? " gives " + to_string(result)
+                                    : " changes nothing (" + cite(b) + " does not contain " + a.defines + "): it stays " +
+                                          to_string(result)) +
                        ", not " + cite(yields) + " = " + to_string(given_value(yields, y)),
                    right.empty() ? "no pair of the catalogue's printed equations gives " + cite(yields) + " by substitution"
                                  : cite(yields) + " follows by substituting " + right,

@@ -56,12 +56,12 @@ ClaimResult region_statement(const Claim& c, const CheckContext& context) {
   for (const Claim& other : claims()) {
     if (other.id == c.id) break;  // earlier records only
     if (other.kind != "region" || other.figure != c.figure || other.colour != c.colour || other.region == c.region) continue;
-    return erratum(other.source + " (" + other.id + ") gives the " + c.colour + " of " + c.figure + " to the " +
+    return erratum(other.section + " (" + other.id + ") gives the " + c.colour + " of " + c.figure + " to the " +
                        other.region + " region; " + grid + ", disjoint, with " + energy_text + " throughout the " +
                        c.region + " basin, so one colour cannot mark both (the text contradicts itself; which colour "
                        "the figure shows cannot be read from the text)",
                    "the " + c.region + " basin (" + energy_text + ") is the complement of the " + c.colour + " " +
-                       other.region + " region of " + other.source,
+                       other.region + " region of " + other.figure + " as " + other.section + " describes it",
                    "wrong claim", context.digits);
   }
   return holds(grid + "; " + energy_text + " at every point of the " + c.region + " basin, as the text gives for the " +

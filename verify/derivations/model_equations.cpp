@@ -213,6 +213,15 @@ ClaimResult first_coefficient_relation(const Claim&, const CheckContext&) {
                to_string(q1) + " = -i a_1/2, and q_-1 = conj(q_1)");
 }
 
+// Sec. 3: zero initial conditions put the LPT on the level C = 0.
+ClaimResult lpt_zero_level(const Claim& c, const CheckContext&) {
+  Symbols y;
+  const ex C = printed_closed_form(referenced(c, "eq17-resonance-manifold"), y);
+  if (!symbolically_zero(C.subs(y.s == 0))) return erratum("C(nu, 0) = " + to_string(C.subs(y.s == 0)), "", "wrong claim");
+  return holds("GiNaC: the printed Eq. (17) at xi = 0 (rest at the bottom, H0 = 0) is 0 for every nu, and C is conserved "
+               "by the slow flow (eq11-first-integral), so the trajectory from rest stays on C(nu, xi) = 0");
+}
+
 // Sec. 8: the reduced resonance manifold lives on a cylinder.
 ClaimResult cylindrical_manifold(const Claim& c, const CheckContext&) {
   Symbols y;
@@ -231,6 +240,7 @@ void add_model_equation_checks(CheckTable& table) {
   table["bounded_below_one"] = bounded_below_one;
   table["first_coefficient_relation"] = first_coefficient_relation;
   table["cylindrical_manifold"] = cylindrical_manifold;
+  table["lpt_zero_level"] = lpt_zero_level;
   table["hamiltonian_energy"] = hamiltonian_energy;
   table["energy_of_action"] = energy_of_action;
   table["angle_frequency"] = angle_frequency;

@@ -36,10 +36,17 @@ std::string symbolic_structure(const Claim& c) {
     // At f = f_s(Omega), in t = s / (beta Omega): Omega drops out.
     realsymbol t("t");
     const ex f_s = 8 * pow(y.beta * y.Omega, 3) / (27 * y.alpha);
-    const ex in_t = normal(g.subs(y.f == f_s).subs(y.s == t * y.beta * y.Omega) / pow(y.beta * y.Omega, 3));
+    const ex in_t = expand(normal(g.subs(y.f == f_s).subs(y.s == t * y.beta * y.Omega) / pow(y.beta * y.Omega, 3)));
+    std::string factored;
+    if (c.line == "pi") {
+      // The saddle t = 2/3 (Eq. (20)) is a root; the quotient holds the other two.
+      const ex saddle = t - numeric(2, 3);
+      if (!rem(in_t, saddle, t).is_zero()) throw std::runtime_error("t = 2/3 is not a stationary point at f = f_s");
+      factored = " = (t - 2/3)(" + to_string(quo(in_t, saddle, t)) + ")";
+    }
     return "GiNaC: at f = f_s(Omega), in t = xi^(1/4)/(beta Omega), dC/dxi = 0 on nu = " + c.line + " reads " +
-           to_string(in_t) + " = " + to_string(factor(in_t)) + " (factored), the same for every Omega" +
-           (c.line == "pi" ? ": roots t = 2/3 (xi_s, Eq. (20)) and t = (1 + sqrt33)/24" : ": one positive root");
+           to_string(in_t) + factored + " = 0, the same for every Omega" +
+           (c.line == "pi" ? ": positive roots t = 2/3 (xi_s, Eq. (20)) and t = (1 + sqrt33)/24" : ": one positive root");
   }
   const ex b = -numeric(3, 4) * y.beta * y.Omega, d = sign * y.f * y.alpha / 8;
   const ex discriminant = factor(normal(-4 * pow(b, 3) * d - 27 * pow(d, 2)));
