@@ -264,6 +264,27 @@ TEST(ProseChecks, EnvelopeSegmentsAndEqualities) {
   EXPECT_EQ(verdict_of(injective), Verdict::erratum);
 }
 
+TEST(ProseChecks, ATypoInAPrintedFormDoesNotPassSilently) {
+  // The derivations read these printed forms from their records.
+  struct Typo {
+    const char* id;
+    std::string Claim::*field;
+    const char* text;
+  };
+  for (const Typo& t : std::vector<Typo>{
+           {"eq17-resonance-manifold", &Claim::closed_form, "xi - f/2*alpha*xi^(1/4)*cos(nu) - Omega*beta*xi^(1/4)"},
+           {"eq19-saddle-system", &Claim::condition, "xi - f/2*alpha*xi^(1/4) - Omega*beta*xi^(3/4)"},
+           {"eq24-mm0-conditions", &Claim::condition, "xi - f/2*alpha*xi^(1/4) + Omega*beta*xi^(3/4)"},
+           {"eq31-cardano", &Claim::closed_form, "3/beta*((1+sqrt(2))^(1/3)/2 + 1/(2*(1+sqrt(2))^(1/3)))"}}) {
+    Claim c = claim(t.id);
+    const Verdict before = verdict_of(c);
+    c.*t.field = t.text;
+    const ClaimResult r = check_claim(c, kContext);
+    EXPECT_EQ(r.verdict, Verdict::erratum) << t.id << ": " << r.evidence;
+    EXPECT_TRUE(before == Verdict::holds || r.evidence != check_claim(claim(t.id), kContext).evidence) << t.id;
+  }
+}
+
 TEST(ProseChecks, SameAsLinksOnlyErrata) {
   const auto& all = claims();
   // The two records of one slip, run together: both errata, counted once.

@@ -21,24 +21,45 @@ ClaimResult coexistence_cubic(const Claim& c, const CheckContext&) {
                              "GiNaC: (alpha/2)(f_m0 - f_s) = -((4 beta^3/27) Omega^3 + beta Omega - 1) exactly");
 }
 
-ClaimResult coexistence_cardano(const Claim&, const CheckContext& context) {
+// The printed Cardano value of Omega* (this record) put into the printed
+// cubic of Eq. (31) (eq31-cubic): with c = cbrt(1 + sqrt2), sqrt2 = c^3 - 1,
+// the result must vanish modulo c's minimal polynomial c^6 - 2 c^3 - 1.
+ClaimResult coexistence_cardano(const Claim& record, const CheckContext& context) {
   Symbols y;
-  symbol c("c");  // c = cbrt(1 + sqrt2), a root of (c^3 - 1)^2 = 2
-  const ex y_of_c = c / 2 - 1 / (2 * c);
-  // With beta Omega = 3y the cubic of Eq. (31) is 4 y^3 + 3 y - 1.
-  const ex cubic = 4 * pow(3 * y_of_c, 3) / 27 + 3 * y_of_c - 1;
-  const ex reduced = rem(expand(numer(normal(cubic))), pow(c, 6) - 2 * pow(c, 3) - 1, c);
+  symbol c("c");
+  const ex Omega_star = printed_closed_form(record, y);
+  const ex cubic = printed_closed_form(referenced(record, "eq31-cubic"), y);
+  const ex at_root = expand(cubic.subs(y.Omega == Omega_star));
+  const ex in_c = at_root.subs(pow(1 + sqrt(ex(2)), numeric(1, 3)) == c, subs_options::algebraic)
+                      .subs(sqrt(ex(2)) == pow(c, 3) - 1);
+  if (in_c.has(sqrt(ex(2))) || in_c.has(y.beta))
+    return erratum("GiNaC: the printed Cardano value does not reduce to a rational function of cbrt(1+sqrt2): " +
+                       to_string(in_c),
+                   "", "typo");
+  ex reduced;
+  try {
+    reduced = rem(expand(numer(normal(in_c))), pow(c, 6) - 2 * pow(c, 3) - 1, c);
+  } catch (const std::exception&) {
+    return erratum("GiNaC: the printed Cardano value puts the cubic at " + to_string(normal(in_c)) +
+                       ", not a polynomial in c = cbrt(1+sqrt2)",
+                   "", "typo");
+  }
   if (!reduced.is_zero())
-    return erratum("GiNaC: the Cardano value leaves the remainder " + to_string(reduced), "", "wrong claim");
+    return erratum("GiNaC: the printed Cardano value leaves the cubic at " + to_string(reduced) +
+                       " modulo c^6 - 2c^3 - 1, c = cbrt(1+sqrt2)",
+                   "", "typo");
+  symbol third("y");  // beta Omega / 3
+  const ex cubic_in_y = normal(cubic.subs(y.Omega == 3 * third / y.beta));
   // Numerically: the certified Cardano form and the certified root of
   // f_m0 = f_s agree (the Omega_star routes).
   PrecisionScope scope(bits_for_digits(context.digits));
   ConstantEngine& engine = shared_engine(context.digits);
   const long agree = agreement_digits(engine.route("Omega_star", "cardano"), engine.route("Omega_star", "root"),
                                       context.digits);
-  return holds("GiNaC: with beta Omega = 3y the cubic is 4y^3 + 3y - 1, strictly increasing (one real root); "
-               "y = c/2 - 1/(2c) makes it " + to_string(normal(cubic)) +
-               ", which reduces to 0 modulo the minimal polynomial c^6 - 2c^3 - 1 of c = cbrt(1+sqrt2); the "
+  return holds("GiNaC: with beta Omega = 3y the printed cubic is " + to_string(cubic_in_y) +
+               ", strictly increasing (one real root); the printed Cardano value, with "
+               "c = cbrt(1+sqrt2) and sqrt2 = c^3 - 1, makes it " + to_string(normal(in_c)) +
+               ", which reduces to 0 modulo the minimal polynomial c^6 - 2c^3 - 1; the "
                "certified Cardano value and the certified root of f_m0 = f_s agree to " + std::to_string(agree) +
                " digits",
                context.digits);
