@@ -31,7 +31,7 @@ ClaimResult action_definition(const Claim&, const CheckContext& context) {
                digits);
 }
 
-ClaimResult action_law(const Claim&, const CheckContext& context) {
+ClaimResult action_law(const Claim& c, const CheckContext& context) {
   Symbols y;
   // (A.1) with q = E^(1/4) u: the integrand times dq/du, squared (both sides
   // are positive), equals 2 E^(3/2) (1 - u^4).
@@ -39,13 +39,15 @@ ClaimResult action_law(const Claim&, const CheckContext& context) {
   if (!symbolically_zero(pow(integrand, 2) - 2 * pow(y.E, numeric(3, 2)) * (1 - pow(y.u, 4))))
     return erratum("the substitution q = E^(1/4) u does not give sqrt2 E^(3/4) sqrt(1-u^4)", "", "wrong claim");
   // int_0^1 sqrt(1-u^4) du = sqrt2 K(1/sqrt2) / 3, so I(E) = (4/(2 pi)) sqrt2 E^(3/4) * that.
-  const ex action = numeric(4) / (2 * Pi) * sqrt(ex(2)) * sqrt(ex(2)) * y.K / 3;
-  if (!symbolically_zero(action - 4 * y.K / (3 * Pi))) return erratum("coefficient mismatch", "", "wrong claim");
+  const ex action = numeric(4) / (2 * Pi) * sqrt(ex(2)) * sqrt(ex(2)) * y.K / 3 * y.xi() / y.s;  // times xi^(3/4)
   const auto [agree, digits] = action_quadrature_agreement(context);
-  return holds("GiNaC: with q = E^(1/4) u, I(E) = (2 sqrt2/pi) E^(3/4) int_0^1 sqrt(1-u^4) du = 4K/(3 pi) E^(3/4) "
-               "using int_0^1 sqrt(1-u^4) du = sqrt2 K(1/sqrt2)/3; tanh-sinh quadrature of (A.1) agrees with "
-               "4 K(1/sqrt2)/(3 pi) to " + std::to_string(agree) + " digits",
-               digits);
+  // Against the printed J(xi) of Eq. (12), with beta written out.
+  return compare_closed_form(c, y, action,
+                             "GiNaC: with q = E^(1/4) u, I(E) = (2 sqrt2/pi) E^(3/4) int_0^1 sqrt(1-u^4) du = "
+                             "4K/(3 pi) E^(3/4) using int_0^1 sqrt(1-u^4) du = sqrt2 K(1/sqrt2)/3, the printed "
+                             "Eq. (12) exactly; tanh-sinh quadrature of (A.1) agrees with 4 K(1/sqrt2)/(3 pi) to " +
+                                 std::to_string(agree) + " digits",
+                             digits);
 }
 
 ClaimResult frequency_law(const Claim& c, const CheckContext&) {
