@@ -33,6 +33,8 @@ add_test(NAME installed_package_is_usable
 
 qwell_test(test_check test_check.cpp)
 add_dependencies(test_check qwell_cli)
+qwell_test(test_tables_atomic test_tables_atomic.cpp)
+add_dependencies(test_tables_atomic qwell_cli)
 
 # The example implementation in another language, checked as a maintainer
 # would in their CI: a correct run passes, a perturbed one fails.

@@ -2,9 +2,13 @@
 
 #include <fmt/format.h>
 
+#include <sys/stat.h>
+
 #include <fstream>
 #include <iostream>
+#include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 
 #include "catalogue.hpp"
 #include "common.hpp"
@@ -15,31 +19,38 @@
 namespace qwell::cli {
 
 void setup_check(CLI::App& app, CheckOptions& options) {
-  app.add_option("file", options.file, "CSV (expr,value or a qwell table layout) or JSON [{expr, value}]")->required();
-  app.add_option("--rel-tol", options.rel_tol, "pass when the relative error is at most X");
-  app.add_option("--abs-tol", options.abs_tol, "pass when the absolute error is at most X");
-  app.add_option("--digits", options.digits, "pass with at least D correct significant digits");
+  app.add_option("file", options.file,
+                 "CSV (expr,value or a qwell table layout) or JSON [{expr, value}]; - reads standard input")
+      ->required();
+  options.rel_tol_option = app.add_option("--rel-tol", options.rel_tol, "pass when the relative error is at most X");
+  options.abs_tol_option = app.add_option("--abs-tol", options.abs_tol, "pass when the absolute error is at most X");
+  options.digits_option = app.add_option("--digits", options.digits, "pass with at least D correct significant digits");
   app.add_option("--format", options.format, "text, json or junit (default text)");
 }
 
 namespace {
 
+bool given(const CLI::Option* option, const std::string& value) {
+  return option ? option->count() > 0 : !value.empty();
+}
+
 Tolerance parse_tolerance(const CheckOptions& o) {
-  const int given = !o.rel_tol.empty() + !o.abs_tol.empty() + !o.digits.empty();
-  if (given > 1) throw UsageError("give at most one of --rel-tol, --abs-tol, --digits");
+  const bool rel = given(o.rel_tol_option, o.rel_tol), abs = given(o.abs_tol_option, o.abs_tol),
+             digits = given(o.digits_option, o.digits);
+  if (rel + abs + digits > 1) throw UsageError("give at most one of --rel-tol, --abs-tol, --digits");
   Tolerance t;
   auto bound = [](const std::string& option, const std::string& text) {
     auto d = ExactDecimal::parse(text);
     if (!d || d->negative()) throw UsageError(option + ": expected a non-negative decimal such as 1e-12, got '" + text + "'");
     return text;
   };
-  if (!o.rel_tol.empty()) {
+  if (rel) {
     t.kind = Tolerance::Kind::relative;
     t.bound = bound("--rel-tol", o.rel_tol);
-  } else if (!o.abs_tol.empty()) {
+  } else if (abs) {
     t.kind = Tolerance::Kind::absolute;
     t.bound = bound("--abs-tol", o.abs_tol);
-  } else if (!o.digits.empty()) {
+  } else if (digits) {
     t.kind = Tolerance::Kind::digits;
     t.digits = parse_digits(o.digits);
   }
@@ -60,56 +71,77 @@ std::string xml(const std::string& s) {
   return out;
 }
 
-std::ifstream open(const std::string& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw UsageError("cannot read '" + file + "'");
-  return in;
+// Where the rows come from. A regular file is read twice: validated whole
+// first (unusable input: exit 2, nothing printed), then checked. Standard
+// input and other non-seekable files (pipes, FIFOs) are read once, validating
+// and checking each record as it arrives.
+struct Source {
+  Source() = default;
+  Source(Source&&) = default;
+  Source& operator=(Source&&) = default;
+  std::string name;  // for file:line
+  bool one_pass = false;
+  // A fresh stream from the start of a regular file; standard input once.
+  std::istream& open() {
+    if (name == "stdin") {
+      std::ios::sync_with_stdio(false);  // buffered reads from the pipe
+      return std::cin;
+    }
+    file_ = std::make_unique<std::ifstream>(name, std::ios::binary);
+    if (!*file_) throw UsageError("cannot read '" + name + "'");
+    return *file_;
+  }
+
+ private:
+  std::unique_ptr<std::ifstream> file_;
+};
+
+Source source_of(const std::string& file) {
+  Source s;
+  if (file == "-") {
+    s.name = "stdin";
+    s.one_pass = true;
+    return s;
+  }
+  s.name = file;
+  struct stat st {};
+  if (::stat(file.c_str(), &st) != 0) throw UsageError("cannot read '" + file + "'");
+  if (S_ISDIR(st.st_mode)) throw UsageError("'" + file + "' is a folder; expected a CSV or JSON file");
+  s.one_pass = !S_ISREG(st.st_mode);
+  return s;
 }
 
-}  // namespace
+// The report, streamed in the chosen format. finish() always completes the
+// document, also when checking stops at an input or internal error, so a
+// reader never gets a document cut off half-way.
+class Report {
+ public:
+  Report(std::ostream& out, Format format, std::string file, const Tolerance& tolerance)
+      : out_(out), format_(format), file_(std::move(file)), tolerance_(tolerance) {}
 
-int run_check(const CheckOptions& options) {
-  const Tolerance tolerance = parse_tolerance(options);
-  const Format format = parse_format(options.format, {Format::text, Format::json, Format::junit});
-  const auto tables = table_specs(verify::figure_parameter_sets());
-
-  // Pass 1: every record parsed and validated before anything is checked, so
-  // unusable input is reported (exit 2) with nothing printed.
-  long items = 0;
-  {
-    std::ifstream in = open(options.file);
-    try {
-      read_check_input(in, options.file, tables, [&](const CheckItem& item) {
-        validate_item(item, options.file);
-        ++items;
-      });
-    } catch (const InputError& e) {
-      throw UsageError(e.what());
+  void begin(std::optional<long> items) {
+    if (format_ == Format::json)
+      out_ << "{\n  \"file\": " << nlohmann::json(file_).dump() << ",\n  \"tolerance\": "
+           << nlohmann::json(tolerance_.describe()).dump() << ",\n  \"rows\": [\n";
+    if (format_ == Format::junit) {
+      out_ << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<testsuites>\n<testsuite name=\"qwell check " << xml(file_)
+           << "\"";
+      if (items) out_ << " tests=\"" << *items << "\"";
+      out_ << ">\n";
     }
   }
-  if (items == 0) throw UsageError(options.file + ": no rows to check");
 
-  // Pass 2: check and report, streaming.
-  long passed = 0, failed = 0;
-  std::vector<std::string> failures;  // text format: shown first, at most kShown
-  std::vector<std::string> passes;
-  constexpr std::size_t kShown = 200;
-  bool first = true;
-  std::ostream& out = std::cout;
-  if (format == Format::json)
-    out << "{\n  \"file\": " << nlohmann::json(options.file).dump() << ",\n  \"tolerance\": "
-        << nlohmann::json(tolerance.describe()).dump() << ",\n  \"rows\": [\n";
-  if (format == Format::junit)
-    out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<testsuites>\n<testsuite name=\"qwell check " << xml(options.file)
-        << "\" tests=\"" << items << "\">\n";
-  std::ifstream in = open(options.file);
-  read_check_input(in, options.file, tables, [&](const CheckItem& item) {
-    const ValidatedItem v = validate_item(item, options.file);
-    const ItemVerdict verdict = check_item(v, tolerance);
-    (verdict.pass ? passed : failed)++;
-    const std::string where = fmt::format("{}:{}", options.file, item.line);
+  void row(const CheckItem& item, const ItemVerdict& verdict) {
+    switch (verdict.verdict) {
+      case Verdict::pass: ++passed_; break;
+      case Verdict::fail: ++failed_; break;
+      case Verdict::uncertified: ++uncertified_; break;
+    }
+    const bool pass = verdict.verdict == Verdict::pass;
+    const std::string name = verdict_name(verdict.verdict);
+    const std::string where = fmt::format("{}:{}", file_, item.line);
     const std::string what = item.column == "value" ? item.expression : item.column + " = " + item.expression;
-    if (format == Format::json) {
+    if (format_ == Format::json) {
       nlohmann::ordered_json j;
       j["line"] = item.line;
       j["expr"] = item.expression;
@@ -123,45 +155,136 @@ int run_check(const CheckOptions& options) {
         j["supplied_digits"] = verdict.supplied_digits;
         j["correct_digits"] = verdict.correct_digits;
       }
-      j["pass"] = verdict.pass;
-      if (!verdict.pass) j["reason"] = verdict.reason;
-      out << (first ? "" : ",\n") << "    " << j.dump();
-    } else if (format == Format::junit) {
-      out << "<testcase classname=\"" << xml(options.file) << "\" name=\"" << xml("line " + std::to_string(item.line) + ": " + what) << "\"";
-      if (verdict.pass) {
-        out << "/>\n";
+      j["reference_digits"] = verdict.reference_digits;
+      j["verdict"] = name == "UNCERTIFIED" ? "uncertified" : (pass ? "pass" : "fail");
+      j["pass"] = pass;
+      if (!pass) j["reason"] = verdict.reason;
+      out_ << (first_ ? "" : ",\n") << "    " << j.dump();
+    } else if (format_ == Format::junit) {
+      out_ << "<testcase classname=\"" << xml(file_) << "\" name=\"" << xml("line " + std::to_string(item.line) + ": " + what)
+           << "\"";
+      if (pass) {
+        out_ << "/>\n";
       } else {
-        out << "><failure message=\"" << xml(verdict.reason) << "\">" << xml(fmt::format("value {}, reference {}", item.text, verdict.reference))
-            << "</failure></testcase>\n";
+        const char* element = verdict.verdict == Verdict::fail ? "failure" : "error";
+        out_ << "><" << element << " type=\"" << (verdict.verdict == Verdict::fail ? "fail" : "uncertified")
+             << "\" message=\"" << xml(verdict.reason) << "\">"
+             << xml(fmt::format("value {}, reference {}", item.text, verdict.reference.empty() ? "-" : verdict.reference))
+             << "</" << element << "></testcase>\n";
       }
     } else {
-      const std::string line =
-          item.kind == CheckItem::Kind::value
-              ? fmt::format("{} {} {}: value {} reference {} abs err {} rel err {} correct digits {}/{}{}", where,
-                            verdict.pass ? "PASS" : "FAIL", what, item.text, verdict.reference, verdict.absolute_error,
-                            verdict.relative_error.empty() ? "-" : verdict.relative_error, verdict.correct_digits,
-                            verdict.supplied_digits, verdict.pass ? "" : " (" + verdict.reason + ")")
-              : fmt::format("{} {} {}: {} (reference {})", where, verdict.pass ? "PASS" : "FAIL", what, item.text,
-                            verdict.reference);
-      if (!verdict.pass && failures.size() < kShown) failures.push_back(line);
-      if (verdict.pass && passes.size() < kShown) passes.push_back(line);
+      std::string line;
+      if (verdict.verdict == Verdict::uncertified) {
+        line = fmt::format("{} UNCERTIFIED {}: value {} ({})", where, what, item.text, verdict.reason);
+      } else if (item.kind == CheckItem::Kind::value) {
+        line = fmt::format("{} {} {}: value {} reference {} abs err {} rel err {} correct digits {}/{}{}", where, name,
+                           what, item.text, verdict.reference, verdict.absolute_error,
+                           verdict.relative_error.empty() ? "-" : verdict.relative_error, verdict.correct_digits,
+                           verdict.supplied_digits, pass ? "" : " (" + verdict.reason + ")");
+      } else {
+        line = fmt::format("{} {} {}: {} (reference {})", where, name, what, item.text, verdict.reference);
+      }
+      if (!pass && not_passed_.size() < kShown) not_passed_.push_back(line);
+      if (pass && passes_.size() < kShown) passes_.push_back(line);
     }
-    first = false;
-  });
-  if (format == Format::json) {
-    out << "\n  ],\n  \"summary\": {\"rows\": " << passed + failed << ", \"passed\": " << passed << ", \"failed\": " << failed
-        << "}\n}\n";
-  } else if (format == Format::junit) {
-    out << "</testsuite>\n</testsuites>\n";
-  } else {
-    for (const auto& l : failures) out << l << "\n";
-    if (failed > static_cast<long>(failures.size())) out << "... " << failed - static_cast<long>(failures.size()) << " more failures\n";
-    for (const auto& l : passes) out << l << "\n";
-    if (passed > static_cast<long>(passes.size())) out << "... " << passed - static_cast<long>(passes.size()) << " more passes\n";
-    out << fmt::format("{}: {} cells checked against {}; {} passed, {} failed\n", options.file, passed + failed,
-                       tolerance.describe(), passed, failed);
+    first_ = false;
   }
-  return failed == 0 ? kExitOk : kExitCheckFailed;
+
+  // `error`: the input or internal error checking stopped at, if any.
+  void finish(const std::optional<std::string>& error) {
+    const long rows = passed_ + failed_ + uncertified_;
+    if (format_ == Format::json) {
+      out_ << (first_ ? "" : "\n") << "  ],\n";
+      if (error) out_ << "  \"error\": " << nlohmann::json(*error).dump() << ",\n";
+      out_ << "  \"summary\": {\"rows\": " << rows << ", \"passed\": " << passed_ << ", \"failed\": " << failed_
+           << ", \"uncertified\": " << uncertified_ << ", \"complete\": " << (error ? "false" : "true") << "}\n}\n";
+    } else if (format_ == Format::junit) {
+      if (error)
+        out_ << "<testcase classname=\"" << xml(file_) << "\" name=\"stopped\"><error type=\"input\" message=\""
+             << xml(*error) << "\"/></testcase>\n";
+      out_ << "</testsuite>\n</testsuites>\n";
+    } else {
+      const long not_passed = failed_ + uncertified_;
+      for (const auto& l : not_passed_) out_ << l << "\n";
+      if (not_passed > static_cast<long>(not_passed_.size()))
+        out_ << "... " << not_passed - static_cast<long>(not_passed_.size()) << " more failed or uncertified\n";
+      for (const auto& l : passes_) out_ << l << "\n";
+      if (passed_ > static_cast<long>(passes_.size()))
+        out_ << "... " << passed_ - static_cast<long>(passes_.size()) << " more passes\n";
+      if (error) out_ << "stopped: " << *error << "\n";
+      out_ << fmt::format("{}: {} cells checked against {}{}; {} passed, {} failed, {} uncertified\n", file_, rows,
+                          tolerance_.describe(), error ? " before the error" : "", passed_, failed_, uncertified_);
+    }
+    out_.flush();
+  }
+
+  bool all_passed() const { return failed_ == 0 && uncertified_ == 0; }
+
+ private:
+  static constexpr std::size_t kShown = 200;  // text: lines kept, so memory stays bounded
+  std::ostream& out_;
+  Format format_;
+  std::string file_;
+  const Tolerance& tolerance_;
+  long passed_ = 0, failed_ = 0, uncertified_ = 0;
+  bool first_ = true;
+  std::vector<std::string> not_passed_, passes_;
+};
+
+}  // namespace
+
+int run_check(const CheckOptions& options) {
+  const Tolerance tolerance = parse_tolerance(options);
+  const Format format = parse_format(options.format, {Format::text, Format::json, Format::junit});
+  const auto tables = table_specs(verify::figure_parameter_sets());
+  Source source = source_of(options.file);
+
+  std::optional<long> items;
+  if (!source.one_pass) {
+    // Pass 1: every record parsed and validated before anything is checked.
+    long count = 0;
+    try {
+      read_check_input(source.open(), source.name, tables, [&](const CheckItem& item) {
+        validate_item(item, source.name);
+        ++count;
+      });
+    } catch (const InputError& e) {
+      throw UsageError(e.what());
+    }
+    if (count == 0) throw UsageError(source.name + ": no rows to check");
+    items = count;
+  }
+
+  // Pass 2 (or the only pass): validate, check and report, streaming.
+  Report report(std::cout, format, source.name, tolerance);
+  report.begin(items);
+  long rows = 0;
+  try {
+    read_check_input(source.open(), source.name, tables, [&](const CheckItem& item) {
+      const ValidatedItem v = validate_item(item, source.name);
+      ItemVerdict verdict;
+      try {
+        verdict = check_item(v, tolerance);
+      } catch (const ExpressionError& e) {
+        throw InputError(source.name + ":" + std::to_string(item.line) + ": " + e.what());
+      }
+      report.row(item, verdict);
+      ++rows;
+    });
+    if (rows == 0) throw InputError(source.name + ": no rows to check");
+  } catch (const InputError& e) {
+    // One pass: the rows before it stand as reported; the document is
+    // completed with the error, and the exit code is 2.
+    report.finish(std::string(e.what()));
+    throw UsageError(e.what());
+  } catch (const UsageError&) {
+    throw;
+  } catch (const std::exception& e) {
+    report.finish(std::string("internal error: ") + e.what());
+    throw;
+  }
+  report.finish(std::nullopt);
+  return report.all_passed() ? kExitOk : kExitCheckFailed;
 }
 
 }  // namespace qwell::cli

@@ -1,5 +1,5 @@
 // `qwell check FILE`: another implementation's values against the certified
-// references, row by row.
+// references, row by row. FILE `-` is standard input.
 #pragma once
 
 #include <string>
@@ -12,6 +12,11 @@ struct CheckOptions {
   std::string file;
   std::string rel_tol, abs_tol, digits;
   std::string format = "text";
+  // Set by setup_check, so that an option given with an empty value is an
+  // error rather than "not given".
+  const CLI::Option* rel_tol_option = nullptr;
+  const CLI::Option* abs_tol_option = nullptr;
+  const CLI::Option* digits_option = nullptr;
 };
 
 void setup_check(CLI::App& app, CheckOptions& options);

@@ -269,10 +269,14 @@ class JsonRows : public nlohmann::json_sax<nlohmann::json> {
 
 void read_check_input(std::istream& in, const std::string& file_name, const std::vector<TableSpec>& tables,
                       const std::function<void(const CheckItem&)>& on_item) {
-  // Skip a UTF-8 byte-order mark and leading white space to see the layout.
+  // Skip a UTF-8 byte-order mark (exactly EF BB BF) and leading white space
+  // to see the layout.
   if (in.peek() == 0xEF) {
-    char bom[3];
+    char bom[3] = {};
     in.read(bom, 3);
+    if (in.gcount() != 3 || bom[1] != '\xBB' || bom[2] != '\xBF')
+      throw InputError(file_name + ":1: the first byte is 0xEF but the file does not start with the UTF-8 "
+                       "byte-order mark EF BB BF");
   }
   long first_line = 1;
   while (in.peek() == ' ' || in.peek() == '\t' || in.peek() == '\n' || in.peek() == '\r')

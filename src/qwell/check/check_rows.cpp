@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "qwell/precision/decimal_output.hpp"
 #include "qwell/precision/interval_ops.hpp"
@@ -11,12 +12,21 @@ namespace qwell {
 
 std::string Tolerance::describe() const {
   switch (kind) {
-    case Kind::supplied_digits: return "the digits supplied, minus one";
+    case Kind::faithful: return "faithful rounding (within one unit of the last digit supplied)";
     case Kind::digits: return std::to_string(digits) + " significant digits";
     case Kind::relative: return "relative error <= " + bound;
     case Kind::absolute: return "absolute error <= " + bound;
   }
   return "";
+}
+
+std::string verdict_name(Verdict v) {
+  switch (v) {
+    case Verdict::pass: return "PASS";
+    case Verdict::fail: return "FAIL";
+    case Verdict::uncertified: return "UNCERTIFIED";
+  }
+  return "UNCERTIFIED";
 }
 
 ValidatedItem validate_item(const CheckItem& item, const std::string& file_name) {
@@ -31,17 +41,47 @@ ValidatedItem validate_item(const CheckItem& item, const std::string& file_name)
 }
 
 namespace {
-// Half a unit in decimal place k, rounded down: 0.5 * 10^k.
-Real half_unit(long k, mpfr_prec_t bits) {
+
+using boost::multiprecision::lower;
+using boost::multiprecision::upper;
+
+// 10^k rounded in the direction `rnd` (MPFR_RNDD or MPFR_RNDU).
+Real power_of_ten(long k, mpfr_prec_t bits, mpfr_rnd_t rnd) {
   Real r;
   mpfr_set_prec(r.backend().data(), bits);
   mpfr_t ten;
   mpfr_init2(ten, 8);
   mpfr_set_ui(ten, 10, MPFR_RNDN);
-  mpfr_pow_si(r.backend().data(), ten, k, MPFR_RNDD);
-  mpfr_div_2ui(r.backend().data(), r.backend().data(), 1, MPFR_RNDD);
+  mpfr_pow_si(r.backend().data(), ten, k, rnd);
   mpfr_clear(ten);
   return r;
+}
+
+long decade_estimate(const Real& m) {
+  mpfr_t t;
+  mpfr_init2(t, 64);
+  mpfr_log10(t, m.backend().data(), MPFR_RNDN);
+  const double e = mpfr_get_d(t, MPFR_RNDN);
+  mpfr_clear(t);
+  return static_cast<long>(std::floor(e));
+}
+
+// For m > 0: a k proved to satisfy k <= floor(log10 m) (10^k <= m), the
+// largest one the precision shows.
+long decade_at_least(const Real& m, mpfr_prec_t bits) {
+  long k = decade_estimate(m);
+  while (!(power_of_ten(k, bits, MPFR_RNDU) <= m)) --k;
+  while (power_of_ten(k + 1, bits, MPFR_RNDU) <= m) ++k;
+  return k;
+}
+
+// For m > 0: a k proved to satisfy floor(log10 m) <= k (m < 10^(k+1)), the
+// smallest one the precision shows.
+long decade_at_most(const Real& m, mpfr_prec_t bits) {
+  long k = decade_estimate(m);
+  while (!(power_of_ten(k + 1, bits, MPFR_RNDD) > m)) ++k;
+  while (power_of_ten(k, bits, MPFR_RNDD) > m) --k;
+  return k;
 }
 
 // The number of correct significant digits (Higham): the largest d with
@@ -50,11 +90,14 @@ Real half_unit(long k, mpfr_prec_t bits) {
 // the reference's lower bound, so it never overstates.
 long correct_significant_digits(const Interval& reference, const Real& error_bound, long cap) {
   if (error_bound == 0) return cap;
-  const Real magnitude = boost::multiprecision::lower(abs(reference));
+  const Real magnitude = lower(abs(reference));
   const mpfr_prec_t bits = mpfr_get_prec(magnitude.backend().data());
-  long exponent = static_cast<long>(std::floor(log10(magnitude).convert_to<double>()));
-  if (half_unit(exponent, bits) * 2 > magnitude) --exponent;  // log10 rounded up across a power of ten
-  auto correct_to = [&](long d) { return error_bound <= half_unit(exponent - d + 1, bits); };
+  const long exponent = decade_at_least(magnitude, bits);
+  auto correct_to = [&](long d) {
+    Real half = power_of_ten(exponent - d + 1, bits, MPFR_RNDD);
+    mpfr_div_2ui(half.backend().data(), half.backend().data(), 1, MPFR_RNDD);
+    return error_bound <= half;
+  };
   long d = static_cast<long>(std::floor(static_cast<double>(exponent) + 1 + std::log10(0.5) -
                                         log10(error_bound).convert_to<double>()));
   d = std::clamp(d, 0L, cap);
@@ -62,72 +105,182 @@ long correct_significant_digits(const Interval& reference, const Real& error_bou
   while (d < cap && correct_to(d + 1)) ++d;
   return d;
 }
+
+std::string power_string(long k) { return "1e" + std::to_string(k); }
+
+struct Decision {
+  std::optional<Verdict> verdict;  // nothing: the enclosure does not decide
+  std::string reason;
+};
+
+// The row's verdict from the reference enclosure `x` and the supplied exact
+// decimal `v`, both as enclosures at the current precision: pass only when
+// every point of `x` passes, fail only when every point fails.
+Decision decide(const Interval& x, const ExactDecimal& theirs, const Tolerance& tolerance) {
+  const mpfr_prec_t bits = static_cast<mpfr_prec_t>(current_bits());
+  const Decision undecided{};
+  if (!mpfr_number_p(lower(x).backend().data()) || !mpfr_number_p(upper(x).backend().data())) return undecided;
+  const Interval v = theirs.to_interval();
+  const Interval error = abs(v - x);
+  const Real error_low = lower(error), error_high = upper(error);
+  if (error_high == 0) return {Verdict::pass, ""};  // exactly the true value
+  const bool x_is_zero = upper(abs(x)) == 0;
+  const bool zero_in_x = boost::multiprecision::zero_in(x);
+  // Decades of |x| over the enclosure (when 0 is not in it).
+  long decade_low = 0, decade_high = 0;
+  if (!zero_in_x) decade_low = decade_at_least(lower(abs(x)), bits);
+  if (!x_is_zero) decade_high = decade_at_most(upper(abs(x)), bits);
+
+  switch (tolerance.kind) {
+    case Tolerance::Kind::faithful: {
+      if (theirs.is_zero()) {
+        if (!zero_in_x) return {Verdict::fail, "wrong sign: 0 supplied, the reference is not 0"};
+        return undecided;
+      }
+      if (x_is_zero) return {Verdict::fail, "wrong sign: the reference is 0"};
+      if (!zero_in_x && (lower(x) > 0) != !theirs.negative()) return {Verdict::fail, "wrong sign"};
+      // The unit of the value's last digit, and the unit of the same digit
+      // position at the true value's magnitude: both must exceed the error
+      // (faithful rounding to the supplied number of significant digits).
+      const long p = theirs.significant_digits();
+      const long last_digit = theirs.leading_exponent() - p + 1;
+      const long unit_high = std::min(last_digit, decade_high - p + 1);
+      if (error_low >= power_of_ten(unit_high, bits, MPFR_RNDU))
+        return {Verdict::fail, "not within one unit of the last digit supplied (" + power_string(unit_high) + ")"};
+      if (zero_in_x) return undecided;
+      const long unit_low = std::min(last_digit, decade_low - p + 1);
+      if (error_high < power_of_ten(unit_low, bits, MPFR_RNDD)) return {Verdict::pass, ""};
+      return undecided;
+    }
+    case Tolerance::Kind::digits: {
+      const long d = tolerance.digits;
+      if (x_is_zero) return {Verdict::fail, "the reference is 0: no significant digits; use --abs-tol"};
+      Real allowed_high = power_of_ten(decade_high - d + 1, bits, MPFR_RNDU);
+      mpfr_div_2ui(allowed_high.backend().data(), allowed_high.backend().data(), 1, MPFR_RNDU);
+      if (error_low > allowed_high) return {Verdict::fail, "fewer than " + std::to_string(d) + " correct digits"};
+      if (zero_in_x) return undecided;
+      Real allowed_low = power_of_ten(decade_low - d + 1, bits, MPFR_RNDD);
+      mpfr_div_2ui(allowed_low.backend().data(), allowed_low.backend().data(), 1, MPFR_RNDD);
+      if (error_high <= allowed_low) return {Verdict::pass, ""};
+      return undecided;
+    }
+    case Tolerance::Kind::relative: {
+      if (x_is_zero) return {Verdict::fail, "the reference is 0: no relative error; use --abs-tol"};
+      if (zero_in_x) return undecided;
+      const Interval bound = ExactDecimal::parse(tolerance.bound)->to_interval();
+      const Interval relative = error / abs(x);
+      if (upper(relative) <= lower(bound)) return {Verdict::pass, ""};
+      if (lower(relative) > upper(bound)) return {Verdict::fail, "relative error > " + tolerance.bound};
+      return undecided;
+    }
+    case Tolerance::Kind::absolute: {
+      const Interval bound = ExactDecimal::parse(tolerance.bound)->to_interval();
+      if (error_high <= lower(bound)) return {Verdict::pass, ""};
+      if (error_low > upper(bound)) return {Verdict::fail, "absolute error > " + tolerance.bound};
+      return undecided;
+    }
+  }
+  return undecided;
+}
+
+// The digit count at which the tolerance's threshold lies.
+long threshold_digits(const Tolerance& tolerance, long supplied) {
+  switch (tolerance.kind) {
+    case Tolerance::Kind::faithful:
+    case Tolerance::Kind::absolute: return supplied;
+    case Tolerance::Kind::digits: return tolerance.digits;
+    case Tolerance::Kind::relative: {
+      const auto bound = ExactDecimal::parse(tolerance.bound);
+      if (!bound || bound->is_zero()) return supplied;
+      return std::max(1L, 1 - bound->leading_exponent());
+    }
+  }
+  return supplied;
+}
+
+std::string uncertified_reason(const CertifiedValue& value, long digits) {
+  return "the reference could not be certified to " + std::to_string(digits) +
+         " digits within the precision budget (radius " + value.radius + " at " + std::to_string(value.bits) +
+         " bits)";
+}
+
 }  // namespace
 
 ItemVerdict check_item(const ValidatedItem& v, const Tolerance& tolerance) {
   ItemVerdict out;
   const CheckItem& item = v.item;
-  const auto theirs = ExactDecimal::parse(item.text);
-  out.supplied_digits = theirs ? theirs->significant_digits() : 0;
-  const long reference_digits = std::max({out.supplied_digits + 10, tolerance.digits + 10, 30L});
-  const CallResult r = evaluate_call(v.call, reference_digits);
+
   if (item.kind == CheckItem::Kind::mechanism || item.kind == CheckItem::Kind::escaped) {
+    constexpr long kDigits = 20;
+    CallResult r;
+    try {
+      r = evaluate_call(v.call, kDigits);
+    } catch (const PrecisionTooLow& e) {
+      out.reason = std::string("the reference could not be certified: ") + e.what();
+      return out;
+    }
+    out.reference_digits = kDigits;
+    if (!r.value.certified) {
+      out.reason = uncertified_reason(r.value, kDigits);
+      return out;
+    }
     out.reference = item.kind == CheckItem::Kind::mechanism ? r.mechanism : (r.escaped ? "true" : "false");
-    out.pass = out.reference == item.text;
-    if (!out.pass) out.reason = "expected " + out.reference + ", got " + item.text;
+    out.verdict = out.reference == item.text ? Verdict::pass : Verdict::fail;
+    if (out.verdict == Verdict::fail) out.reason = "expected " + out.reference + ", got " + item.text;
     return out;
   }
-  out.reference = describe(r.value.enclosure, out.supplied_digits + 5).value;
-  out.radius = r.value.radius;
-  PrecisionScope scope(r.value.bits + 64);
-  const Interval reference = r.value.enclosure;
-  const Interval error = abs(theirs->to_interval() - reference);
-  const Real error_bound = boost::multiprecision::upper(error);
-  out.absolute_error = upper_string(error, 3);
-  const bool zero_reference = boost::multiprecision::zero_in(reference);
-  if (!zero_reference) out.relative_error = upper_string(error / abs(reference), 3);
-  // Capped at what the question needs: the digits supplied, or more when
-  // --digits asks for more (a short decimal can still be that close).
-  const long cap = std::max(out.supplied_digits, tolerance.digits);
-  out.correct_digits = zero_reference ? (error_bound == 0 ? cap : 0)
-                                      : correct_significant_digits(reference, error_bound, cap);
-  if (error_bound == 0) {
-    // Their value is the true value exactly (e.g. a clipped 1 or an exact 0):
-    // right to every digit, whatever the tolerance.
-    out.pass = true;
-    return out;
+
+  const auto theirs = ExactDecimal::parse(item.text);  // the reader guarantees a decimal
+  const long supplied = theirs->significant_digits();
+  out.supplied_digits = supplied;
+  const long needed = threshold_digits(tolerance, supplied);
+  // Start from what the row can need: a value with few digits is decided (or
+  // refuted) by a short reference whatever --digits asks; raise only while the
+  // enclosure does not decide, up to twice the larger digit count.
+  const long cap = 2 * std::max(supplied, needed) + 40;
+  for (long digits = std::min(supplied, needed) + 5;; digits = std::min(2 * digits + 10, cap)) {
+    CallResult r;
+    try {
+      r = evaluate_call(v.call, digits);
+    } catch (const PrecisionTooLow& e) {
+      out.verdict = Verdict::uncertified;
+      out.reason = std::string("the reference could not be certified: ") + e.what();
+      return out;
+    }
+    out.reference_digits = digits;
+    if (!r.value.certified) {
+      out.verdict = Verdict::uncertified;
+      out.reference.clear();
+      out.radius.clear();
+      out.reason = uncertified_reason(r.value, digits);
+      return out;
+    }
+    out.reference = r.value.value;
+    out.radius = r.value.radius;
+    PrecisionScope scope(std::max(r.value.bits, bits_for_digits(supplied)) + 64);
+    const Interval reference = r.value.enclosure;
+    const Decision decision = decide(reference, *theirs, tolerance);
+
+    const Interval error = abs(theirs->to_interval() - reference);
+    const Real error_bound = upper(error);
+    out.absolute_error = upper_string(error, 3);
+    const bool zero_reference = boost::multiprecision::zero_in(reference);
+    out.relative_error = zero_reference ? "" : upper_string(error / abs(reference), 3);
+    const long shown_cap = std::max(supplied, tolerance.digits);
+    out.correct_digits = zero_reference ? (error_bound == 0 ? shown_cap : 0)
+                                        : correct_significant_digits(reference, error_bound, shown_cap);
+    if (decision.verdict) {
+      out.verdict = *decision.verdict;
+      out.reason = decision.reason;
+      return out;
+    }
+    if (digits >= cap) {
+      out.verdict = Verdict::uncertified;
+      out.reason = "the reference enclosure at " + std::to_string(digits) +
+                   " digits does not decide the row (the value lies on the tolerance's boundary)";
+      return out;
+    }
   }
-  switch (tolerance.kind) {
-    case Tolerance::Kind::supplied_digits: {
-      const long needed = std::max(out.supplied_digits - 1, 0L);
-      out.pass = out.correct_digits >= needed;
-      if (!out.pass) out.reason = std::to_string(out.correct_digits) + " correct digits, needed " + std::to_string(needed);
-      break;
-    }
-    case Tolerance::Kind::digits:
-      out.pass = out.correct_digits >= tolerance.digits;
-      if (!out.pass)
-        out.reason = std::to_string(out.correct_digits) + " correct digits, needed " + std::to_string(tolerance.digits);
-      break;
-    case Tolerance::Kind::relative: {
-      if (zero_reference) {
-        out.pass = error_bound == 0;
-        if (!out.pass) out.reason = "the reference is 0: no relative error; use --abs-tol";
-        break;
-      }
-      const Interval bound = ExactDecimal::parse(tolerance.bound)->to_interval();
-      out.pass = boost::multiprecision::upper(error / abs(reference)) <= boost::multiprecision::lower(bound);
-      if (!out.pass) out.reason = "relative error " + out.relative_error + " > " + tolerance.bound;
-      break;
-    }
-    case Tolerance::Kind::absolute: {
-      const Interval bound = ExactDecimal::parse(tolerance.bound)->to_interval();
-      out.pass = error_bound <= boost::multiprecision::lower(bound);
-      if (!out.pass) out.reason = "absolute error " + out.absolute_error + " > " + tolerance.bound;
-      break;
-    }
-  }
-  return out;
 }
 
 }  // namespace qwell

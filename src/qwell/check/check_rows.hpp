@@ -1,5 +1,7 @@
 // Checking one value of another implementation against qwell's certified
-// reference: errors, correct significant digits, pass or fail.
+// reference. Every verdict is decided with certified bounds: the reference's
+// enclosure against the supplied value taken as an exact decimal. A row the
+// enclosure cannot decide is `uncertified`, never passed or failed.
 #pragma once
 
 #include <string>
@@ -10,11 +12,15 @@
 namespace qwell {
 
 struct Tolerance {
-  // supplied_digits: agree to the digits they supplied, minus one (default);
-  // digits: at least `digits` correct significant digits;
-  // relative / absolute: the error's certified upper bound within `bound`.
-  enum class Kind { supplied_digits, digits, relative, absolute };
-  Kind kind = Kind::supplied_digits;
+  // faithful: the value is within one unit of its own last digit of the true
+  //   value, and within one unit of that digit position at the true value's
+  //   magnitude: it is one of the two decimals with as many significant
+  //   digits that bracket the true value (faithful rounding; the sign right);
+  // digits: at least `digits` correct significant digits (Higham: |error|
+  //   <= 0.5 * 10^(E - digits + 1), E the true value's decimal exponent);
+  // relative / absolute: the error is within `bound`.
+  enum class Kind { faithful, digits, relative, absolute };
+  Kind kind = Kind::faithful;
   long digits = 0;
   std::string bound;  // an exact decimal, for relative / absolute
   std::string describe() const;
@@ -25,21 +31,28 @@ struct ValidatedItem {
   Call call;
 };
 
-// Names, argument counts and domains, with the item's file:line; throws
-// InputError.
+// Names, argument counts and domains (the same FunctionSpec::validate that
+// evaluation applies), with the item's file:line; throws InputError.
 ValidatedItem validate_item(const CheckItem& item, const std::string& file_name);
 
+enum class Verdict { pass, fail, uncertified };
+std::string verdict_name(Verdict v);  // "PASS", "FAIL", "UNCERTIFIED"
+
 struct ItemVerdict {
-  bool pass = false;
+  Verdict verdict = Verdict::uncertified;
   std::string reference;       // certified value (more digits than supplied) or mechanism / escape flag
   std::string radius;          // of the reference
+  long reference_digits = 0;   // significant digits the reference was certified to
   std::string absolute_error;  // upper bounds, 3 significant digits
   std::string relative_error;
   long correct_digits = 0;     // a lower bound
   long supplied_digits = 0;
-  std::string reason;          // why it failed
+  std::string reason;          // why it failed, or why it could not be decided
 };
 
+// Evaluates the reference only as accurately as deciding the row needs:
+// from the supplied digits (or the tolerance's, whichever is fewer) plus a
+// margin, raised while the enclosure does not decide, up to a bound.
 ItemVerdict check_item(const ValidatedItem& item, const Tolerance& tolerance);
 
 }  // namespace qwell
