@@ -338,3 +338,19 @@ TEST_F(CheckFiles, AByteOrderMarkIsExactlyEfBbBf) {
   EXPECT_NE(r.output.find("notbom.csv:1: "), std::string::npos) << r.output;
   EXPECT_EQ(run("check " + write("short.csv", "\xEF\xBB")).exit_code, 2);
 }
+
+// A row evaluation would refuse (Omega_jump needs f > 0) is an input error
+// with file:line and exit 2, never a document cut off half-way: rejected by
+// the first pass (FunctionSpec::validate applies evaluation's domain rules),
+// or else reported in a completed document.
+TEST_F(CheckFiles, ARowOutsideTheDomainIsAnInputErrorWithFileAndLine) {
+  const std::string file = write("jump.csv", "expr,value\nbeta,0.78\n\"Omega_jump(0)\",1\n");
+  const std::string err = (dir_ / "stderr.txt").string();
+  CommandResult r = run_shell(std::string(QWELL_CLI) + " check " + file + " --format json", err);
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(read(err).find("jump.csv:3: "), std::string::npos) << read(err);
+  if (!r.output.empty()) {
+    const auto j = nlohmann::json::parse(r.output);
+    EXPECT_EQ(j["summary"]["complete"], false);
+  }
+}
