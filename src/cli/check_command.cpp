@@ -26,6 +26,11 @@ void setup_check(CLI::App& app, CheckOptions& options) {
   options.abs_tol_option = app.add_option("--abs-tol", options.abs_tol, "pass when the absolute error is at most X");
   options.digits_option = app.add_option("--digits", options.digits, "pass with at least D correct significant digits");
   app.add_option("--format", options.format, "text, json or junit (default text)");
+  app.footer(
+      "Default tolerance: faithful rounding, a value within one unit of its own last digit of the true value\n"
+      "(beta = 0.78689...: 0.7869 and 0.7868 pass, 0.7870, 0 and 1e400 fail). Every verdict is decided with\n"
+      "certified bounds; a row the reference cannot decide is UNCERTIFIED. Exit 0 all pass, 1 a row failed or\n"
+      "is uncertified, 2 unusable input (file:line).");
 }
 
 namespace {
