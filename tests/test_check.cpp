@@ -46,8 +46,9 @@ CommandResult run_shell(const std::string& command, const std::string& stderr_fi
   return r;
 }
 
-// A decimal moved by `units` units of its last digit, exactly (digit string
-// arithmetic, no floating point): "0.7869" +2 -> "0.7871".
+// value + units * (the unit of its last digit), exactly (digit string
+// arithmetic, no floating point): "0.7869" +2 -> "0.7871", "-0.7869" +2 ->
+// "-0.7867". Empty when the result would change sign.
 std::string add_units(const std::string& value, int units) {
   const auto e_at = value.find_first_of("eE");
   std::string mantissa = value.substr(0, e_at), exponent = e_at == std::string::npos ? "" : value.substr(e_at);
@@ -57,7 +58,6 @@ std::string add_units(const std::string& value, int units) {
   const std::size_t fraction = dot == std::string::npos ? 0 : mantissa.size() - dot - 1;
   std::string digits = mantissa;
   if (dot != std::string::npos) digits.erase(dot, 1);
-  // |value| + units (same sign) or |value| - units, on the digit string.
   int carry = negative ? -units : units;
   for (std::size_t i = digits.size(); i-- > 0 && carry != 0;) {
     int d = digits[i] - '0' + carry;
@@ -240,18 +240,55 @@ TEST_F(CheckFiles, DefaultToleranceIsFaithfulRounding) {
   }
 }
 
-TEST_F(CheckFiles, BothNeighboursOfTheTrueValuePass) {
-  // beta to 4 digits, rounded and truncated (the true value lies between the
-  // truncation and the truncation plus one unit).
-  const std::string long_value = certified("beta", 30);  // 0.xxxx...
-  const std::string truncated = long_value.substr(0, 6);  // "0." and 4 digits
-  const std::string above = add_units(truncated, 1);
-  const std::string below = add_units(truncated, -1);
-  const auto report = check_json(
-      write("neighbours.csv", "expr,value\nbeta," + truncated + "\nbeta," + above + "\nbeta," + below + "\n"));
-  EXPECT_EQ(report["rows"][0]["verdict"], "pass") << report.dump();
-  EXPECT_EQ(report["rows"][1]["verdict"], "pass") << report.dump();
-  EXPECT_EQ(report["rows"][2]["verdict"], "fail") << report.dump();
+namespace {
+// The first p significant digits of a decimal string (plain or scientific),
+// as "[-]d.ddd...e<E>": the truncation toward zero of the value it prints.
+std::string truncated(const std::string& value, long p) {
+  const auto e_at = value.find_first_of("eE");
+  std::string mantissa = value.substr(0, e_at);
+  long exponent = e_at == std::string::npos ? 0 : std::stol(value.substr(e_at + 1));
+  const bool negative = mantissa[0] == '-';
+  if (negative) mantissa.erase(0, 1);
+  const auto dot = mantissa.find('.');
+  long point = dot == std::string::npos ? static_cast<long>(mantissa.size()) : static_cast<long>(dot);
+  std::string digits = mantissa;
+  if (dot != std::string::npos) digits.erase(dot, 1);
+  const auto first = digits.find_first_not_of('0');
+  point -= static_cast<long>(first);
+  digits = digits.substr(first);
+  exponent += point - 1;  // value = d.ddd x 10^exponent
+  std::string out = digits.substr(0, 1);
+  if (p > 1) out += "." + digits.substr(1, static_cast<std::size_t>(p - 1));
+  return (negative ? "-" : "") + out + "e" + std::to_string(exponent);
+}
+}  // namespace
+
+// Faithful rounding from its definition, with the digits taken from a
+// 60-digit certified value: the truncation t of the true value to p digits
+// and t + 1 unit (toward larger magnitude) bracket it and pass; t - 1 unit
+// and t + 2 units do not. Values of every sign and magnitude.
+TEST_F(CheckFiles, BothNeighboursOfTheTrueValuePassAndNothingElse) {
+  std::string rows = "expr,value\n";
+  std::vector<std::string> expected;
+  for (const char* expr : {"beta", "xi_s(0.01)", "f_s(1000)", "C(0.5, 0.3, 1.1, 0.2)", "b(3)"}) {
+    const std::string precise = certified(expr, 60);
+    for (long p : {1L, 2L, 5L, 12L, 25L}) {
+      const std::string t = truncated(precise, p);
+      if (t.substr(0, t.find('e')).find_first_not_of("-9.") == std::string::npos)
+        continue;  // all nines: t + 1 unit changes the decade; not this test's case
+      for (const auto& [units, verdict] : std::vector<std::pair<int, const char*>>{
+               {0, "pass"}, {1, "pass"}, {-1, "fail"}, {2, "fail"}}) {
+        const std::string v = add_units(t, t[0] == '-' ? -units : units);  // toward larger magnitude
+        if (v.empty()) continue;
+        rows += "\"" + std::string(expr) + "\"," + v + "\n";
+        expected.push_back(verdict);
+      }
+    }
+  }
+  const auto report = check_json(write("neighbours.csv", rows));
+  ASSERT_EQ(report["rows"].size(), expected.size()) << report.dump();
+  for (std::size_t i = 0; i < expected.size(); ++i)
+    EXPECT_EQ(report["rows"][i]["verdict"].get<std::string>(), expected[i]) << report["rows"][i].dump();
 }
 
 // A reference not certified at the accuracy needed decides nothing.
