@@ -43,6 +43,9 @@ add_dependencies(test_tables_atomic qwell_cli)
 # would in their CI: a correct run passes, a perturbed one fails.
 add_test(NAME python_example_passes_check
   COMMAND bash -c "out=$(mktemp -d) && python3 ${PROJECT_SOURCE_DIR}/examples/python/quartic_well.py rows > $out/rows.csv && python3 ${PROJECT_SOURCE_DIR}/examples/python/quartic_well.py envelope > $out/envelope.csv && $<TARGET_FILE:qwell_cli> check $out/rows.csv --digits 12 && $<TARGET_FILE:qwell_cli> check $out/envelope.csv --digits 12 --format junit > $out/junit.xml && python3 -c 'import sys, xml.etree.ElementTree as E; r = E.parse(sys.argv[1]).getroot(); n = len(r.iter(\"testcase\").__class__.__name__) and len(list(r.iter(\"testcase\"))); sys.exit(0 if n == 1005 else 1)' $out/junit.xml && rm -rf $out")
+# The same model piped straight in: standard input, read in one pass.
+add_test(NAME python_example_piped_check
+  COMMAND bash -c "set -o pipefail && python3 ${PROJECT_SOURCE_DIR}/examples/python/quartic_well.py rows | $<TARGET_FILE:qwell_cli> check - --digits 12 > /dev/null")
 add_test(NAME python_example_perturbed_fails_check
   COMMAND bash -c "out=$(mktemp -d) && python3 ${PROJECT_SOURCE_DIR}/examples/python/quartic_well.py rows | sed 's/^beta,0.78689/beta,0.78699/' > $out/rows.csv && ! $<TARGET_FILE:qwell_cli> check $out/rows.csv --digits 12 > /dev/null; status=$?; rm -rf $out; exit $status")
 

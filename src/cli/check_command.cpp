@@ -285,8 +285,8 @@ int run_check(const CheckOptions& options) {
   } catch (const UsageError&) {
     throw;
   } catch (const std::exception& e) {
-    report.finish(std::string("internal error: ") + e.what());
-    throw;
+    report.finish(std::string("stopped by an internal error: ") + e.what());
+    throw;  // main: exit 3
   }
   report.finish(std::nullopt);
   return report.all_passed() ? kExitOk : kExitCheckFailed;

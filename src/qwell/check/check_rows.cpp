@@ -4,6 +4,7 @@
 #include <cmath>
 #include <optional>
 
+#include "qwell/model/constants.hpp"
 #include "qwell/precision/decimal_output.hpp"
 #include "qwell/precision/interval_ops.hpp"
 #include "qwell/precision/working_precision.hpp"
@@ -199,9 +200,10 @@ long threshold_digits(const Tolerance& tolerance, long supplied) {
 }
 
 std::string uncertified_reason(const CertifiedValue& value, long digits) {
-  return "the reference could not be certified to " + std::to_string(digits) +
-         " digits within the precision budget (radius " + value.radius + " at " + std::to_string(value.bits) +
-         " bits)";
+  std::string why = value.reason;
+  if (value.enclosed) why += (why.empty() ? "" : "; ") + std::string("radius ") + value.radius;
+  return "the reference could not be certified to " + std::to_string(digits) + " digits" +
+         (why.empty() ? "" : ": " + why);
 }
 
 }  // namespace
@@ -217,6 +219,9 @@ ItemVerdict check_item(const ValidatedItem& v, const Tolerance& tolerance) {
       r = evaluate_call(v.call, kDigits);
     } catch (const PrecisionTooLow& e) {
       out.reason = std::string("the reference could not be certified: ") + e.what();
+      return out;
+    } catch (const RoutesDisagree& e) {  // a reference that cannot be trusted decides nothing
+      out.reason = e.what();
       return out;
     }
     out.reference_digits = kDigits;
@@ -245,6 +250,10 @@ ItemVerdict check_item(const ValidatedItem& v, const Tolerance& tolerance) {
     } catch (const PrecisionTooLow& e) {
       out.verdict = Verdict::uncertified;
       out.reason = std::string("the reference could not be certified: ") + e.what();
+      return out;
+    } catch (const RoutesDisagree& e) {
+      out.verdict = Verdict::uncertified;
+      out.reason = e.what();
       return out;
     }
     out.reference_digits = digits;

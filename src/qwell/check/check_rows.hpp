@@ -1,7 +1,9 @@
 // Checking one value of another implementation against qwell's certified
 // reference. Every verdict is decided with certified bounds: the reference's
 // enclosure against the supplied value taken as an exact decimal. A row the
-// enclosure cannot decide is `uncertified`, never passed or failed.
+// enclosure cannot decide (the reference not certified within the precision
+// budget, or its certified routes disagreeing) is `uncertified`, never passed
+// or failed.
 #pragma once
 
 #include <string>
