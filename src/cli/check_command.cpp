@@ -40,19 +40,19 @@ bool given(const CLI::Option* option, const std::string& value) {
 }
 
 Tolerance parse_tolerance(const CheckOptions& o) {
-  const bool rel = given(o.rel_tol_option, o.rel_tol), abs = given(o.abs_tol_option, o.abs_tol),
+  const bool relative = given(o.rel_tol_option, o.rel_tol), absolute = given(o.abs_tol_option, o.abs_tol),
              digits = given(o.digits_option, o.digits);
-  if (rel + abs + digits > 1) throw UsageError("give at most one of --rel-tol, --abs-tol, --digits");
+  if (relative + absolute + digits > 1) throw UsageError("give at most one of --rel-tol, --abs-tol, --digits");
   Tolerance t;
   auto bound = [](const std::string& option, const std::string& text) {
     auto d = ExactDecimal::parse(text);
     if (!d || d->negative()) throw UsageError(option + ": expected a non-negative decimal such as 1e-12, got '" + text + "'");
     return text;
   };
-  if (rel) {
+  if (relative) {
     t.kind = Tolerance::Kind::relative;
     t.bound = bound("--rel-tol", o.rel_tol);
-  } else if (abs) {
+  } else if (absolute) {
     t.kind = Tolerance::Kind::absolute;
     t.bound = bound("--abs-tol", o.abs_tol);
   } else if (digits) {
