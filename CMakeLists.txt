@@ -61,6 +61,14 @@ add_library(qwell
   src/qwell/tables/reference_tables.cpp
   src/qwell/check/check_input.cpp
   src/qwell/check/check_rows.cpp
+  src/qwell/figures/figure_support.cpp
+  src/qwell/figures/figure_catalogue.cpp
+  src/qwell/figures/action_angle_figures.cpp
+  src/qwell/figures/saddle_energy_figure.cpp
+  src/qwell/figures/phase_portraits.cpp
+  src/qwell/figures/maximal_energy_map.cpp
+  src/qwell/figures/escape_envelope_figure.cpp
+  src/qwell/figures/frequency_response_figure.cpp
 )
 add_library(qwell::qwell ALIAS qwell)
 target_include_directories(qwell PUBLIC
@@ -105,6 +113,7 @@ add_executable(qwell_cli
   src/cli/tables_command.cpp
   src/cli/verify_command.cpp
   src/cli/check_command.cpp
+  src/cli/plot_command.cpp
 )
 target_link_libraries(qwell_cli PRIVATE qwell::qwell qwell::verify CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
 target_compile_options(qwell_cli PRIVATE ${QWELL_WARNINGS})

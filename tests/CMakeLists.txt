@@ -21,7 +21,7 @@ add_dependencies(test_cli qwell_cli)
 
 # The committed tables must be exactly what the committed code generates.
 add_test(NAME tables_regenerate_identically
-  COMMAND bash -c "out=$(mktemp -d) && $<TARGET_FILE:qwell_cli> tables --out $out && diff -r --exclude=verification-report.md ${PROJECT_SOURCE_DIR}/tables $out && rm -rf $out")
+  COMMAND bash -c "out=$(mktemp -d) && $<TARGET_FILE:qwell_cli> tables --out $out && diff -r --exclude=verification-report.md --exclude=figures ${PROJECT_SOURCE_DIR}/tables $out && rm -rf $out")
 
 # The committed verification report must be what the committed code reports.
 add_test(NAME verification_report_regenerates_identically
@@ -48,3 +48,11 @@ if(QWELL_CLANGXX)
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_smoke.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/fuzz 20)
   set_tests_properties(fuzz_check_input_smoke PROPERTIES TIMEOUT 600)
 endif()
+
+# The committed figures (data files, gnuplot scripts, SVG) must be exactly what
+# the committed code draws; gnuplot's SVG output is byte-stable (no dates).
+# The PNGs (for the README) are checked for being PNGs, not byte-compared.
+add_test(NAME figures_regenerate_identically
+  COMMAND bash -c "out=$(mktemp -d) && $<TARGET_FILE:qwell_cli> plot --out $out/figures --format svg && diff -r --exclude='*.png' ${PROJECT_SOURCE_DIR}/tables/figures $out/figures && rm -rf $out")
+add_test(NAME figures_svg_and_png_are_well_formed
+  COMMAND python3 -c "import glob, sys, xml.etree.ElementTree as E; d = sys.argv[1]; svgs = sorted(glob.glob(d + '/*.svg')); pngs = sorted(glob.glob(d + '/*.png')); ok = len(svgs) == len(pngs) == 11 and all(E.parse(s).getroot().tag.endswith('svg') and len(list(E.parse(s).getroot().iter())) > 50 for s in svgs) and all(open(p, 'rb').read(8) == bytes([137, 80, 78, 71, 13, 10, 26, 10]) for p in pngs); sys.exit(0 if ok else 1)" ${PROJECT_SOURCE_DIR}/tables/figures)

@@ -7,6 +7,7 @@
 #include "check_command.hpp"
 #include "constants_command.hpp"
 #include "eval_command.hpp"
+#include "plot_command.hpp"
 #include "tables_command.hpp"
 #include "verify_command.hpp"
 
@@ -36,6 +37,10 @@ int main(int argc, char** argv) {
   auto* tables = app.add_subcommand("tables", "write the reference tables");
   setup_tables(*tables, tables_options);
 
+  PlotOptions plot_options;
+  auto* plot = app.add_subcommand("plot", "draw the paper's figures with gnuplot from the tables and the model");
+  setup_plot(*plot, plot_options);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -54,6 +59,7 @@ int main(int argc, char** argv) {
     if (tables->parsed()) return run_tables(tables_options);
     if (verify->parsed()) return run_verify(verify_options);
     if (check->parsed()) return run_check(check_options);
+    if (plot->parsed()) return run_plot(plot_options);
   } catch (const UsageError& e) {
     std::cerr << "qwell " << app.get_subcommands().front()->get_name() << ": " << e.what() << "\n";
     return kExitBadInput;

@@ -1,0 +1,153 @@
+#include "plot_command.hpp"
+
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+
+#include "catalogue.hpp"
+#include "common.hpp"
+#include "qwell/figures/figures.hpp"
+#include "qwell/tables/reference_tables.hpp"
+
+extern char** environ;
+
+namespace qwell::cli {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+// The tables are drawn at the digits they are committed with, so that a
+// figure's data file carries the table's digits unchanged.
+constexpr long kTableDigits = 25;
+
+std::string known_figures() {
+  std::string s;
+  for (const auto& e : figures::figure_catalogue()) s += (s.empty() ? "" : ", ") + e.id;
+  return s;
+}
+
+std::vector<const figures::FigureEntry*> selected(const std::vector<std::string>& names) {
+  std::vector<const figures::FigureEntry*> out;
+  if (names.empty()) {
+    for (const auto& e : figures::figure_catalogue())
+      if (e.build) out.push_back(&e);
+    return out;
+  }
+  for (const auto& n : names) {
+    const auto* e = figures::find_figure(n);
+    if (!e) throw UsageError("FIGURE: expected one of " + known_figures() + ", got '" + n + "'");
+    if (!e->build) throw UsageError("FIGURE: " + e->id + " cannot be drawn yet: " + e->unavailable);
+    bool seen = false;
+    for (const auto* s : out) seen = seen || s == e;
+    if (!seen) out.push_back(e);
+  }
+  return out;
+}
+
+// A folder beside the target that is removed unless released.
+class TemporaryFolder {
+ public:
+  explicit TemporaryFolder(const fs::path& target) {
+    std::string pattern = (target.parent_path() / ("." + target.filename().string() + ".tmp-XXXXXX")).string();
+    if (!::mkdtemp(pattern.data())) throw std::runtime_error("cannot create a folder beside " + target.string());
+    path_ = pattern;
+  }
+  ~TemporaryFolder() {
+    std::error_code ec;
+    fs::remove_all(path_, ec);
+  }
+  TemporaryFolder(const TemporaryFolder&) = delete;
+  TemporaryFolder& operator=(const TemporaryFolder&) = delete;
+  const fs::path& path() const { return path_; }
+
+ private:
+  fs::path path_;
+};
+
+void write_file(const fs::path& path, const std::string& content) {
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  out << content;
+  out.flush();
+  if (!out) throw std::runtime_error("cannot write " + path.string());
+}
+
+// Runs `gnuplot -e "format='<format>'" <script>` in `folder`, without a shell.
+void run_gnuplot(const fs::path& folder, const std::string& script, const std::string& format) {
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addchdir_np(&actions, folder.c_str());
+  std::string program = "gnuplot", option = "-e", assignment = "format='" + format + "'", file = script;
+  char* argv[] = {program.data(), option.data(), assignment.data(), file.data(), nullptr};
+  pid_t pid = 0;
+  const int spawned = posix_spawnp(&pid, "gnuplot", &actions, nullptr, argv, environ);
+  posix_spawn_file_actions_destroy(&actions);
+  if (spawned == ENOENT)
+    throw UsageError("gnuplot: not found on PATH; install the Debian package gnuplot-nox "
+                     "(apt-get install gnuplot-nox), or pass --script-only to write the scripts and data only");
+  if (spawned != 0) throw std::runtime_error("cannot run gnuplot: " + std::string(std::strerror(spawned)));
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0)
+    if (errno != EINTR) throw std::runtime_error("waiting for gnuplot: " + std::string(std::strerror(errno)));
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
+    throw std::runtime_error("gnuplot failed on " + script + " (format " + format + ")");
+}
+
+}  // namespace
+
+void setup_plot(CLI::App& app, PlotOptions& options) {
+  app.add_option("FIGURE", options.figures, "figures to draw, e.g. fig11 (default: every figure that can be drawn: " +
+                                                known_figures() + ")");
+  app.add_option("--out", options.out, "folder to write into (default tables/figures)");
+  app.add_option("--format", options.formats, "svg, png or both, comma-separated (default svg,png)")->delimiter(',');
+  app.add_flag("--script-only", options.script_only, "write the data files and gnuplot scripts, do not run gnuplot");
+}
+
+int run_plot(const PlotOptions& options) {
+  const auto entries = selected(options.figures);
+  if (options.formats.empty()) throw UsageError("--format: expected svg, png or both, got nothing");
+  for (const auto& f : options.formats)
+    if (f != "svg" && f != "png") throw UsageError("--format: expected svg or png, got '" + f + "'");
+  fs::path out = fs::absolute(fs::path(options.out)).lexically_normal();
+  if (out.filename().empty()) out = out.parent_path();
+  std::error_code ec;
+  fs::create_directories(out, ec);
+  if (ec || !fs::is_directory(out)) throw UsageError("--out: cannot create folder '" + options.out + "'");
+
+  // Compute everything first; draw in a folder beside the target; move the
+  // files in only once every figure has been drawn.
+  figures::FigureInputs inputs;
+  inputs.parameter_sets = verify::figure_parameter_sets();
+  inputs.tables = reference_tables(kTableDigits, inputs.parameter_sets);
+  inputs.digits = kTableDigits;
+  std::vector<Figure> drawn;
+  for (const auto* e : entries) drawn.push_back(e->build(inputs));
+
+  TemporaryFolder folder(out);
+  std::vector<std::string> files;
+  for (const auto& fig : drawn) {
+    for (const auto& d : fig.data) {
+      write_file(folder.path() / d.name, d.content);
+      files.push_back(d.name);
+    }
+    write_file(folder.path() / (fig.id + ".gp"), fig.script);
+    files.push_back(fig.id + ".gp");
+    if (options.script_only) continue;
+    for (const auto& format : options.formats) {
+      run_gnuplot(folder.path(), fig.id + ".gp", format);
+      files.push_back(fig.id + "." + format);
+    }
+  }
+  for (const auto& name : files) fs::rename(folder.path() / name, out / name);
+  std::cerr << "qwell plot: wrote " << drawn.size() << " figures (" << files.size() << " files) to " << options.out << "\n";
+  return kExitOk;
+}
+
+}  // namespace qwell::cli

@@ -1,0 +1,23 @@
+// `qwell plot [FIGURE...]`: the paper's figures, drawn by gnuplot from data
+// files that qwell writes (reference tables and model samples), one script
+// per figure.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+namespace qwell::cli {
+
+struct PlotOptions {
+  std::vector<std::string> figures;  // empty: every figure that can be drawn
+  std::string out = "tables/figures";
+  std::vector<std::string> formats{"svg", "png"};
+  bool script_only = false;
+};
+
+void setup_plot(CLI::App& app, PlotOptions& options);
+int run_plot(const PlotOptions& options);
+
+}  // namespace qwell::cli

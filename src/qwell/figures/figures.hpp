@@ -1,0 +1,44 @@
+// The paper's figures (Figs. 2-12), one builder per figure, and the catalogue
+// `qwell plot` draws from. Each builder lives in the file of its family.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "qwell/figures/figure.hpp"
+#include "qwell/figures/figure_support.hpp"
+
+namespace qwell::figures {
+
+// action_angle_figures.cpp
+Figure action_and_frequency_figure(const FigureInputs& in);  // Fig. 2: J(xi), omega(xi)
+Figure first_fourier_amplitude_figure(const FigureInputs& in);  // Fig. 3: a_1(xi)
+// saddle_energy_figure.cpp
+Figure saddle_energy_figure(const FigureInputs& in);  // Fig. 4: xi_s(Omega), Omega_hat
+// phase_portraits.cpp: C(nu, xi) at the caption's (Omega, f); Figs. 5-7, 9, 10
+Figure phase_portrait_figure(const FigureInputs& in, int figure_number);
+// maximal_energy_map.cpp
+Figure maximal_energy_map_figure(const FigureInputs& in);  // Fig. 8
+// escape_envelope_figure.cpp
+Figure escape_envelope_figure(const FigureInputs& in);  // Fig. 11
+// frequency_response_figure.cpp
+Figure frequency_response_figure(const FigureInputs& in);  // Fig. 12
+
+struct FigureEntry {
+  std::string id;  // "fig11"
+  int number = 0;
+  std::string what;  // one line for help and listings
+  // Empty when the figure cannot be drawn yet; then `unavailable` says why.
+  std::function<Figure(const FigureInputs&)> build;
+  std::string unavailable;
+};
+
+// Figs. 2-15 in order. Figs. 13-15 are listed without a builder: they need
+// the reference simulations of the numerical-validation issue.
+const std::vector<FigureEntry>& figure_catalogue();
+
+// "fig11", "fig011", "11" or "Fig. 11" -> the entry; nullptr if none.
+const FigureEntry* find_figure(const std::string& name);
+
+}  // namespace qwell::figures
