@@ -56,3 +56,6 @@ add_test(NAME figures_regenerate_identically
   COMMAND bash -c "out=$(mktemp -d) && $<TARGET_FILE:qwell_cli> plot --out $out/figures --format svg && diff -r --exclude='*.png' ${PROJECT_SOURCE_DIR}/tables/figures $out/figures && rm -rf $out")
 add_test(NAME figures_svg_and_png_are_well_formed
   COMMAND python3 -c "import glob, sys, xml.etree.ElementTree as E; d = sys.argv[1]; svgs = sorted(glob.glob(d + '/*.svg')); pngs = sorted(glob.glob(d + '/*.png')); ok = len(svgs) == len(pngs) == 11 and all(E.parse(s).getroot().tag.endswith('svg') and len(list(E.parse(s).getroot().iter())) > 50 for s in svgs) and all(open(p, 'rb').read(8) == bytes([137, 80, 78, 71, 13, 10, 26, 10]) for p in pngs); sys.exit(0 if ok else 1)" ${PROJECT_SOURCE_DIR}/tables/figures)
+
+qwell_test(test_figures test_figures.cpp)
+add_dependencies(test_figures qwell_cli)
