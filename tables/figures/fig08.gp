@@ -1,5 +1,5 @@
 # Fig. 8: maximal transient energy ξ̃(Ω, f), Eq. (28), with iso-energy lines
-# data: fig08_maximal_energy.dat, fig08_escape_curve.dat (tables/maximal_energy.csv, envelope.csv), fig08_iso_energy.dat, fig08_saddle_curve.dat (qwell model)
+# data: fig08_maximal_energy.dat, _escape_curve.dat (tables/maximal_energy.csv, envelope.csv), _iso_energy.dat, _saddle_curve.dat (qwell model)
 # Written by `qwell plot`. Every number drawn is read from the data files named
 # here; this script holds styling only. Run: gnuplot -e "format='png'" fig08.gp
 if (!exists("format")) format = "svg"
@@ -12,7 +12,7 @@ set output "fig08." . format
 set encoding utf8
 set key box opaque
 set grid lc rgb "#dddddd"
-set title "Fig. 8: maximal transient energy ξ̃(Ω, f), Eq. (28), with iso-energy lines\n{/*0.8 data: fig08\\_maximal\\_energy.dat, fig08\\_escape\\_curve.dat (tables/maximal\\_energy.csv, envelope.csv), fig08\\_iso\\_energy.dat, fig08\\_saddle\\_curve.dat (qwell model)}"
+set title "Fig. 8: maximal transient energy ξ̃(Ω, f), Eq. (28), with iso-energy lines\n{/*0.8 data: fig08\\_maximal\\_energy.dat, \\_escape\\_curve.dat (tables/maximal\\_energy.csv, envelope.csv), \\_iso\\_energy.dat, \\_saddle\\_curve.dat (qwell model)}"
 set xlabel "forcing frequency Ω"
 set ylabel "forcing amplitude f"
 set cblabel "maximal transient energy ξ̃"

@@ -70,8 +70,8 @@ Figure maximal_energy_map_figure(const FigureInputs& in) {
   Figure fig;
   fig.id = "fig08";
   fig.title = "Fig. 8: maximal transient energy ξ̃(Ω, f), Eq. (28), with iso-energy lines";
-  fig.caption = "data: fig08_maximal_energy.dat, fig08_escape_curve.dat (tables/maximal_energy.csv, envelope.csv), "
-                "fig08_iso_energy.dat, fig08_saddle_curve.dat (qwell model)";
+  fig.caption = "data: fig08_maximal_energy.dat, _escape_curve.dat (tables/maximal_energy.csv, envelope.csv), "
+                "_iso_energy.dat, _saddle_curve.dat (qwell model)";
   const std::string rounding =
       "certified enclosures, each printed correctly rounded to " + std::to_string(kSampleDigits) + " significant digits";
   fig.data.push_back(data_file("fig08_maximal_energy.dat",
