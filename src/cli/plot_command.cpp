@@ -28,9 +28,11 @@ namespace fs = std::filesystem;
 // figure's data file carries the table's digits unchanged.
 constexpr long kTableDigits = 25;
 
-std::string known_figures() {
+enum class Which { all, drawable, waiting };
+std::string known_figures(Which which = Which::all) {
   std::string s;
-  for (const auto& e : figures::figure_catalogue()) s += (s.empty() ? "" : ", ") + e.id;
+  for (const auto& e : figures::figure_catalogue())
+    if (which == Which::all || (which == Which::drawable) == static_cast<bool>(e.build)) s += (s.empty() ? "" : ", ") + e.id;
   return s;
 }
 
@@ -103,8 +105,9 @@ void run_gnuplot(const fs::path& folder, const std::string& script, const std::s
 }  // namespace
 
 void setup_plot(CLI::App& app, PlotOptions& options) {
-  app.add_option("FIGURE", options.figures, "figures to draw, e.g. fig11 (default: every figure that can be drawn: " +
-                                                known_figures() + ")");
+  app.add_option("FIGURE", options.figures,
+                 "figures to draw, e.g. fig11 (default: every figure that can be drawn: " + known_figures(Which::drawable) +
+                     "; not yet: " + known_figures(Which::waiting) + ")");
   app.add_option("--out", options.out, "folder to write into (default tables/figures)");
   app.add_option("--format", options.formats, "svg, png or both, comma-separated (default svg,png)")->delimiter(',');
   app.add_flag("--script-only", options.script_only, "write the data files and gnuplot scripts, do not run gnuplot");

@@ -1,5 +1,5 @@
 # Fig. 8: maximal transient energy ξ̃(Ω, f), Eq. (28), with iso-energy lines
-# data: fig08_maximal_energy.dat, _escape_curve.dat (tables/maximal_energy.csv, envelope.csv), _iso_energy.dat, _saddle_curve.dat (qwell model)
+# data: fig08_*.dat, from tables/maximal_energy.csv, envelope.csv and the qwell model
 # Written by `qwell plot`. Every number drawn is read from the data files named
 # here; this script holds styling only. Run: gnuplot -e "format='png'" fig08.gp
 if (!exists("format")) format = "svg"
@@ -12,12 +12,14 @@ set output "fig08." . format
 set encoding utf8
 set key box opaque
 set grid lc rgb "#dddddd"
-set title "Fig. 8: maximal transient energy ξ̃(Ω, f), Eq. (28), with iso-energy lines\n{/*0.8 data: fig08\\_maximal\\_energy.dat, \\_escape\\_curve.dat (tables/maximal\\_energy.csv, envelope.csv), \\_iso\\_energy.dat, \\_saddle\\_curve.dat (qwell model)}"
+set title "Fig. 8: maximal transient energy ξ̃(Ω, f), Eq. (28), with iso-energy lines\n{/*0.8 data: fig08\\_*.dat, from tables/maximal\\_energy.csv, envelope.csv and the qwell model}"
 set xlabel "forcing frequency Ω"
 set ylabel "forcing amplitude f"
 set cblabel "maximal transient energy ξ̃"
-set xrange [0.075:2.525]
-set yrange [-0.025:1.225]
+# the map's own extent (the table's grid)
+stats "fig08_maximal_energy.dat" using 1:2 nooutput prefix "map"
+set xrange [map_min_x:map_max_x]
+set yrange [map_min_y:map_max_y]
 set cbrange [0:1]
 set palette defined (0 "#30123b", 0.25 "#3e62cf", 0.5 "#1fc8b5", 0.75 "#a4e34a", 0.97 "#e8d53a", 1 "#ffe600")
 set key opaque box top right

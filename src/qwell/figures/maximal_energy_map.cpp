@@ -70,8 +70,7 @@ Figure maximal_energy_map_figure(const FigureInputs& in) {
   Figure fig;
   fig.id = "fig08";
   fig.title = "Fig. 8: maximal transient energy ξ̃(Ω, f), Eq. (28), with iso-energy lines";
-  fig.caption = "data: fig08_maximal_energy.dat, _escape_curve.dat (tables/maximal_energy.csv, envelope.csv), "
-                "_iso_energy.dat, _saddle_curve.dat (qwell model)";
+  fig.caption = "data: fig08_*.dat, from tables/maximal_energy.csv, envelope.csv and the qwell model";
   const std::string rounding =
       "certified enclosures, each printed correctly rounded to " + std::to_string(kSampleDigits) + " significant digits";
   fig.data.push_back(data_file("fig08_maximal_energy.dat",
@@ -99,8 +98,10 @@ Figure maximal_energy_map_figure(const FigureInputs& in) {
       "set xlabel \"forcing frequency Ω\"\n"
       "set ylabel \"forcing amplitude f\"\n"
       "set cblabel \"maximal transient energy ξ̃\"\n"
-      "set xrange [0.075:2.525]\n"
-      "set yrange [-0.025:1.225]\n"
+      "# the map's own extent (the table's grid)\n"
+      "stats \"fig08_maximal_energy.dat\" using 1:2 nooutput prefix \"map\"\n"
+      "set xrange [map_min_x:map_max_x]\n"
+      "set yrange [map_min_y:map_max_y]\n"
       "set cbrange [0:1]\n"
       "set palette defined (0 \"#30123b\", 0.25 \"#3e62cf\", 0.5 \"#1fc8b5\", 0.75 \"#a4e34a\", 0.97 \"#e8d53a\", 1 \"#ffe600\")\n"
       "set key opaque box top right\n"
