@@ -50,7 +50,8 @@ if(QWELL_CLANGXX)
 endif()
 
 # The committed figures (data files, gnuplot scripts, SVG) must be exactly what
-# the committed code draws; gnuplot's SVG output is byte-stable (no dates).
+# the committed code draws; gnuplot's SVG output is byte-stable (no dates; it
+# names the gnuplot version, Debian 12's 5.4.4, as the committed files do).
 # The PNGs (for the README) are checked for being PNGs, not byte-compared.
 add_test(NAME figures_regenerate_identically
   COMMAND bash -c "out=$(mktemp -d) && $<TARGET_FILE:qwell_cli> plot --out $out/figures --format svg && diff -r --exclude='*.png' ${PROJECT_SOURCE_DIR}/tables/figures $out/figures && rm -rf $out")

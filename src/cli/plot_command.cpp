@@ -84,8 +84,9 @@ void write_file(const fs::path& path, const std::string& content) {
 // Runs `gnuplot -e "format='<format>'" <script>` in `folder`, without a shell.
 void run_gnuplot(const fs::path& folder, const std::string& script, const std::string& format) {
   posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addchdir_np(&actions, folder.c_str());
+  if (posix_spawn_file_actions_init(&actions) != 0 ||
+      posix_spawn_file_actions_addchdir_np(&actions, folder.c_str()) != 0)
+    throw std::runtime_error("cannot prepare to run gnuplot in " + folder.string());
   std::string program = "gnuplot", option = "-e", assignment = "format='" + format + "'", file = script;
   char* argv[] = {program.data(), option.data(), assignment.data(), file.data(), nullptr};
   pid_t pid = 0;

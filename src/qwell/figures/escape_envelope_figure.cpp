@@ -7,6 +7,7 @@
 #include <map>
 #include <string>
 
+#include "qwell/figures/figure_sampling.hpp"
 #include "qwell/figures/figures.hpp"
 #include "qwell/model/envelope.hpp"
 #include "qwell/model/well_parameters.hpp"

@@ -1,5 +1,7 @@
 #include "qwell/figures/figure_support.hpp"
 
+#include "qwell/figures/figure_sampling.hpp"
+
 #include <stdexcept>
 
 #include "qwell/model/function_catalogue.hpp"

@@ -3,12 +3,10 @@
 // (terminal, fonts, sizes: the same on every run, so the SVG is byte-stable).
 #pragma once
 
-#include <functional>
 #include <string>
 #include <vector>
 
 #include "qwell/figures/figure.hpp"
-#include "qwell/precision/types.hpp"
 #include "qwell/tables/reference_tables.hpp"
 
 namespace qwell::figures {
@@ -33,17 +31,6 @@ const ParameterSet& parameter_set(const FigureInputs& in, const std::string& sou
 // A qwell eval call ("J(0.25)") rounded correctly to `digits` digits; throws
 // std::runtime_error if it does not certify.
 std::string sample(const std::string& call, long digits);
-
-// Runs `body` in a PrecisionScope good for `digits` digits, and again at
-// doubled precision while it throws PrecisionTooLow (a few times at most).
-void with_rising_precision(long digits, const std::function<void()>& body);
-// The correctly rounded `digits`-digit decimal of the value x encloses, or
-// "0" for an enclosure of zero narrower than 10^(-2 digits) (no N-digit
-// decimal is decidable there); throws PrecisionTooLow when x does not decide.
-std::string rounded(const Interval& x, long digits);
-
-// The exact decimal `text` enclosed at the current working precision.
-Interval exact(const std::string& text);
 
 // Exact decimals start + i*step (all scaled by 10^scale), i = 0.. while <= stop.
 std::vector<std::string> decimal_steps(long start, long stop, long step, int scale);

@@ -8,6 +8,7 @@
 // is Eq. (31) with beta Omega / s for beta Omega, so the MM0 line meets f_s at
 // Omega_star c^(1/4); the MMpi line meets it where xi_s(Omega) = c, at
 // Omega_hat c^(1/4) (Eq. (20)).
+#include "qwell/figures/figure_sampling.hpp"
 #include "qwell/figures/figures.hpp"
 #include "qwell/model/mechanisms.hpp"
 #include "qwell/model/special_points.hpp"

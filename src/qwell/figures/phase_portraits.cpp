@@ -4,6 +4,7 @@
 // and the well's edge xi = 1 (the top of the phase cylinder).
 #include <stdexcept>
 
+#include "qwell/figures/figure_sampling.hpp"
 #include "qwell/figures/figures.hpp"
 #include "qwell/model/resonance_manifold.hpp"
 #include "qwell/model/well_parameters.hpp"
