@@ -3,7 +3,6 @@
 // points (Omega_star, f_star) and (Omega_hat, f_hat), and, beyond Omega_hat,
 // the paper's literal f = max{f_m0, f_s, f_mpi} (Sec. 5.3) where it differs
 // from the envelope (the saddle has left the well there, Eq. (21)).
-#include <algorithm>
 #include <map>
 #include <string>
 
