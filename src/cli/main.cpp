@@ -10,6 +10,7 @@
 #include "check_command.hpp"
 #include "constants_command.hpp"
 #include "eval_command.hpp"
+#include "plot_command.hpp"
 #include "tables_command.hpp"
 #include "verify_command.hpp"
 
@@ -38,6 +39,10 @@ int main(int argc, char** argv) {
   TablesOptions tables_options;
   auto* tables = app.add_subcommand("tables", "write the reference tables");
   setup_tables(*tables, tables_options);
+
+  PlotOptions plot_options;
+  auto* plot = app.add_subcommand("plot", "draw the paper's figures with gnuplot from the tables and the model");
+  setup_plot(*plot, plot_options);
 
   // CLI11 reports an unknown first word as "a subcommand is required".
   const auto all = app.get_subcommands([](CLI::App*) { return true; });
@@ -70,6 +75,7 @@ int main(int argc, char** argv) {
     if (tables->parsed()) return run_tables(tables_options);
     if (verify->parsed()) return run_verify(verify_options);
     if (check->parsed()) return run_check(check_options);
+    if (plot->parsed()) return run_plot(plot_options);
   } catch (const UsageError& e) {
     std::cerr << "qwell " << app.get_subcommands().front()->get_name() << ": " << e.what() << "\n";
     return kExitBadInput;
