@@ -120,6 +120,7 @@ target_compile_options(qwell_verify PRIVATE ${QWELL_WARNINGS})
 add_executable(qwell_cli
   src/cli/main.cpp
   src/cli/common.cpp
+  src/cli/staged_folder.cpp
   src/cli/constants_command.cpp
   src/cli/eval_command.cpp
   src/cli/tables_command.cpp

@@ -407,13 +407,13 @@ TEST(FiguresCli, MissingGnuplotNamesThePackageAndLeavesNothingBehind) {
   const int status = pclose(pipe);
   EXPECT_EQ(WEXITSTATUS(status), 2) << output;
   EXPECT_NE(output.find("gnuplot-nox"), std::string::npos) << output;
-  // The target folder is empty and no temporary folder is left beside it.
+  // Nothing is created: neither the target nor a staging folder beside it.
   std::size_t entries = 0;
   for (const auto& e : fs::recursive_directory_iterator(parent)) entries += e.is_regular_file() ? 1 : 0;
   EXPECT_EQ(entries, 0u);
   std::size_t beside = 0;
   for ([[maybe_unused]] const auto& e : fs::directory_iterator(parent)) ++beside;
-  EXPECT_EQ(beside, 1u) << "only the (empty) target folder";
+  EXPECT_EQ(beside, 0u) << "no target and no staging folder";
   fs::remove_all(parent);
 }
 

@@ -5,10 +5,7 @@
 #include "qwell/precision/exact_decimal.hpp"
 
 #include <algorithm>
-#include <fstream>
-#include <system_error>
 
-#include <unistd.h>
 
 namespace qwell::cli {
 
@@ -46,22 +43,6 @@ Format parse_format(const std::string& text, const std::vector<Format>& allowed)
     names += (names.empty() ? "" : ", ") + format_name(f);
   }
   throw UsageError("--format: expected one of " + names + ", got '" + text + "'");
-}
-
-void write_file_atomically(const std::filesystem::path& path, const std::string& content) {
-  const auto tmp = path.parent_path() / ("." + path.filename().string() + ".tmp" + std::to_string(::getpid()));
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error("cannot write " + tmp.string());
-    out << content;
-    out.flush();
-    if (!out) {
-      std::error_code ec;
-      std::filesystem::remove(tmp, ec);
-      throw std::runtime_error("cannot write " + tmp.string());
-    }
-  }
-  std::filesystem::rename(tmp, path);
 }
 
 }  // namespace qwell::cli

@@ -1,7 +1,6 @@
 // What every subcommand shares: exit codes, input validation, output helpers.
 #pragma once
 
-#include <filesystem>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -33,8 +32,5 @@ Format parse_format(const std::string& text, const std::vector<Format>& allowed)
 std::string format_name(Format f);
 
 
-// Writes `content` to `path` through a temporary file and a rename, so a
-// reader never sees half a file.
-void write_file_atomically(const std::filesystem::path& path, const std::string& content);
 
 }  // namespace qwell::cli

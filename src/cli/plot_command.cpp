@@ -8,11 +8,12 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
+#include <set>
 
 #include "catalogue.hpp"
 #include "common.hpp"
+#include "staged_folder.hpp"
 #include "qwell/figures/figures.hpp"
 #include "qwell/tables/reference_tables.hpp"
 
@@ -54,33 +55,6 @@ std::vector<const figures::FigureEntry*> selected(const std::vector<std::string>
   return out;
 }
 
-// A folder beside the target that is removed unless released.
-class TemporaryFolder {
- public:
-  explicit TemporaryFolder(const fs::path& target) {
-    std::string pattern = (target.parent_path() / ("." + target.filename().string() + ".tmp-XXXXXX")).string();
-    if (!::mkdtemp(pattern.data())) throw std::runtime_error("cannot create a folder beside " + target.string());
-    path_ = pattern;
-  }
-  ~TemporaryFolder() {
-    std::error_code ec;
-    fs::remove_all(path_, ec);
-  }
-  TemporaryFolder(const TemporaryFolder&) = delete;
-  TemporaryFolder& operator=(const TemporaryFolder&) = delete;
-  const fs::path& path() const { return path_; }
-
- private:
-  fs::path path_;
-};
-
-void write_file(const fs::path& path, const std::string& content) {
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  out << content;
-  out.flush();
-  if (!out) throw std::runtime_error("cannot write " + path.string());
-}
-
 // Runs `gnuplot -e "format='<format>'" <script>` in `folder`, without a shell.
 void run_gnuplot(const fs::path& folder, const std::string& script, const std::string& format) {
   posix_spawn_file_actions_t actions;
@@ -119,11 +93,12 @@ int run_plot(const PlotOptions& options) {
   if (options.formats.empty()) throw UsageError("--format: expected svg, png or both, got nothing");
   for (const auto& f : options.formats)
     if (f != "svg" && f != "png") throw UsageError("--format: expected svg or png, got '" + f + "'");
-  fs::path out = fs::absolute(fs::path(options.out)).lexically_normal();
-  if (out.filename().empty()) out = out.parent_path();
+  const fs::path out = output_target(options.out);
   std::error_code ec;
-  fs::create_directories(out, ec);
-  if (ec || !fs::is_directory(out)) throw UsageError("--out: cannot create folder '" + options.out + "'");
+  fs::create_directories(out.parent_path(), ec);
+  if (ec || !fs::is_directory(out.parent_path()))
+    throw UsageError("--out: cannot create folder '" + out.parent_path().string() + "'");
+  if (fs::exists(out) && !fs::is_directory(out)) throw UsageError("--out: '" + options.out + "' is not a folder");
 
   // Compute everything first; draw in a folder beside the target; move the
   // files in only once every figure has been drawn.
@@ -134,22 +109,24 @@ int run_plot(const PlotOptions& options) {
   std::vector<Figure> drawn;
   for (const auto* e : entries) drawn.push_back(e->build(inputs));
 
-  TemporaryFolder folder(out);
-  std::vector<std::string> files;
+  // Drawn beside the target and swapped in at once, with the target's other
+  // files (figures not drawn this time) carried over.
+  StagedFolder folder(out, "plot");
+  std::set<std::string> files;
   for (const auto& fig : drawn) {
     for (const auto& d : fig.data) {
-      write_file(folder.path() / d.name, d.content);
-      files.push_back(d.name);
+      folder.write(d.name, d.content);
+      files.insert(d.name);
     }
-    write_file(folder.path() / (fig.id + ".gp"), fig.script);
-    files.push_back(fig.id + ".gp");
+    folder.write(fig.id + ".gp", fig.script);
+    files.insert(fig.id + ".gp");
     if (options.script_only) continue;
     for (const auto& format : options.formats) {
       run_gnuplot(folder.path(), fig.id + ".gp", format);
-      files.push_back(fig.id + "." + format);
+      files.insert(fig.id + "." + format);
     }
   }
-  for (const auto& name : files) fs::rename(folder.path() / name, out / name);
+  folder.publish([&](const fs::path& entry) { return files.count(entry.filename().string()) == 0; });
   std::cerr << "qwell plot: wrote " << drawn.size() << " figures (" << files.size() << " files) to " << options.out << "\n";
   return kExitOk;
 }
