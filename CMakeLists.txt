@@ -56,6 +56,10 @@ add_library(qwell
   src/qwell/model/call_syntax.cpp
   src/qwell/model/function_catalogue.cpp
   src/qwell/dynamics/free_orbit.cpp
+  src/qwell/dynamics/taylor_integrator.cpp
+  src/qwell/dynamics/reference_run.cpp
+  src/qwell/dynamics/slow_flow.cpp
+  src/qwell/dynamics/odeint_peers.cpp
   src/qwell/tables/table_layout.cpp
   src/qwell/tables/csv.cpp
   src/qwell/tables/reference_tables.cpp
@@ -105,8 +109,12 @@ add_executable(qwell_cli
   src/cli/tables_command.cpp
   src/cli/verify_command.cpp
   src/cli/check_command.cpp
+  src/cli/escape_command.cpp
+  src/cli/escape_scan_command.cpp
 )
-target_link_libraries(qwell_cli PRIVATE qwell::qwell qwell::verify CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
+find_package(OpenMP REQUIRED)
+target_link_libraries(qwell_cli PRIVATE qwell::qwell qwell::verify CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json
+                      OpenMP::OpenMP_CXX)
 target_compile_options(qwell_cli PRIVATE ${QWELL_WARNINGS})
 set_target_properties(qwell_cli PROPERTIES OUTPUT_NAME qwell)
 

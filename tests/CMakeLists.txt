@@ -16,6 +16,7 @@ qwell_test(test_elliptic test_complete_k.cpp test_nome_series.cpp)
 qwell_test(test_constants test_constants.cpp)
 qwell_test(test_model test_model.cpp)
 qwell_test(test_verify test_verify.cpp)
+qwell_test(test_dynamics test_dynamics.cpp)
 qwell_test(test_cli test_cli.cpp)
 add_dependencies(test_cli qwell_cli)
 

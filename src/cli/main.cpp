@@ -6,6 +6,8 @@
 #include "common.hpp"
 #include "check_command.hpp"
 #include "constants_command.hpp"
+#include "escape_command.hpp"
+#include "escape_scan_command.hpp"
 #include "eval_command.hpp"
 #include "tables_command.hpp"
 #include "verify_command.hpp"
@@ -36,6 +38,14 @@ int main(int argc, char** argv) {
   auto* tables = app.add_subcommand("tables", "write the reference tables");
   setup_tables(*tables, tables_options);
 
+  EscapeOptions escape_options;
+  auto* escape = app.add_subcommand("escape", "integrate Eq. (2) from rest: escape before T? (reference verdict)");
+  setup_escape(*escape, escape_options);
+
+  EscapeScanOptions escape_scan_options;
+  auto* escape_scan = app.add_subcommand("escape-scan", "a grid of escape results (CSV), threads and shards");
+  setup_escape_scan(*escape_scan, escape_scan_options);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -54,6 +64,8 @@ int main(int argc, char** argv) {
     if (tables->parsed()) return run_tables(tables_options);
     if (verify->parsed()) return run_verify(verify_options);
     if (check->parsed()) return run_check(check_options);
+    if (escape->parsed()) return run_escape(escape_options);
+    if (escape_scan->parsed()) return run_escape_scan(escape_scan_options);
   } catch (const UsageError& e) {
     std::cerr << "qwell " << app.get_subcommands().front()->get_name() << ": " << e.what() << "\n";
     return kExitBadInput;

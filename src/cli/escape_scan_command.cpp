@@ -1,0 +1,243 @@
+#include "escape_scan_command.hpp"
+
+#include <fmt/format.h>
+#include <gmp.h>
+#include <omp.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <iostream>
+#include <cstdlib>
+#include <map>
+#include <optional>
+#include <sstream>
+
+#include "common.hpp"
+#include "qwell/precision/working_precision.hpp"
+
+namespace qwell::cli {
+
+namespace {
+
+// An exact rational from a decimal, via its reduced fraction.
+struct Rational {
+  mpq_t value;
+  Rational() { mpq_init(value); }
+  explicit Rational(const ExactDecimal& d) {
+    mpq_init(value);
+    mpq_set_str(value, d.rational_string().c_str(), 10);
+    mpq_canonicalize(value);
+  }
+  ~Rational() { mpq_clear(value); }
+  Rational(const Rational&) = delete;
+  Rational& operator=(const Rational&) = delete;
+};
+
+// The decimal of a rational whose denominator divides a power of ten.
+std::optional<ExactDecimal> to_decimal(const mpq_t x) {
+  mpz_t den, scale, scaled;
+  mpz_inits(den, scale, scaled, nullptr);
+  mpz_set(den, mpq_denref(x));
+  long places = 0;
+  mpz_set_ui(scale, 1);
+  while (!mpz_divisible_p(scale, den) && places < 200) {
+    mpz_mul_ui(scale, scale, 10);
+    ++places;
+  }
+  std::optional<ExactDecimal> out;
+  if (mpz_divisible_p(scale, den)) {
+    mpz_divexact(scaled, scale, den);
+    mpz_mul(scaled, scaled, mpq_numref(x));
+    const bool negative = mpz_sgn(scaled) < 0;
+    mpz_abs(scaled, scaled);
+    char* digits = mpz_get_str(nullptr, 10, scaled);
+    std::string text = digits;
+    free(digits);
+    if (places > 0) {
+      if (static_cast<long>(text.size()) <= places) text.insert(0, static_cast<std::size_t>(places) + 1 - text.size(), '0');
+      text.insert(text.size() - static_cast<std::size_t>(places), ".");
+      while (text.back() == '0') text.pop_back();
+      if (text.back() == '.') text.pop_back();
+    }
+    out = ExactDecimal::parse((negative ? "-" : "") + text);
+  }
+  mpz_clears(den, scale, scaled, nullptr);
+  return out;
+}
+
+struct Shard {
+  long index = 1, count = 1;
+};
+Shard parse_shard(const std::string& text) {
+  const auto slash = text.find('/');
+  auto whole = [&](const std::string& s) -> long {
+    if (s.empty() || s.size() > 9 || s.find_first_not_of("0123456789") != std::string::npos) return -1;
+    return std::stol(s);
+  };
+  if (slash == std::string::npos) throw UsageError("--shard: expected K/N such as 2/4, got '" + text + "'");
+  Shard s{whole(text.substr(0, slash)), whole(text.substr(slash + 1))};
+  if (s.index < 1 || s.count < 1 || s.index > s.count)
+    throw UsageError("--shard: expected K/N with 1 <= K <= N, got '" + text + "'");
+  return s;
+}
+
+std::string csv_line(const std::vector<std::string>& cells) {
+  std::string line;
+  for (std::size_t i = 0; i < cells.size(); ++i) line += (i ? "," : "") + cells[i];
+  return line + "\n";
+}
+
+}  // namespace
+
+std::vector<ExactDecimal> parse_grid(const std::string& text, const std::string& option) {
+  const std::string expected = option + ": expected A:B:N (N points from A to B inclusive, e.g. 1.1:1.2:11), got '" + text + "'";
+  const auto first = text.find(':');
+  const auto second = first == std::string::npos ? std::string::npos : text.find(':', first + 1);
+  if (second == std::string::npos || text.find(':', second + 1) != std::string::npos) throw UsageError(expected);
+  const auto a = ExactDecimal::parse(text.substr(0, first));
+  const auto b = ExactDecimal::parse(text.substr(first + 1, second - first - 1));
+  const std::string n_text = text.substr(second + 1);
+  if (!a || !b || n_text.empty() || n_text.size() > 7 || n_text.find_first_not_of("0123456789") != std::string::npos)
+    throw UsageError(expected);
+  const long n = std::stol(n_text);
+  if (n == 0) throw UsageError(option + ": N must be at least 1, got '" + text + "'");
+  if (n == 1 && a->compare_exact(*b) != 0) throw UsageError(option + ": N = 1 needs A = B, got '" + text + "'");
+  if (a->compare_exact(*b) > 0) throw UsageError(option + ": expected A <= B, got '" + text + "'");
+  Rational ra(*a), rb(*b), step, point, scaled;
+  std::vector<ExactDecimal> out;
+  if (n > 1) {
+    mpq_sub(step.value, rb.value, ra.value);
+    mpq_t divisor;
+    mpq_init(divisor);
+    mpq_set_si(divisor, n - 1, 1);
+    mpq_div(step.value, step.value, divisor);
+    mpq_clear(divisor);
+  }
+  for (long i = 0; i < n; ++i) {
+    mpq_set_si(scaled.value, i, 1);
+    mpq_mul(scaled.value, scaled.value, step.value);
+    mpq_add(point.value, ra.value, scaled.value);
+    auto d = to_decimal(point.value);
+    if (!d) throw UsageError(option + ": the step (B - A)/(N - 1) is not a finite decimal in '" + text + "'");
+    if (d->negative() || d->is_zero()) throw UsageError(option + ": expected positive values, got '" + text + "'");
+    out.push_back(*d);
+  }
+  return out;
+}
+
+void setup_escape_scan(CLI::App& app, EscapeScanOptions& o) {
+  app.add_option("--Omega", o.Omega, "frequencies A:B:N (N points from A to B inclusive)")->required();
+  app.add_option("--f", o.f, "amplitudes C:D:M")->required();
+  add_dynamics_options(app, o.dynamics);
+  app.add_option("--threads", o.threads, "worker threads (default: OpenMP's default)");
+  app.add_option("--shard", o.shard, "K/N: only the K-th of N contiguous blocks of points (default 1/1)");
+  app.add_option("--out", o.out, "write the rows to FILE (atomically) instead of stdout");
+  app.add_option("--summary", o.summary, "also write one row per Omega to FILE");
+  app.add_flag("--quiet", o.quiet, "no progress on stderr");
+}
+
+int run_escape_scan(const EscapeScanOptions& o) {
+  const DynamicsSettings settings = parse_dynamics_settings(o.dynamics);
+  const auto Omegas = parse_grid(o.Omega, "--Omega");
+  const auto fs = parse_grid(o.f, "--f");
+  const Shard shard = parse_shard(o.shard);
+  int threads = omp_get_max_threads();
+  if (!o.threads.empty()) {
+    if (o.threads.size() > 4 || o.threads.find_first_not_of("0123456789") != std::string::npos || std::stol(o.threads) < 1)
+      throw UsageError("--threads: expected a whole number from 1 to 9999, got '" + o.threads + "'");
+    threads = static_cast<int>(std::stol(o.threads));
+  }
+  const long total = static_cast<long>(Omegas.size() * fs.size());
+  const long begin = (shard.index - 1) * total / shard.count, end = shard.index * total / shard.count;
+  const long count = end - begin;
+
+  // Serially: the constants cache is not for worker threads. Workers get plain data.
+  std::vector<EscapeProblem> problems(static_cast<std::size_t>(count));
+  std::vector<AnalysisColumns> analysis(static_cast<std::size_t>(count));
+  {
+    PrecisionScope scope(bits_for_digits(30));
+    const WellParameters w = well_parameters();
+    for (long j = begin; j < end; ++j) {
+      EscapeProblem p = settings.base;
+      p.Omega = Omegas[static_cast<std::size_t>(j) / fs.size()];
+      p.f = fs[static_cast<std::size_t>(j) % fs.size()];
+      auto& a = analysis[static_cast<std::size_t>(j - begin)];
+      a = analysis_at(p.Omega, p.f, w);
+      p.first_beat_end = a.first_beat_end;
+      problems[static_cast<std::size_t>(j - begin)] = p;
+    }
+  }
+
+  std::vector<EscapeResult> results(static_cast<std::size_t>(count));
+  const bool progress = !o.quiet && isatty(STDERR_FILENO);
+  const auto start = std::chrono::steady_clock::now();
+  long done = 0;
+  std::string failure;
+#pragma omp parallel for num_threads(threads) schedule(dynamic, 1)
+  for (long j = 0; j < count; ++j) {
+    try {
+      results[static_cast<std::size_t>(j)] = escape_point(problems[static_cast<std::size_t>(j)], settings);
+    } catch (const std::exception& e) {
+#pragma omp critical(qwell_scan_failure)
+      failure = e.what();
+    }
+#pragma omp critical(qwell_scan_progress)
+    {
+      ++done;
+      if (progress) {
+        const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        const double rate = static_cast<double>(done) / std::max(seconds, 1e-9);
+        std::cerr << fmt::format("\r{}/{} points, {:.2f} points/s, {:.0f} s left   ", done, count, rate,
+                                 static_cast<double>(count - done) / rate)
+                  << std::flush;
+      }
+    }
+  }
+  if (progress) std::cerr << "\n";
+  if (!failure.empty()) throw std::runtime_error("escape-scan: " + failure);
+
+  std::string rows = csv_line(escape_fields());
+  long unresolved = 0;
+  for (long j = 0; j < count; ++j) {
+    const auto k = static_cast<std::size_t>(j);
+    rows += csv_line(escape_values(problems[k], results[k], analysis[k]));
+    unresolved += results[k].result_class == ResultClass::unresolved;
+  }
+  if (o.out.empty()) std::cout << rows;
+  else write_file_atomically(o.out, rows);
+
+  if (!o.summary.empty()) {
+    std::string summary = csv_line({"Omega", "lowest_escaping_f", "highest_non_escaping_f", "alternations", "f_esc",
+                                    "points", "unresolved", "class_counts"});
+    for (long j = 0; j < count;) {
+      const auto k0 = static_cast<std::size_t>(j);
+      const std::string Omega = problems[k0].Omega.text();
+      std::string lowest, highest;
+      long alternations = 0, points = 0, open = 0;
+      int previous = -1;
+      std::map<std::string, long> classes;
+      for (; j < count && problems[static_cast<std::size_t>(j)].Omega.text() == Omega; ++j) {
+        const auto k = static_cast<std::size_t>(j);
+        const auto& r = results[k];
+        ++points;
+        ++classes[result_class_name(r.result_class)];
+        if (r.result_class == ResultClass::unresolved) {
+          ++open;
+          continue;
+        }
+        if (r.escaped && lowest.empty()) lowest = problems[k].f.text();
+        if (!r.escaped) highest = problems[k].f.text();
+        if (previous >= 0 && previous != static_cast<int>(r.escaped)) ++alternations;
+        previous = static_cast<int>(r.escaped);
+      }
+      std::string counts;
+      for (const auto& [name, n] : classes) counts += (counts.empty() ? "" : " ") + name + ":" + std::to_string(n);
+      summary += csv_line({Omega, lowest, highest, std::to_string(alternations), analysis[k0].f_esc,
+                           std::to_string(points), std::to_string(open), counts});
+    }
+    write_file_atomically(o.summary, summary);
+  }
+  return unresolved == 0 ? kExitOk : kExitCheckFailed;
+}
+
+}  // namespace qwell::cli

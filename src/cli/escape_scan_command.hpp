@@ -1,0 +1,28 @@
+// `qwell escape-scan`: a grid of `qwell escape` results, one CSV row per
+// point, in a fixed order (Omega outer, f inner) whatever the thread count or
+// sharding; with --summary, one row per Omega (lowest escaping f, highest
+// non-escaping f, escape/no-escape alternations along f) beside f_esc.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "escape_command.hpp"
+
+namespace qwell::cli {
+
+struct EscapeScanOptions {
+  std::string Omega, f, threads, shard = "1/1", out, summary;
+  bool quiet = false;
+  DynamicsOptions dynamics;
+};
+void setup_escape_scan(CLI::App& app, EscapeScanOptions& options);
+int run_escape_scan(const EscapeScanOptions& options);
+
+// "A:B:N": N exact decimals from A to B inclusive (the step must be a finite
+// decimal). Throws UsageError naming `option`.
+std::vector<ExactDecimal> parse_grid(const std::string& text, const std::string& option);
+
+}  // namespace qwell::cli
