@@ -79,6 +79,19 @@ set_target_properties(qwell PROPERTIES EXPORT_NAME qwell POSITION_INDEPENDENT_CO
 file(READ ${CMAKE_CURRENT_SOURCE_DIR}/verify/claims.json QWELL_CLAIMS_JSON)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS verify/claims.json)
 configure_file(verify/claims_data.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/claims_data.cpp @ONLY)
+# The committed reference runs of Sec. 7, compiled in so that verify reads no files.
+file(GLOB QWELL_SIMULATION_TABLES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tables/simulation/*.csv)
+set(QWELL_SIMULATION_ENTRIES "")
+foreach(table ${QWELL_SIMULATION_TABLES})
+  get_filename_component(table_name ${table} NAME)
+  file(READ ${table} table_content)
+  string(APPEND QWELL_SIMULATION_ENTRIES "    {\"${table_name}\", R\"qwelltable(${table_content})qwelltable\"},\n")
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${table})
+endforeach()
+configure_file(verify/simulation_tables_data.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/simulation_tables_data.cpp @ONLY)
+# The histories are longer than the 64 KiB literal ISO C++ guarantees; GCC has no such limit.
+set_source_files_properties(${CMAKE_CURRENT_BINARY_DIR}/generated/simulation_tables_data.cpp PROPERTIES
+  COMPILE_OPTIONS -Wno-overlength-strings)
 add_library(qwell_verify
   verify/catalogue.cpp
   verify/check_support.cpp
@@ -86,6 +99,8 @@ add_library(qwell_verify
   verify/independent_routes.cpp
   verify/printed_numbers.cpp
   verify/report.cpp
+  verify/simulation_claims.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/generated/simulation_tables_data.cpp
   verify/derivations/model_equations.cpp
   verify/derivations/action_angle.cpp
   verify/derivations/saddle_mechanism.cpp
@@ -111,6 +126,8 @@ add_executable(qwell_cli
   src/cli/check_command.cpp
   src/cli/escape_command.cpp
   src/cli/escape_scan_command.cpp
+  src/cli/response_command.cpp
+  src/cli/simulate_command.cpp
 )
 find_package(OpenMP REQUIRED)
 target_link_libraries(qwell_cli PRIVATE qwell::qwell qwell::verify CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json

@@ -17,6 +17,12 @@ qwell_test(test_constants test_constants.cpp)
 qwell_test(test_model test_model.cpp)
 qwell_test(test_verify test_verify.cpp)
 qwell_test(test_dynamics test_dynamics.cpp)
+qwell_test(test_dynamics_cli test_dynamics_cli.cpp)
+# A fixed subset of the committed reference runs, recomputed: rows must be byte-identical.
+add_test(NAME simulation_tables_subset
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/simulation_subset.sh $<TARGET_FILE:qwell_cli> ${PROJECT_SOURCE_DIR})
+add_dependencies(test_dynamics_cli qwell_cli)
+target_link_libraries(test_dynamics_cli PRIVATE nlohmann_json::nlohmann_json)
 qwell_test(test_cli test_cli.cpp)
 add_dependencies(test_cli qwell_cli)
 

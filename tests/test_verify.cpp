@@ -134,9 +134,12 @@ TEST(Checker, WholeCatalogueIsDecidedAndStableAcrossPrecisions) {
   EXPECT_NE(summary_line(low).find(std::to_string(low.size()) + " claims"), std::string::npos);
 }
 
-TEST(Checker, SimulationClaimsAwaitAndAreNotCountedAsHolding) {
-  for (const char* id : {"fig13-simulation", "fig14-simulation", "fig15-simulation"})
-    EXPECT_EQ(check_claim(claim(id), kContext).verdict, Verdict::awaiting) << id;
+// Decided from the committed reference runs (tables/simulation), never left awaiting.
+TEST(Checker, SimulationClaimsAreDecidedFromTheCommittedRuns) {
+  for (const char* id : {"fig13-simulation", "fig14-simulation", "fig15-simulation"}) {
+    const Verdict v = check_claim(claim(id), kContext).verdict;
+    EXPECT_TRUE(v == Verdict::holds || v == Verdict::erratum) << id << ": " << verdict_name(v);
+  }
 }
 
 }  // namespace qwell::verify

@@ -5,6 +5,7 @@
 
 #include "check_support.hpp"
 #include "printed_numbers.hpp"
+#include "simulation_claims.hpp"
 #include "qwell/model/constants.hpp"
 #include "qwell/model/envelope.hpp"
 #include "qwell/model/function_catalogue.hpp"
@@ -149,21 +150,6 @@ ClaimResult coexistence_parameter_claim(const Claim& c, const CheckContext& cont
   return r;
 }
 
-ClaimResult simulation_claim(const Claim& c, const CheckContext& context) {
-  std::string evidence = "awaiting numerical validation: integrating Eq. (2) is not built yet";
-  if (!c.Omega.empty()) {
-    PrecisionScope scope(bits_for_digits(context.digits));
-    const WellParameters w = well_parameters();
-    const Interval Omega = ExactDecimal::parse(c.Omega)->to_interval(), f = ExactDecimal::parse(c.f)->to_interval();
-    const EscapeThreshold t = escape_amplitude(Omega, w);
-    const MaximalEnergy m = maximal_transient_energy(Omega, f, w);
-    evidence += "; the analysis predicts at (" + c.Omega + ", " + c.f + ") xi_tilde = " + brief(m.xi, 6) + " (" +
-                mechanism_name(m.mechanism) + " branch" + (m.escaped ? ", escape" : ", no escape") +
-                "), escape threshold f_esc = " + brief(t.f, 6) + " (" + mechanism_name(t.mechanism) + ")";
-  }
-  return awaiting(evidence);
-}
-
 }  // namespace
 
 ClaimResult check_claim(const Claim& claim, const CheckContext& context) {
@@ -180,7 +166,7 @@ ClaimResult check_claim(const Claim& claim, const CheckContext& context) {
     } else if (claim.kind == "parameter_set") {
       r = claim.coexistence.empty() ? escape_parameter_claim(claim, context) : coexistence_parameter_claim(claim, context);
     } else if (claim.kind == "simulation") {
-      r = simulation_claim(claim, context);
+      r = decide_simulation_claim(claim, context);
     } else {
       throw std::runtime_error("unknown claim kind '" + claim.kind + "'");
     }

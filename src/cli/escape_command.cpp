@@ -119,7 +119,7 @@ std::vector<std::string> escape_values(const EscapeProblem& p, const EscapeResul
           p.phase == ForcingPhase::cosine ? "cos" : "sin",
           r.escaped ? "true" : "false",
           r.escaped ? r.t_escape_text : "",
-          std::to_string(r.t_escape_digits),
+          r.escaped && r.t_escape_digits > 0 ? std::to_string(r.t_escape_digits) : "",
           number_text(r.max_abs_q),
           number_text(r.max_energy),
           r.first_beat_max_energy >= 0 ? number_text(r.first_beat_max_energy) : "",

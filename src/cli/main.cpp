@@ -9,6 +9,8 @@
 #include "escape_command.hpp"
 #include "escape_scan_command.hpp"
 #include "eval_command.hpp"
+#include "response_command.hpp"
+#include "simulate_command.hpp"
 #include "tables_command.hpp"
 #include "verify_command.hpp"
 
@@ -46,6 +48,14 @@ int main(int argc, char** argv) {
   auto* escape_scan = app.add_subcommand("escape-scan", "a grid of escape results (CSV), threads and shards");
   setup_escape_scan(*escape_scan, escape_scan_options);
 
+  ResponseOptions response_options;
+  auto* response = app.add_subcommand("response", "first-beat maximal energy by simulation beside xi_tilde (Fig. 15(b))");
+  setup_response(*response, response_options);
+
+  SimulateOptions simulate_options;
+  auto* simulate = app.add_subcommand("simulate", "time history of Eq. (2) from rest beside the slow flow Eq. (10)");
+  setup_simulate(*simulate, simulate_options);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -66,6 +76,8 @@ int main(int argc, char** argv) {
     if (check->parsed()) return run_check(check_options);
     if (escape->parsed()) return run_escape(escape_options);
     if (escape_scan->parsed()) return run_escape_scan(escape_scan_options);
+    if (response->parsed()) return run_response(response_options);
+    if (simulate->parsed()) return run_simulate(simulate_options);
   } catch (const UsageError& e) {
     std::cerr << "qwell " << app.get_subcommands().front()->get_name() << ": " << e.what() << "\n";
     return kExitBadInput;

@@ -98,6 +98,7 @@ struct Tracker {
         if (t > t0) note(t, at(t));
       }
     }
+    if (checkpoint > t0 && checkpoint <= limit) note(checkpoint, at(checkpoint));  // an end of its interval
     if (escaped) note(limit, at(limit));
     return escaped;
   }

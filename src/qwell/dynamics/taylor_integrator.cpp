@@ -146,6 +146,12 @@ Trajectory<S> integrate_taylor(const Forcing<S>& forcing, const S& q0, const S& 
       }
     }
 
+    // The checkpoint is an end of the interval its maximum is taken over.
+    if (options.energy_checkpoint >= 0 && checkpoint > t && checkpoint <= t + limit) {
+      const S s = checkpoint - t;
+      note_energy(energy(evaluate_polynomial(series.q, s), evaluate_polynomial(series.p, s)), checkpoint);
+    }
+
     if (options.sample_interval > 0) {
       for (;;) {
         const S ts = S(options.sample_interval) * S(static_cast<double>(next_sample));

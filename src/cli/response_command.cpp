@@ -1,0 +1,78 @@
+#include "response_command.hpp"
+
+#include <fmt/format.h>
+#include <omp.h>
+
+#include <cmath>
+#include <iostream>
+
+#include "common.hpp"
+#include "escape_scan_command.hpp"
+#include "qwell/precision/working_precision.hpp"
+
+namespace qwell::cli {
+
+void setup_response(CLI::App& app, ResponseOptions& o) {
+  app.add_option("--f", o.f, "forcing amplitude, a positive decimal")->required();
+  app.add_option("--Omega", o.Omega, "frequencies A:B:N (N points from A to B inclusive)")->required();
+  add_dynamics_options(app, o.dynamics);
+  app.add_option("--threads", o.threads, "worker threads (default: OpenMP's default)");
+  app.add_option("--out", o.out, "write the rows to FILE (atomically) instead of stdout");
+}
+
+int run_response(const ResponseOptions& o) {
+  DynamicsSettings settings = parse_dynamics_settings(o.dynamics);
+  const ExactDecimal f = parse_positive_decimal(o.f, "--f");
+  const auto Omegas = parse_grid(o.Omega, "--Omega");
+  int threads = omp_get_max_threads();
+  if (!o.threads.empty()) {
+    if (o.threads.size() > 4 || o.threads.find_first_not_of("0123456789") != std::string::npos || std::stol(o.threads) < 1)
+      throw UsageError("--threads: expected a whole number from 1 to 9999, got '" + o.threads + "'");
+    threads = static_cast<int>(std::stol(o.threads));
+  }
+  const auto n = static_cast<long>(Omegas.size());
+  std::vector<EscapeProblem> problems(Omegas.size());
+  std::vector<AnalysisColumns> analysis(Omegas.size());
+  {
+    PrecisionScope scope(bits_for_digits(30));
+    const WellParameters w = well_parameters();
+    for (std::size_t i = 0; i < Omegas.size(); ++i) {
+      analysis[i] = analysis_at(Omegas[i], f, w);
+      EscapeProblem p = settings.base;
+      p.Omega = Omegas[i];
+      p.f = f;
+      p.first_beat_end = analysis[i].first_beat_end;
+      // Integrate over the first beat only (rounded up to 0.001): that is all the column needs.
+      p.T = *ExactDecimal::parse(fmt::format("{:.3f}", std::ceil(analysis[i].first_beat_end * 1000) / 1000));
+      problems[i] = p;
+    }
+  }
+  std::vector<EscapeResult> results(Omegas.size());
+  std::string failure;
+#pragma omp parallel for num_threads(threads) schedule(dynamic, 1)
+  for (long i = 0; i < n; ++i) {
+    try {
+      results[static_cast<std::size_t>(i)] = escape_point(problems[static_cast<std::size_t>(i)], settings);
+    } catch (const std::exception& e) {
+#pragma omp critical(qwell_response_failure)
+      failure = e.what();
+    }
+  }
+  if (!failure.empty()) throw std::runtime_error("response: " + failure);
+  std::string rows = "Omega,f,first_beat_end,first_beat_max_energy,escaped_in_first_beat,class,digits_used,xi_tilde,mechanism,jump\n";
+  long unresolved = 0;
+  for (std::size_t i = 0; i < Omegas.size(); ++i) {
+    const auto& r = results[i];
+    const bool jump = i > 0 && analysis[i].mechanism != analysis[i - 1].mechanism;
+    unresolved += r.result_class == ResultClass::unresolved;
+    rows += fmt::format("{},{},{},{},{},{},{},{},{},{}\n", Omegas[i].text(), f.text(), number_text(analysis[i].first_beat_end),
+                        number_text(r.first_beat_max_energy), r.escaped ? "true" : "false",
+                        result_class_name(r.result_class), r.digits_used, analysis[i].xi_tilde, analysis[i].mechanism,
+                        jump ? "jump" : "");
+  }
+  if (o.out.empty()) std::cout << rows;
+  else write_file_atomically(o.out, rows);
+  return unresolved == 0 ? kExitOk : kExitCheckFailed;
+}
+
+}  // namespace qwell::cli

@@ -1,0 +1,307 @@
+#include "simulation_claims.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+#include <vector>
+
+#include "check_support.hpp"
+#include "qwell/dynamics/slow_flow.hpp"
+#include "qwell/model/envelope.hpp"
+#include "qwell/model/maximal_energy.hpp"
+#include "qwell/model/mechanisms.hpp"
+#include "qwell/model/special_points.hpp"
+#include "qwell/model/well_parameters.hpp"
+#include "qwell/precision/exact_decimal.hpp"
+#include "qwell/precision/interval_ops.hpp"
+#include "qwell/precision/working_precision.hpp"
+
+namespace qwell::verify {
+
+namespace {
+
+// A committed table: header names and rows of fields (no quoting in these files).
+struct Table {
+  std::vector<std::string> header;
+  std::vector<std::vector<std::string>> rows;
+  std::size_t column(const std::string& name) const {
+    const auto it = std::find(header.begin(), header.end(), name);
+    if (it == header.end()) throw std::runtime_error("simulation table lacks column " + name);
+    return static_cast<std::size_t>(it - header.begin());
+  }
+};
+
+Table table(const std::string& name) {
+  const auto& all = simulation_tables();
+  const auto it = all.find(name);
+  if (it == all.end()) throw std::runtime_error("tables/simulation/" + name + " is not committed");
+  Table t;
+  std::istringstream in(it->second);
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    std::vector<std::string> fields;
+    std::string field;
+    std::istringstream cells(line);
+    while (std::getline(cells, field, ',')) fields.push_back(field);
+    if (line.back() == ',') fields.emplace_back();
+    if (t.header.empty()) t.header = fields;
+    else t.rows.push_back(fields);
+  }
+  return t;
+}
+
+double number(const std::string& s) { return s.empty() ? std::nan("") : std::stod(s); }
+
+struct Analysis {
+  double xi_s, f_esc, first_beat, xi_tilde;
+  std::string mechanism;
+};
+Analysis analysis(const std::string& Omega_text, const std::string& f_text, long digits) {
+  PrecisionScope scope(bits_for_digits(digits));
+  const WellParameters w = well_parameters();
+  const Interval Omega = ExactDecimal::parse(Omega_text)->to_interval(), f = ExactDecimal::parse(f_text)->to_interval();
+  const EscapeThreshold t = escape_amplitude(Omega, w);
+  const MaximalEnergy m = maximal_transient_energy(Omega, f, w);
+  const LptEnd end = limiting_phase_trajectory_end(Omega, f, w);
+  const LptSlowFlow flow{to_double(Omega), to_double(f), to_double(w.beta), to_double(w.alpha), to_double(end.s)};
+  return {to_double(saddle_energy(Omega, w.beta)), to_double(t.f), lpt_first_beat_duration(flow), to_double(m.xi),
+          mechanism_name(m.escaped ? t.mechanism : m.mechanism)};
+}
+
+// The escape classification rule (README): with <H0> the energy averaged over
+// one forcing period and xi_s the saddle energy Eq. (20), let t_up be the last
+// time before the escape t_e with <H0> <= 2 xi_s; the rise lasts t_e - t_up;
+// the plateau is the stretch ending at t_up with <H0> in [xi_s / 2, 2 xi_s].
+// "jump" (SM) when the plateau lasts at least as long as the rise, else
+// "gradual" (MM).
+struct Classification {
+  std::string kind;
+  double rise = 0, plateau = 0;
+};
+Classification classify(const Table& history, double t_escape, double xi_s) {
+  const auto ct = history.column("t"), ca = history.column("H0_period_average");
+  std::vector<std::pair<double, double>> averaged;
+  for (const auto& r : history.rows)
+    if (!r[ca].empty() && number(r[ct]) <= t_escape) averaged.emplace_back(number(r[ct]), number(r[ca]));
+  Classification c;
+  std::size_t up = averaged.size();
+  for (std::size_t i = averaged.size(); i-- > 0;)
+    if (averaged[i].second <= 2 * xi_s) {
+      up = i;
+      break;
+    }
+  if (up == averaged.size()) {
+    c.kind = "gradual";
+    c.rise = t_escape;
+    return c;
+  }
+  c.rise = t_escape - averaged[up].first;
+  std::size_t start = up;
+  while (start > 0 && averaged[start - 1].second >= xi_s / 2 && averaged[start - 1].second <= 2 * xi_s) --start;
+  c.plateau = averaged[up].first - averaged[start].first;
+  c.kind = c.plateau >= c.rise ? "jump" : "gradual";
+  return c;
+}
+
+ClaimResult figure_escape_claim(const Claim& c, const CheckContext& context, const std::string& history_file) {
+  const Table escapes = table("fig13_fig14_escape.csv");
+  const auto cO = escapes.column("Omega"), cf = escapes.column("f");
+  const std::vector<std::string>* row = nullptr;
+  for (const auto& r : escapes.rows)
+    if (r[cO] == c.Omega && r[cf] == c.f) row = &r;
+  if (!row) throw std::runtime_error("no committed reference run at (" + c.Omega + ", " + c.f + ")");
+  const auto& r = *row;
+  const Analysis a = analysis(c.Omega, c.f, context.digits);
+  const bool converged = r[escapes.column("class")] == "converged";
+  const bool escaped = r[escapes.column("escaped")] == "true";
+  std::string evidence = fmt::format(
+      "reference run (class {}, {} digits, first variation grows by {}) to T = {}: ", r[escapes.column("class")],
+      r[escapes.column("digits_used")], r[escapes.column("variational_growth")], r[escapes.column("T")]);
+  if (!converged) {
+    ClaimResult u;
+    u.verdict = Verdict::unverified;
+    u.evidence = evidence + "unresolved";
+    return u;
+  }
+  const std::string analysis_text =
+      fmt::format("the analysis: xi_tilde = {:.6g} ({}), f_esc = {:.6g}, first beat {:.4g}, first-beat max H0 by "
+                  "simulation {}",
+                  a.xi_tilde, a.mechanism, a.f_esc, a.first_beat, r[escapes.column("first_beat_max_energy")]);
+  if (!escaped)
+    return erratum(evidence + "no escape; " + analysis_text,
+                   "no escape before T = " + r[escapes.column("T")] + " at (" + c.Omega + ", " + c.f + ")",
+                   context.digits);
+  const double t_escape = number(r[escapes.column("t_escape")]);
+  const Classification k = classify(table(history_file), t_escape, a.xi_s);
+  evidence += fmt::format("escape at t = {} ({} digits agree); classified '{}' (rise {:.4g}, plateau near xi_s = "
+                          "{:.4g}: {:.4g}); ",
+                          r[escapes.column("t_escape")], r[escapes.column("t_escape_digits")], k.kind, k.rise, a.xi_s,
+                          k.plateau) +
+              analysis_text;
+  const std::string expected = c.mechanism == "SM" ? "jump" : "gradual";
+  if (k.kind == expected) return holds(evidence, context.digits);
+  return erratum(evidence, "the escape at (" + c.Omega + ", " + c.f + ") is a " + k.kind + " one, not through the " +
+                               c.mechanism, context.digits);
+}
+
+// Fig. 15: (a) the lowest escaping f over f_esc per Omega, at each committed
+// T; (b) first-beat maximal energy against xi_tilde. Agreement (README): every
+// ratio within 10% of 1 for |Omega - Omega*| <= 0.02 at every T, no
+// escape/no-escape alternation there, and the response within 10% of
+// xi_tilde away from the jump and from escapes.
+ClaimResult fig15_claim(const Claim&, const CheckContext& context) {
+  double Omega_star = 0;
+  {
+    PrecisionScope scope(bits_for_digits(context.digits));
+    const WellParameters w = well_parameters();
+    Omega_star = to_double(coexistence_frequency_root(w.beta, w.alpha));
+  }
+  std::string part_a;
+  bool agree = true;
+  double worst_ratio = 1;
+  long alternations = 0;
+  for (const char* T : {"300", "1000", "2000"}) {
+    const std::string name = std::string("fig15a_T") + T + "_summary.csv";
+    if (!simulation_tables().count(name)) continue;
+    const Table s = table(name);
+    double lo = 1e9, hi = 0;
+    long alt = 0;
+    for (const auto& r : s.rows) {
+      const double Omega = number(r[s.column("Omega")]);
+      const double ratio = number(r[s.column("lowest_escaping_f")]) / number(r[s.column("f_esc")]);
+      if (std::abs(Omega - Omega_star) > 0.02) continue;
+      alt += std::stol(r[s.column("alternations")]);
+      if (std::isnan(ratio)) {
+        agree = false;
+        continue;
+      }
+      lo = std::min(lo, ratio);
+      hi = std::max(hi, ratio);
+      if (std::abs(ratio - 1) > std::abs(worst_ratio - 1)) worst_ratio = ratio;
+    }
+    alternations += alt;
+    if (lo < 0.9 || hi > 1.1 || alt > 0) agree = false;
+    part_a += fmt::format("{}T = {}: lowest escaping f / f_esc in [{:.3f}, {:.3f}], {} alternations", part_a.empty() ? "" : "; ",
+                          T, lo, hi, alt);
+  }
+  std::string part_b;
+  double worst_response = 0;
+  for (const char* f : {"0.1", "0.25", "0.5"}) {
+    const Table t = table(std::string("fig15b_response_f") + f + ".csv");
+    double worst = 0;
+    long compared = 0;
+    for (std::size_t i = 0; i < t.rows.size(); ++i) {
+      const auto& r = t.rows[i];
+      const bool near_jump = r[t.column("jump")] == "jump" || (i + 1 < t.rows.size() && t.rows[i + 1][t.column("jump")] == "jump");
+      if (near_jump || r[t.column("escaped_in_first_beat")] == "true" || r[t.column("class")] != "converged") continue;
+      const double xi = number(r[t.column("xi_tilde")]);
+      if (xi >= 1) continue;
+      worst = std::max(worst, std::abs(number(r[t.column("first_beat_max_energy")]) / xi - 1));
+      ++compared;
+    }
+    worst_response = std::max(worst_response, worst);
+    part_b += fmt::format("{}f = {}: {} points, largest |E_sim / xi_tilde - 1| = {:.3f}", part_b.empty() ? "" : "; ", f,
+                          compared, worst);
+  }
+  if (worst_response > 0.1) agree = false;
+  const std::string evidence = "(a) near Omega* = " + fmt::format("{:.5f}", Omega_star) + ": " + part_a + ". (b) " + part_b;
+  if (agree) return holds(evidence, context.digits);
+  return erratum(evidence,
+                 fmt::format("agreement is approximate, not complete: near Omega* the lowest escaping f departs from "
+                             "f_esc by up to {:.0f}% with {} escape/no-escape alternations, and the first-beat response "
+                             "departs from Eq. (28) by up to {:.0f}%",
+                             100 * std::abs(worst_ratio - 1), alternations, 100 * worst_response),
+                 context.digits);
+}
+
+// Fig. 15(b) per amplitude and branch: |E_sim / xi_tilde - 1| over the rows
+// that are converged, not next to the jump, not escaping in the first beat.
+struct BranchError {
+  long points = 0;
+  double largest = 0, mean = 0;
+};
+std::map<std::string, BranchError> response_errors(const std::string& f) {
+  const Table t = table("fig15b_response_f" + f + ".csv");
+  std::map<std::string, BranchError> out;
+  for (std::size_t i = 0; i < t.rows.size(); ++i) {
+    const auto& r = t.rows[i];
+    const bool near_jump = r[t.column("jump")] == "jump" || (i + 1 < t.rows.size() && t.rows[i + 1][t.column("jump")] == "jump");
+    if (near_jump || r[t.column("escaped_in_first_beat")] == "true" || r[t.column("class")] != "converged") continue;
+    const double xi = number(r[t.column("xi_tilde")]);
+    if (xi >= 1) continue;
+    const double e = std::abs(number(r[t.column("first_beat_max_energy")]) / xi - 1);
+    BranchError& b = out[r[t.column("mechanism")]];
+    b.largest = std::max(b.largest, e);
+    b.mean = (b.mean * static_cast<double>(b.points) + e) / static_cast<double>(b.points + 1);
+    ++b.points;
+  }
+  return out;
+}
+
+std::string describe_errors(const std::string& f, const std::map<std::string, BranchError>& e) {
+  std::string s = "f = " + f + ":";
+  for (const auto& [branch, b] : e)
+    s += fmt::format(" {} {} points, mean {:.3f}, largest {:.3f};", branch, b.points, b.mean, b.largest);
+  return s;
+}
+
+// Sec. 7: "the numerical results are in good agreement with the predicted
+// frequency response curve for Omega values that correspond to the
+// bifurcation of type II through both the MM0 and the MMpi" (10%, README).
+ClaimResult response_agreement_claim(const Claim&, const CheckContext& context) {
+  std::string evidence;
+  double worst = 0;
+  for (const char* f : {"0.1", "0.25", "0.5"}) {
+    const auto e = response_errors(f);
+    evidence += describe_errors(f, e) + " ";
+    for (const auto& [branch, b] : e) worst = std::max(worst, b.largest);
+  }
+  evidence += "(first-beat max H0 by reference runs against xi_tilde of Eq. (28))";
+  if (worst <= 0.1) return holds(evidence, context.digits);
+  return erratum(evidence, fmt::format("the first-beat response departs from Eq. (28) by up to {:.0f}%", 100 * worst),
+                 context.digits);
+}
+
+// Sec. 7: "the divergence between numerical and analytical results near the
+// left branch of the frequency response curves increases with f": the mean
+// error on the MM0 branch grows from f = 0.1 to 0.25 to 0.5.
+ClaimResult left_branch_divergence_claim(const Claim&, const CheckContext& context) {
+  std::string evidence;
+  std::vector<double> means;
+  for (const char* f : {"0.1", "0.25", "0.5"}) {
+    const auto e = response_errors(f);
+    evidence += describe_errors(f, e) + " ";
+    const auto it = e.find("MM0");
+    means.push_back(it == e.end() || it->second.points == 0 ? std::nan("") : it->second.mean);
+  }
+  for (double m : means)
+    if (std::isnan(m)) {
+      ClaimResult u;
+      u.verdict = Verdict::unverified;
+      u.evidence = evidence + "(an amplitude has no comparable MM0 point)";
+      return u;
+    }
+  if (means[0] < means[1] && means[1] < means[2]) return holds(evidence + "(MM0 mean error increases with f)", context.digits);
+  return erratum(evidence, fmt::format("the MM0-branch mean error is {:.3f}, {:.3f}, {:.3f} for f = 0.1, 0.25, 0.5: "
+                                       "not increasing",
+                                       means[0], means[1], means[2]),
+                 context.digits);
+}
+
+}  // namespace
+
+ClaimResult decide_simulation_claim(const Claim& c, const CheckContext& context) {
+  if (c.id == "fig13-simulation") return figure_escape_claim(c, context, "fig13_history.csv");
+  if (c.id == "fig14-simulation") return figure_escape_claim(c, context, "fig14_history.csv");
+  if (c.id == "fig15-simulation") return fig15_claim(c, context);
+  if (c.check == "response_agreement") return response_agreement_claim(c, context);
+  if (c.check == "left_branch_divergence") return left_branch_divergence_claim(c, context);
+  throw std::runtime_error("no simulation check for claim " + c.id);
+}
+
+}  // namespace qwell::verify
