@@ -5,10 +5,12 @@
 # scan's scaling from 1 to 2 threads. Usage: bench/dynamics_vs_scipy.sh BUILD_DIR
 set -euo pipefail
 build=${1:-build}
+# On Debian 12, python3-scipy depends on python3-pythran -> libboost-dev (1.74), which conflicts with
+# libboost1.81-dev: then the scipy half is skipped with a message.
 if ! python3 -c 'import scipy' 2>/dev/null; then
-  sudo apt-get install -y python3-scipy || apt-get install -y python3-scipy
+  apt-get install -y python3-scipy || echo "python3-scipy cannot be installed here (see above); skipping scipy" >&2
 fi
-python3 - <<'PY'
+python3 -c 'import scipy' 2>/dev/null && python3 - <<'PY'
 import time, math
 from scipy.integrate import solve_ivp
 points = [(1.1, 0.225), (1.184, 0.22), (1.184, 0.25)]

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "qwell/dynamics/taylor_integrator.hpp"
+#include "qwell/dynamics/slow_flow.hpp"
 #include "qwell/dynamics/taylor_series.hpp"
 #include "qwell/elliptic/complete_k.hpp"
 #include "qwell/precision/exact_decimal.hpp"
@@ -176,4 +177,35 @@ TEST(TaylorIntegrator, EarlyEscapeAgreesAcrossPrecisions) {
   EXPECT_NEAR(d.max_energy, reference.max_energy.convert_to<double>(), 1e-9);
 }
 
+}  // namespace qwell
+
+namespace qwell {
+// The LPT's first beat two ways: Eq. (10) integrated as an ODE until the
+// energy stops rising, and the quadrature of d tau / ds along C = 0; both
+// reach the root of Eq. (28) and agree on the time.
+TEST(SlowFlow, OdeAndQuadratureAgreeOnTheFirstBeat) {
+  // beta, alpha to double: Eqs. (12), (16) from the certified constants.
+  PrecisionScope scope(bits_for_digits(30));
+  const Interval K = complete_k_agm(rational(1, 2));
+  const double beta = to_double(4 * K / (3 * pi_interval()));
+  const double eta = std::exp(-M_PI / 2), k_i = to_double(K) / std::sqrt(2.0);
+  const double alpha = 2 * M_PI * eta / (k_i * (1 + eta * eta));
+  for (double Omega : {1.0, 1.115, 1.184}) {
+    const double f = 0.2;
+    // The LPT's end: the first positive s with |2 s^2 (s - beta Omega)| = f alpha (Eq. (28)).
+    auto gap = [&](double x) { return std::abs(2 * x * x * (x - beta * Omega)) - f * alpha; };
+    double lo = 0, hi = 0;
+    while (gap(hi) < 0) {
+      lo = hi;
+      hi += 1e-3;
+    }
+    for (int i = 0; i < 200; ++i) (gap((lo + hi) / 2) < 0 ? lo : hi) = (lo + hi) / 2;
+    const double s = lo;
+    const LptSlowFlow flow{Omega, f, beta, alpha, s};
+    const SlowFlowRun run = integrate_lpt_slow_flow(flow);
+    EXPECT_NEAR(run.xi_max, std::pow(s, 4), 1e-9) << Omega;
+    EXPECT_NEAR(2 * run.tau_max, lpt_first_beat_duration(flow), 1e-5 * lpt_first_beat_duration(flow)) << Omega;
+    EXPECT_LT(run.largest_C, 1e-10) << Omega;
+  }
+}
 }  // namespace qwell

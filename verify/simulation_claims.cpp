@@ -145,8 +145,14 @@ ClaimResult figure_escape_claim(const Claim& c, const CheckContext& context, con
               analysis_text;
   const std::string expected = c.mechanism == "SM" ? "jump" : "gradual";
   if (k.kind == expected) return holds(evidence, context.digits);
-  return erratum(evidence, "the escape at (" + c.Omega + ", " + c.f + ") is a " + k.kind + " one, not through the " +
-                               c.mechanism, context.digits);
+  const auto describe = [](const std::string& kind) {
+    return kind == "jump" ? std::string("a jump after a plateau near xi_s (the SM signature)")
+                          : std::string("a gradual rise (the MM signature)");
+  };
+  return erratum(evidence, "by the README's rule the escape at (" + c.Omega + ", " + c.f + "), t = " +
+                               r[escapes.column("t_escape")] + ", is " + describe(k.kind) + ", not " +
+                               describe(expected),
+                 context.digits);
 }
 
 // Fig. 15: (a) the lowest escaping f over f_esc per Omega, at each committed
@@ -293,12 +299,42 @@ ClaimResult left_branch_divergence_claim(const Claim&, const CheckContext& conte
                  context.digits);
 }
 
+// Eq. (10) integrated from xi = 0 along the LPT reaches the root of Eq. (28)
+// (certified, unclipped) and keeps C of Eq. (17) at 0 (its conservation law).
+ClaimResult slow_flow_claim(const Claim&, const CheckContext& context) {
+  std::string evidence;
+  double worst_energy = 0, worst_C = 0;
+  for (const auto& [Omega_text, f_text] : std::vector<std::pair<const char*, const char*>>{
+           {"1.115", "0.219"}, {"1.184", "0.25"}, {"1.184", "0.22"}, {"1", "0.1"}, {"1.3", "0.5"}}) {
+    PrecisionScope scope(bits_for_digits(context.digits));
+    const WellParameters w = well_parameters();
+    const Interval Omega = ExactDecimal::parse(Omega_text)->to_interval(), f = ExactDecimal::parse(f_text)->to_interval();
+    const LptEnd end = limiting_phase_trajectory_end(Omega, f, w);
+    const Interval xi_end = end.s * end.s * end.s * end.s;
+    const LptSlowFlow flow{to_double(Omega), to_double(f), to_double(w.beta), to_double(w.alpha), to_double(end.s)};
+    const SlowFlowRun run = integrate_lpt_slow_flow(flow);
+    const double relative = std::abs(run.xi_max / to_double(xi_end) - 1);
+    worst_energy = std::max(worst_energy, relative);
+    worst_C = std::max(worst_C, run.largest_C);
+    evidence += fmt::format("({}, {}): xi reached {:.12g} at tau = {:.6g} vs Eq. (28) {:.12g} ({}), rel. diff {:.1e}, "
+                            "max |C|/xi {:.1e}; ",
+                            Omega_text, f_text, run.xi_max, run.tau_max, to_double(xi_end), mechanism_name(end.mechanism),
+                            relative, run.largest_C);
+  }
+  evidence += "Eq. (10) by Odeint dopri5 at 1e-13 (an estimate) against certified roots of Eq. (28)";
+  if (worst_energy <= 1e-8 && worst_C <= 1e-9) return holds(evidence, context.digits);
+  return erratum(evidence, fmt::format("the slow flow from xi = 0 departs from Eq. (28) by {:.1e} (C drifts by {:.1e})",
+                                       worst_energy, worst_C),
+                 context.digits);
+}
+
 }  // namespace
 
 ClaimResult decide_simulation_claim(const Claim& c, const CheckContext& context) {
   if (c.id == "fig13-simulation") return figure_escape_claim(c, context, "fig13_history.csv");
   if (c.id == "fig14-simulation") return figure_escape_claim(c, context, "fig14_history.csv");
   if (c.id == "fig15-simulation") return fig15_claim(c, context);
+  if (c.check == "slow_flow_lpt") return slow_flow_claim(c, context);
   if (c.check == "response_agreement") return response_agreement_claim(c, context);
   if (c.check == "left_branch_divergence") return left_branch_divergence_claim(c, context);
   throw std::runtime_error("no simulation check for claim " + c.id);

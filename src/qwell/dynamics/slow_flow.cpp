@@ -2,6 +2,9 @@
 
 #include <boost/math/quadrature/tanh_sinh.hpp>
 #include <boost/math/tools/roots.hpp>
+#include <boost/numeric/odeint.hpp>
+
+#include <array>
 
 #include <algorithm>
 #include <cmath>
@@ -45,6 +48,49 @@ std::vector<double> lpt_energy_at(const LptSlowFlow& flow, const std::vector<dou
     out.push_back(s * s * s * s);
   }
   return out;
+}
+
+SlowFlowRun integrate_lpt_slow_flow(const LptSlowFlow& w) {
+  using State = std::array<double, 2>;  // (s, nu)
+  // Eq. (10) with J = beta s^3, a_1 = alpha s: C(nu, s) = s^4 - (f/2) alpha s cos nu - Omega beta s^3 (Eq. (17)),
+  // dJ/dtau = -dC/dnu, dnu/dtau = dC/dJ.
+  auto rhs = [&](const State& x, State& dx, double) {
+    const double s = x[0], nu = x[1];
+    dx[0] = -(w.f * w.alpha / (6 * w.beta)) * std::sin(nu) / s;
+    dx[1] = (4 * s * s * s - w.f * w.alpha / 2 * std::cos(nu) - 3 * w.Omega * w.beta * s * s) / (3 * w.beta * s * s);
+  };
+  auto C = [&](const State& x) {
+    const double s = x[0];
+    return s * s * s * s - w.f * w.alpha / 2 * s * std::cos(x[1]) - w.Omega * w.beta * s * s * s;
+  };
+  const double s0 = 1e-3 * w.s_max;
+  const double c0 = 2 * s0 * s0 * (s0 - w.beta * w.Omega) / (w.f * w.alpha);
+  State x{s0, -std::acos(c0)};  // on C = 0, leaving xi = 0 with sin nu < 0
+  namespace odeint = boost::numeric::odeint;
+  auto stepper = odeint::make_dense_output(1e-13, 1e-13, odeint::runge_kutta_dopri5<State>());
+  stepper.initialize(x, 0.0, 1e-4);
+  SlowFlowRun run;
+  const double scale = std::pow(w.s_max, 4);
+  for (int i = 0; i < 1000000; ++i) {
+    const auto [t0, t1] = stepper.do_step(rhs);
+    const State& y = stepper.current_state();
+    run.largest_C = std::max(run.largest_C, std::abs(C(y)) / scale);
+    if (std::sin(y[1]) >= 0) {
+      auto sine = [&](double t) {
+        State z;
+        stepper.calc_state(t, z);
+        return std::sin(z[1]);
+      };
+      std::uintmax_t iterations = 200;
+      const auto r = boost::math::tools::toms748_solve(sine, t0, t1, boost::math::tools::eps_tolerance<double>(50), iterations);
+      State z;
+      run.tau_max = (r.first + r.second) / 2;
+      stepper.calc_state(run.tau_max, z);
+      run.xi_max = std::pow(z[0], 4);
+      return run;
+    }
+  }
+  return run;
 }
 
 }  // namespace qwell

@@ -29,4 +29,15 @@ double lpt_first_beat_duration(const LptSlowFlow& flow);
 // beats), by inverting lpt_time_to.
 std::vector<double> lpt_energy_at(const LptSlowFlow& flow, const std::vector<double>& times);
 
+// Eq. (10) integrated as an ODE in (s, nu), s = xi^(1/4), from a point of the
+// LPT near xi = 0 (Odeint dopri5 with dense output, rtol = atol = 1e-13: an
+// estimate) until ds/dtau changes sign: the largest energy it reaches, and how
+// far C of Eq. (17) drifts from 0 on the way (its conservation law, Eq. (11)).
+struct SlowFlowRun {
+  double xi_max = 0;
+  double tau_max = 0;     // when it is reached
+  double largest_C = 0;   // max |C(nu, xi)| along the run
+};
+SlowFlowRun integrate_lpt_slow_flow(const LptSlowFlow& flow);
+
 }  // namespace qwell
