@@ -56,6 +56,10 @@ add_library(qwell
   src/qwell/model/call_syntax.cpp
   src/qwell/model/function_catalogue.cpp
   src/qwell/dynamics/free_orbit.cpp
+  src/qwell/dynamics/taylor_integrator.cpp
+  src/qwell/dynamics/reference_run.cpp
+  src/qwell/dynamics/slow_flow.cpp
+  src/qwell/dynamics/odeint_peers.cpp
   src/qwell/tables/table_layout.cpp
   src/qwell/tables/csv.cpp
   src/qwell/tables/reference_tables.cpp
@@ -90,12 +94,27 @@ target_include_directories(qwell_catalogue PUBLIC $<BUILD_INTERFACE:${CMAKE_CURR
 target_link_libraries(qwell_catalogue PUBLIC qwell::qwell PRIVATE nlohmann_json::nlohmann_json)
 target_compile_options(qwell_catalogue PRIVATE ${QWELL_WARNINGS})
 
+# The committed reference runs of Sec. 7, compiled in so that verify reads no files.
+file(GLOB QWELL_SIMULATION_TABLES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tables/simulation/*.csv)
+set(QWELL_SIMULATION_ENTRIES "")
+foreach(table ${QWELL_SIMULATION_TABLES})
+  get_filename_component(table_name ${table} NAME)
+  file(READ ${table} table_content)
+  string(APPEND QWELL_SIMULATION_ENTRIES "    {\"${table_name}\", R\"qwelltable(${table_content})qwelltable\"},\n")
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${table})
+endforeach()
+configure_file(verify/simulation_tables_data.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/simulation_tables_data.cpp @ONLY)
+# The histories are longer than the 64 KiB literal ISO C++ guarantees; GCC has no such limit.
+set_source_files_properties(${CMAKE_CURRENT_BINARY_DIR}/generated/simulation_tables_data.cpp PROPERTIES
+  COMPILE_OPTIONS -Wno-overlength-strings)
 add_library(qwell_verify
   verify/check_support.cpp
   verify/checker.cpp
   verify/independent_routes.cpp
   verify/printed_numbers.cpp
   verify/report.cpp
+  verify/simulation_claims.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/generated/simulation_tables_data.cpp
   verify/derivations/model_equations.cpp
   verify/derivations/action_angle.cpp
   verify/derivations/saddle_mechanism.cpp
@@ -127,8 +146,14 @@ add_executable(qwell_cli
   src/cli/verify_command.cpp
   src/cli/check_command.cpp
   src/cli/plot_command.cpp
+  src/cli/escape_command.cpp
+  src/cli/escape_scan_command.cpp
+  src/cli/response_command.cpp
+  src/cli/simulate_command.cpp
 )
-target_link_libraries(qwell_cli PRIVATE qwell::qwell qwell::catalogue qwell::verify CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
+find_package(OpenMP REQUIRED)
+target_link_libraries(qwell_cli PRIVATE qwell::qwell qwell::catalogue qwell::verify CLI11::CLI11 fmt::fmt
+                      nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX)
 target_compile_options(qwell_cli PRIVATE ${QWELL_WARNINGS})
 set_target_properties(qwell_cli PROPERTIES OUTPUT_NAME qwell)
 

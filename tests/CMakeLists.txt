@@ -25,12 +25,19 @@ add_executable(test_catalogue test_catalogue.cpp)
 target_link_libraries(test_catalogue PRIVATE qwell::qwell qwell::catalogue GTest::gtest_main)
 target_compile_options(test_catalogue PRIVATE ${QWELL_WARNINGS})
 gtest_discover_tests(test_catalogue DISCOVERY_TIMEOUT 60)
+qwell_test(test_dynamics test_dynamics.cpp)
+qwell_test(test_dynamics_cli test_dynamics_cli.cpp)
+# A fixed subset of the committed reference runs, recomputed: rows must be byte-identical.
+add_test(NAME simulation_tables_subset
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/simulation_subset.sh $<TARGET_FILE:qwell_cli> ${PROJECT_SOURCE_DIR})
+add_dependencies(test_dynamics_cli qwell_cli)
+target_link_libraries(test_dynamics_cli PRIVATE nlohmann_json::nlohmann_json)
 qwell_test(test_cli test_cli.cpp)
 add_dependencies(test_cli qwell_cli)
 
 # The committed tables must be exactly what the committed code generates.
 add_test(NAME tables_regenerate_identically
-  COMMAND bash -c "out=$(mktemp -d) && $<TARGET_FILE:qwell_cli> tables --out $out && diff -r --exclude=verification-report.md --exclude=figures ${PROJECT_SOURCE_DIR}/tables $out && rm -rf $out")
+  COMMAND bash -c "out=$(mktemp -d) && $<TARGET_FILE:qwell_cli> tables --out $out && diff -r --exclude=verification-report.md --exclude=figures --exclude=simulation ${PROJECT_SOURCE_DIR}/tables $out && rm -rf $out")
 
 # The committed verification report must be what the committed code reports.
 add_test(NAME verification_report_regenerates_identically

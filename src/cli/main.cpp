@@ -9,8 +9,12 @@
 #include "qwell/model/constants.hpp"
 #include "check_command.hpp"
 #include "constants_command.hpp"
+#include "escape_command.hpp"
+#include "escape_scan_command.hpp"
 #include "eval_command.hpp"
 #include "plot_command.hpp"
+#include "response_command.hpp"
+#include "simulate_command.hpp"
 #include "tables_command.hpp"
 #include "verify_command.hpp"
 
@@ -39,6 +43,22 @@ int main(int argc, char** argv) {
   TablesOptions tables_options;
   auto* tables = app.add_subcommand("tables", "write the reference tables");
   setup_tables(*tables, tables_options);
+
+  EscapeOptions escape_options;
+  auto* escape = app.add_subcommand("escape", "integrate Eq. (2) from rest: escape before T? (reference verdict)");
+  setup_escape(*escape, escape_options);
+
+  EscapeScanOptions escape_scan_options;
+  auto* escape_scan = app.add_subcommand("escape-scan", "a grid of escape results (CSV), threads and shards");
+  setup_escape_scan(*escape_scan, escape_scan_options);
+
+  ResponseOptions response_options;
+  auto* response = app.add_subcommand("response", "first-beat maximal energy by simulation beside xi_tilde (Fig. 15(b))");
+  setup_response(*response, response_options);
+
+  SimulateOptions simulate_options;
+  auto* simulate = app.add_subcommand("simulate", "time history of Eq. (2) from rest beside the slow flow Eq. (10)");
+  setup_simulate(*simulate, simulate_options);
 
   PlotOptions plot_options;
   auto* plot = app.add_subcommand("plot", "draw the paper's figures with gnuplot from the tables and the model");
@@ -76,6 +96,10 @@ int main(int argc, char** argv) {
     if (verify->parsed()) return run_verify(verify_options);
     if (check->parsed()) return run_check(check_options);
     if (plot->parsed()) return run_plot(plot_options);
+    if (escape->parsed()) return run_escape(escape_options);
+    if (escape_scan->parsed()) return run_escape_scan(escape_scan_options);
+    if (response->parsed()) return run_response(response_options);
+    if (simulate->parsed()) return run_simulate(simulate_options);
   } catch (const UsageError& e) {
     std::cerr << "qwell " << app.get_subcommands().front()->get_name() << ": " << e.what() << "\n";
     return kExitBadInput;
