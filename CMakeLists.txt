@@ -73,6 +73,7 @@ add_library(qwell
   src/qwell/figures/maximal_energy_map.cpp
   src/qwell/figures/escape_envelope_figure.cpp
   src/qwell/figures/frequency_response_figure.cpp
+  src/qwell/figures/simulation_figures.cpp
 )
 add_library(qwell::qwell ALIAS qwell)
 target_include_directories(qwell PUBLIC

@@ -367,7 +367,8 @@ TEST(Figures, FrequencyResponseIsTheTableSplitAtTheJumps) {
 
 TEST(FiguresCli, FiguresWithoutDataAndUnknownNamesAreRejectedWithExitTwo) {
   for (const char* simulated : {"fig13", "14", "Fig. 15"}) {
-    auto r = testing::run(std::string("plot '") + simulated + "' --script-only --out /nonexistent-qwell-dir");
+    auto r = testing::run(std::string("plot '") + simulated +
+                          "' --script-only --simulation /nonexistent-qwell-simulation --out /nonexistent-qwell-dir");
     EXPECT_EQ(r.exit_code, 2) << r.output;
     EXPECT_NE(r.output.find("simulations"), std::string::npos) << r.output;
   }
@@ -415,6 +416,82 @@ TEST(FiguresCli, MissingGnuplotNamesThePackageAndLeavesNothingBehind) {
   for ([[maybe_unused]] const auto& e : fs::directory_iterator(parent)) ++beside;
   EXPECT_EQ(beside, 0u) << "no target and no staging folder";
   fs::remove_all(parent);
+}
+
+// Figs. 13-15 against the committed reference runs they are drawn from.
+namespace {
+Rows simulation_csv(const std::string& name) {
+  std::istringstream in(slurp(kTables / "simulation" / name));
+  Rows rows;
+  for (std::string line; std::getline(in, line);) {
+    if (line.empty() || line[0] == '#') continue;
+    std::vector<std::string> row(1);
+    for (char c : line) {
+      if (c == ',') row.emplace_back();
+      else row.back().push_back(c);
+    }
+    rows.push_back(row);
+  }
+  return rows;
+}
+std::size_t index_of(const Rows& t, const std::string& column) {
+  const auto it = std::find(t[0].begin(), t[0].end(), column);
+  EXPECT_NE(it, t[0].end()) << column;
+  return static_cast<std::size_t>(it - t[0].begin());
+}
+}  // namespace
+
+TEST(Figures, TimeHistoriesAreTheCommittedReferenceRuns) {
+  for (const char* id : {"fig13", "fig14"}) {
+    SCOPED_TRACE(id);
+    const Rows run = simulation_csv(std::string(id) + "_history.csv");
+    const DataFileContents d = read_data(std::string(id) + "_history.dat");
+    ASSERT_EQ(d.blocks.size(), 1u);
+    ASSERT_EQ(d.blocks[0].size(), run.size() - 1);
+    const std::size_t t = index_of(run, "t"), q = index_of(run, "q"), h = index_of(run, "H0");
+    for (std::size_t i = 0; i < d.blocks[0].size(); ++i) {
+      EXPECT_EQ(d.blocks[0][i][0], run[i + 1][t]);
+      EXPECT_EQ(d.blocks[0][i][1], run[i + 1][q]);
+      EXPECT_EQ(d.blocks[0][i][2], run[i + 1][h]);
+    }
+    // The levels: xi_tilde as the escape table records it (to its digits), and
+    // the escape time of the converged run.
+    const DataFileContents levels = read_data(std::string(id) + "_levels.dat");
+    const Rows escapes = simulation_csv("fig13_fig14_escape.csv");
+    const std::string Omega = std::string(id) == "fig13" ? "1.115" : "1.184";
+    bool found = false;
+    for (const auto& r : escapes)
+      if (r[index_of(escapes, "Omega")] == Omega) {
+        found = true;
+        EXPECT_EQ(levels.blocks[0][0][2], r[index_of(escapes, "t_escape")]);
+        EXPECT_NEAR(std::stod(levels.blocks[0][0][1]), std::stod(r[index_of(escapes, "xi_tilde")]), 1e-9);
+      }
+    EXPECT_TRUE(found);
+  }
+}
+
+TEST(Figures, Figure15GridIsTheReferenceGridByVerdict) {
+  const Rows grid = simulation_csv("fig15a_T300.csv");
+  const DataFileContents d = read_data("fig15_grid.dat");
+  ASSERT_EQ(d.blocks.size(), 3u);
+  std::size_t escaped = 0, stayed = 0;
+  for (std::size_t i = 1; i < grid.size(); ++i)
+    (grid[i][index_of(grid, "escaped")] == "true" ? escaped : stayed) += 1;
+  EXPECT_EQ(d.blocks[0].size(), escaped);
+  EXPECT_EQ(d.blocks[1].size(), stayed);
+  EXPECT_GT(escaped, 0u);
+  EXPECT_GT(stayed, 0u);
+  // The envelope drawn is f_esc evaluated anew, and its corner is (Omega*, f*).
+  const std::string Omega_star = evaluate_call(parse_call("Omega_star"), 10).value.value;
+  int corners = 0;
+  const DataFileContents envelope = read_data("fig15_envelope.dat");
+  for (const auto& row : envelope.blocks[0]) {
+    const bool corner = row[0] == Omega_star;
+    corners += corner ? 1 : 0;
+    const CallResult r = evaluate_call(parse_call(corner ? "f_star" : "f_esc(" + row[0] + ")"), 10);
+    EXPECT_EQ(r.value.value, row[1]) << row[0];
+  }
+  EXPECT_EQ(corners, 1);
 }
 
 }  // namespace qwell

@@ -8,7 +8,9 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
+#include <iterator>
 #include <set>
 
 #include "catalogue.hpp"
@@ -82,8 +84,10 @@ void run_gnuplot(const fs::path& folder, const std::string& script, const std::s
 void setup_plot(CLI::App& app, PlotOptions& options) {
   app.add_option("FIGURE", options.figures,
                  "figures to draw, e.g. fig11 (default: every figure that can be drawn: " + known_figures(Which::drawable) +
-                     "; not yet: " + known_figures(Which::waiting) + ")");
+                     (known_figures(Which::waiting).empty() ? "" : "; not yet: " + known_figures(Which::waiting)) + ")");
   app.add_option("--out", options.out, "folder to write into (default tables/figures)");
+  app.add_option("--simulation", options.simulation,
+                 "folder of the reference runs Figs. 13-15 are drawn from (default tables/simulation)");
   app.add_option("--format", options.formats, "svg, png or both, comma-separated (default svg,png)")->delimiter(',');
   app.add_flag("--script-only", options.script_only, "write the data files and gnuplot scripts, do not run gnuplot");
 }
@@ -106,8 +110,22 @@ int run_plot(const PlotOptions& options) {
   inputs.parameter_sets = verify::figure_parameter_sets();
   inputs.tables = reference_tables(kTableDigits, inputs.parameter_sets);
   inputs.digits = kTableDigits;
+  std::error_code missing;
+  for (const auto& entry : fs::directory_iterator(options.simulation, missing)) {
+    if (entry.path().extension() != ".csv") continue;
+    std::ifstream in(entry.path(), std::ios::binary);
+    inputs.simulation[entry.path().filename().string()] =
+        std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
   std::vector<Figure> drawn;
-  for (const auto* e : entries) drawn.push_back(e->build(inputs));
+  for (const auto* e : entries) {
+    if (e->needs_simulation && !figures::simulation_figure_available(inputs, e->number)) {
+      if (!options.figures.empty()) throw UsageError("FIGURE: " + e->id + " cannot be drawn: " + e->unavailable);
+      std::cerr << "qwell plot: " << e->id << " skipped: " << e->unavailable << "\n";
+      continue;
+    }
+    drawn.push_back(e->build(inputs));
+  }
 
   // Drawn beside the target and swapped in at once, with the target's other
   // files (figures not drawn this time) carried over.

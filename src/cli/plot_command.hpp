@@ -13,6 +13,7 @@ namespace qwell::cli {
 struct PlotOptions {
   std::vector<std::string> figures;  // empty: every figure that can be drawn
   std::string out = "tables/figures";
+  std::string simulation = "tables/simulation";  // the committed reference runs (Figs. 13-15)
   std::vector<std::string> formats{"svg", "png"};
   bool script_only = false;
 };

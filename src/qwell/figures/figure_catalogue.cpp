@@ -12,9 +12,14 @@ FigureEntry portrait(int number, const char* what) {
 }
 
 FigureEntry simulated(int number, const char* what) {
-  return {"fig" + std::to_string(number), number, what, {},
-          "it is drawn from the reference simulations of Eq. (2) (the numerical-validation issue), which qwell "
-          "does not produce yet"};
+  FigureEntry e{"fig" + std::to_string(number), number, what,
+                [number](const FigureInputs& in) {
+                  return number == 15 ? simulation_envelope_figure(in) : time_history_figure(in, number);
+                },
+                "it is drawn from the reference simulations in tables/simulation/ (scripts/simulation-tables.sh), "
+                "which are not in the --simulation folder"};
+  e.needs_simulation = true;
+  return e;
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 // (terminal, fonts, sizes: the same on every run, so the SVG is byte-stable).
 #pragma once
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -17,6 +18,9 @@ struct FigureInputs {
   std::vector<Table> tables;
   long digits = 25;  // the tables' significant digits
   std::vector<ParameterSet> parameter_sets;
+  // The committed reference runs of Sec. 7 (tables/simulation/*.csv), by file
+  // name, for Figs. 13-15; empty where they are not at hand.
+  std::map<std::string, std::string> simulation;
 };
 
 // The table named `name`; throws std::logic_error if there is none.

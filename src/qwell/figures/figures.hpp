@@ -24,6 +24,11 @@ Figure maximal_energy_map_figure(const FigureInputs& in);  // Fig. 8
 Figure escape_envelope_figure(const FigureInputs& in);  // Fig. 11
 // frequency_response_figure.cpp
 Figure frequency_response_figure(const FigureInputs& in);  // Fig. 12
+// simulation_figures.cpp: from FigureInputs::simulation (tables/simulation/)
+Figure time_history_figure(const FigureInputs& in, int figure_number);  // Figs. 13, 14
+Figure simulation_envelope_figure(const FigureInputs& in);               // Fig. 15
+// Whether the simulation tables Fig. 13, 14 or 15 is drawn from are at hand.
+bool simulation_figure_available(const FigureInputs& in, int figure_number);
 
 struct FigureEntry {
   std::string id;  // "fig11"
@@ -32,10 +37,11 @@ struct FigureEntry {
   // Empty when the figure cannot be drawn yet; then `unavailable` says why.
   std::function<Figure(const FigureInputs&)> build;
   std::string unavailable;
+  bool needs_simulation = false;  // drawn from FigureInputs::simulation
 };
 
-// Figs. 2-15 in order. Figs. 13-15 are listed without a builder: they need
-// the reference simulations of the numerical-validation issue.
+// Figs. 2-15 in order. Figs. 13-15 are drawn from the committed reference
+// simulations (needs_simulation).
 const std::vector<FigureEntry>& figure_catalogue();
 
 // "fig11", "fig011", "11" or "Fig. 11" -> the entry; nullptr if none.
