@@ -146,9 +146,16 @@ TEST(Checker, SimulationClaimsAreDecidedFromTheCommittedRuns) {
   }
 }
 
-TEST(Checker, SimulationStatementsNoRunMeasuresStayAwaiting) {
-  for (const char* id : {"abstract-agreement", "sec8-agreement", "sec8-chaotic-saddle"})
-    EXPECT_EQ(check_claim(claim(id), kContext).verdict, Verdict::awaiting) << id;
+// The abstract's and Sec. 8's summaries hold exactly when every Sec. 7
+// statement holds; the chaotic-saddle sentence is decided too.
+TEST(Checker, SummaryAgreementFollowsTheSec7Verdicts) {
+  bool all_hold = true;
+  for (const Claim& c : claims())
+    if (c.kind == "simulation" && c.section == "Sec. 7") all_hold = all_hold && check_claim(c, kContext).verdict == Verdict::holds;
+  for (const char* id : {"abstract-agreement", "sec8-agreement"})
+    EXPECT_EQ(check_claim(claim(id), kContext).verdict, all_hold ? Verdict::holds : Verdict::erratum) << id;
+  const Verdict chaotic = check_claim(claim("sec8-chaotic-saddle"), kContext).verdict;
+  EXPECT_TRUE(chaotic == Verdict::holds || chaotic == Verdict::erratum);
 }
 
 namespace {

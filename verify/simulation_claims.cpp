@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "catalogue.hpp"
 #include "check_support.hpp"
 #include "qwell/dynamics/slow_flow.hpp"
 #include "qwell/model/envelope.hpp"
@@ -328,9 +329,63 @@ ClaimResult slow_flow_claim(const Claim&, const CheckContext& context) {
                  context.digits);
 }
 
+// The abstract's "complete agreement" and Sec. 8's "good agreement": every
+// statement of Sec. 7 the reference runs decide, decided again here, and the
+// summary holds only if each of them holds.
+ClaimResult agreement_summary_claim(const Claim& c, const CheckContext& context) {
+  std::string held, failed;
+  for (const Claim& other : claims()) {
+    if (other.kind != "simulation" || other.section != "Sec. 7") continue;
+    const ClaimResult r = decide_simulation_claim(other, context);
+    std::string& list = r.verdict == Verdict::holds ? held : failed;
+    list += (list.empty() ? "" : ", ") + other.id;
+  }
+  const std::string evidence = c.source + " ('" + c.statement + "'): of the Sec. 7 statements decided by the converged reference runs, hold: " +
+                               (held.empty() ? std::string("none") : held) +
+                               "; do not hold: " + (failed.empty() ? std::string("none") : failed);
+  if (failed.empty()) return holds(evidence + ", so the summary holds", context.digits);
+  return erratum(evidence, "the analysis agrees with the simulations approximately (see the records listed), not in every "
+                           "prediction",
+                 "wrong claim", context.digits);
+}
+
+// Sec. 8: chaotic-like escape near the saddle mechanism: escape/no-escape
+// alternations along f on the SM side of Omega* (T = 300 grid), and the
+// sensitivity of the runs (growth of the first variation).
+ClaimResult saddle_sensitivity_claim(const Claim&, const CheckContext& context) {
+  double Omega_star = 0;
+  {
+    PrecisionScope scope(bits_for_digits(context.digits));
+    const WellParameters w = well_parameters();
+    Omega_star = to_double(coexistence_frequency_root(w.beta, w.alpha));
+  }
+  const Table summary = table("fig15a_T300_summary.csv");
+  long sm_alternations = 0, sm_lines = 0;
+  for (const auto& r : summary.rows)
+    if (number(r[summary.column("Omega")]) > Omega_star) {
+      ++sm_lines;
+      sm_alternations += std::stol(r[summary.column("alternations")]);
+    }
+  const Table grid = table("fig15a_T300.csv");
+  double largest_growth = 0;  // log10
+  for (const auto& r : grid.rows) {
+    const std::string g = r[grid.column("variational_growth")];
+    if (g.size() > 2 && g.rfind("1e", 0) == 0) largest_growth = std::max(largest_growth, std::stod(g.substr(2)));
+  }
+  const std::string evidence = fmt::format(
+      "on the T = 300 reference grid, the {} lines of fixed Omega > Omega* (the SM side) show {} escape/no-escape "
+      "alternations along f, and the first variation grows by up to 10^{:.1f} by T = 300: the escape set is not an "
+      "interval and the runs are sensitive",
+      sm_lines, sm_alternations, largest_growth);
+  if (sm_alternations > 0 && largest_growth > 6) return holds(evidence, context.digits);
+  return erratum(evidence, "no chaotic-like signature on the SM side at T = 300", "wrong claim", context.digits);
+}
+
 }  // namespace
 
 ClaimResult decide_simulation_claim(const Claim& c, const CheckContext& context) {
+  if (c.check == "agreement_summary") return agreement_summary_claim(c, context);
+  if (c.check == "saddle_sensitivity") return saddle_sensitivity_claim(c, context);
   if (c.id == "fig13-simulation") return figure_escape_claim(c, context, "fig13_history.csv");
   if (c.id == "fig14-simulation") return figure_escape_claim(c, context, "fig14_history.csv");
   if (c.id == "fig15-simulation") return fig15_claim(c, context);
