@@ -156,6 +156,30 @@ ClaimResult figure_escape_claim(const Claim& c, const CheckContext& context, con
                  context.digits);
 }
 
+// Fig. 15(b) per amplitude and branch: |E_sim / xi_tilde - 1| over the rows
+// that are converged, not next to the jump, not escaping in the first beat.
+struct BranchError {
+  long points = 0;
+  double largest = 0, mean = 0;
+};
+std::map<std::string, BranchError> response_errors(const std::string& f) {
+  const Table t = table("fig15b_response_f" + f + ".csv");
+  std::map<std::string, BranchError> out;
+  for (std::size_t i = 0; i < t.rows.size(); ++i) {
+    const auto& r = t.rows[i];
+    const bool near_jump = r[t.column("jump")] == "jump" || (i + 1 < t.rows.size() && t.rows[i + 1][t.column("jump")] == "jump");
+    if (near_jump || r[t.column("escaped_in_first_beat")] == "true" || r[t.column("class")] != "converged") continue;
+    const double xi = number(r[t.column("xi_tilde")]);
+    if (xi >= 1) continue;
+    const double e = std::abs(number(r[t.column("first_beat_max_energy")]) / xi - 1);
+    BranchError& b = out[r[t.column("mechanism")]];
+    b.largest = std::max(b.largest, e);
+    b.mean = (b.mean * static_cast<double>(b.points) + e) / static_cast<double>(b.points + 1);
+    ++b.points;
+  }
+  return out;
+}
+
 // Fig. 15: (a) the lowest escaping f over f_esc per Omega, at each committed
 // T; (b) first-beat maximal energy against xi_tilde. Agreement (README): every
 // ratio within 10% of 1 for |Omega - Omega*| <= 0.02 at every T, no
@@ -199,17 +223,11 @@ ClaimResult fig15_claim(const Claim&, const CheckContext& context) {
   std::string part_b;
   double worst_response = 0;
   for (const char* f : {"0.1", "0.25", "0.5"}) {
-    const Table t = table(std::string("fig15b_response_f") + f + ".csv");
     double worst = 0;
     long compared = 0;
-    for (std::size_t i = 0; i < t.rows.size(); ++i) {
-      const auto& r = t.rows[i];
-      const bool near_jump = r[t.column("jump")] == "jump" || (i + 1 < t.rows.size() && t.rows[i + 1][t.column("jump")] == "jump");
-      if (near_jump || r[t.column("escaped_in_first_beat")] == "true" || r[t.column("class")] != "converged") continue;
-      const double xi = number(r[t.column("xi_tilde")]);
-      if (xi >= 1) continue;
-      worst = std::max(worst, std::abs(number(r[t.column("first_beat_max_energy")]) / xi - 1));
-      ++compared;
+    for (const auto& [branch, e] : response_errors(f)) {
+      worst = std::max(worst, e.largest);
+      compared += e.points;
     }
     worst_response = std::max(worst_response, worst);
     part_b += fmt::format("{}f = {}: {} points, largest |E_sim / xi_tilde - 1| = {:.3f}", part_b.empty() ? "" : "; ", f,
@@ -226,29 +244,6 @@ ClaimResult fig15_claim(const Claim&, const CheckContext& context) {
                  context.digits);
 }
 
-// Fig. 15(b) per amplitude and branch: |E_sim / xi_tilde - 1| over the rows
-// that are converged, not next to the jump, not escaping in the first beat.
-struct BranchError {
-  long points = 0;
-  double largest = 0, mean = 0;
-};
-std::map<std::string, BranchError> response_errors(const std::string& f) {
-  const Table t = table("fig15b_response_f" + f + ".csv");
-  std::map<std::string, BranchError> out;
-  for (std::size_t i = 0; i < t.rows.size(); ++i) {
-    const auto& r = t.rows[i];
-    const bool near_jump = r[t.column("jump")] == "jump" || (i + 1 < t.rows.size() && t.rows[i + 1][t.column("jump")] == "jump");
-    if (near_jump || r[t.column("escaped_in_first_beat")] == "true" || r[t.column("class")] != "converged") continue;
-    const double xi = number(r[t.column("xi_tilde")]);
-    if (xi >= 1) continue;
-    const double e = std::abs(number(r[t.column("first_beat_max_energy")]) / xi - 1);
-    BranchError& b = out[r[t.column("mechanism")]];
-    b.largest = std::max(b.largest, e);
-    b.mean = (b.mean * static_cast<double>(b.points) + e) / static_cast<double>(b.points + 1);
-    ++b.points;
-  }
-  return out;
-}
 
 std::string describe_errors(const std::string& f, const std::map<std::string, BranchError>& e) {
   std::string s = "f = " + f + ":";
