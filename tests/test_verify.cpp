@@ -149,11 +149,16 @@ TEST(Checker, SimulationClaimsAreDecidedFromTheCommittedRuns) {
 // The abstract's and Sec. 8's summaries hold exactly when every Sec. 7
 // statement holds; the chaotic-saddle sentence is decided too.
 TEST(Checker, SummaryAgreementFollowsTheSec7Verdicts) {
-  bool all_hold = true;
-  for (const Claim& c : claims())
-    if (c.kind == "simulation" && c.section == "Sec. 7") all_hold = all_hold && check_claim(c, kContext).verdict == Verdict::holds;
+  bool any_fails = false, any_open = false;
+  for (const Claim& c : claims()) {
+    if (c.kind != "simulation" || c.section != "Sec. 7") continue;
+    const Verdict v = check_claim(c, kContext).verdict;
+    any_fails = any_fails || v == Verdict::erratum || v == Verdict::unverified;
+    any_open = any_open || v == Verdict::awaiting;
+  }
+  const Verdict expected = any_fails ? Verdict::erratum : any_open ? Verdict::awaiting : Verdict::holds;
   for (const char* id : {"abstract-agreement", "sec8-agreement"})
-    EXPECT_EQ(check_claim(claim(id), kContext).verdict, all_hold ? Verdict::holds : Verdict::erratum) << id;
+    EXPECT_EQ(check_claim(claim(id), kContext).verdict, expected) << id;
   const Verdict chaotic = check_claim(claim("sec8-chaotic-saddle"), kContext).verdict;
   EXPECT_TRUE(chaotic == Verdict::holds || chaotic == Verdict::erratum);
 }

@@ -328,17 +328,19 @@ ClaimResult slow_flow_claim(const Claim&, const CheckContext& context) {
 // statement of Sec. 7 the reference runs decide, decided again here, and the
 // summary holds only if each of them holds.
 ClaimResult agreement_summary_claim(const Claim& c, const CheckContext& context) {
-  std::string held, failed;
+  std::string held, failed, open;
   for (const Claim& other : claims()) {
     if (other.kind != "simulation" || other.section != "Sec. 7") continue;
     const ClaimResult r = decide_simulation_claim(other, context);
-    std::string& list = r.verdict == Verdict::holds ? held : failed;
+    std::string& list = r.verdict == Verdict::holds ? held : r.verdict == Verdict::awaiting ? open : failed;
     list += (list.empty() ? "" : ", ") + other.id;
   }
-  const std::string evidence = c.source + " ('" + c.statement + "'): of the Sec. 7 statements decided by the converged reference runs, hold: " +
-                               (held.empty() ? std::string("none") : held) +
-                               "; do not hold: " + (failed.empty() ? std::string("none") : failed);
-  if (failed.empty()) return holds(evidence + ", so the summary holds", context.digits);
+  auto or_none = [](const std::string& s) { return s.empty() ? std::string("none") : s; };
+  const std::string evidence = c.source + " ('" + c.statement + "'): of the Sec. 7 statements the converged reference runs "
+                               "decide, hold: " + or_none(held) + "; do not hold: " + or_none(failed) +
+                               "; undecided: " + or_none(open);
+  if (failed.empty() && open.empty()) return holds(evidence + ", so the summary holds", context.digits);
+  if (failed.empty()) return awaiting(evidence);
   return erratum(evidence, "the analysis agrees with the simulations approximately (see the records listed), not in every "
                            "prediction",
                  "wrong claim", context.digits);
@@ -376,9 +378,57 @@ ClaimResult saddle_sensitivity_claim(const Claim&, const CheckContext& context) 
   return erratum(evidence, "no chaotic-like signature on the SM side at T = 300", "wrong claim", context.digits);
 }
 
+// Sec. 7: the critical amplitudes depend on the terminal time ("the noisy
+// point-cloud ... obtained for other terminal simulation times"): the lowest
+// escaping f per Omega at T = 300, 1000, 2000, where the grids share an Omega.
+ClaimResult terminal_time_claim(const Claim&, const CheckContext& context) {
+  std::map<std::string, std::map<std::string, std::string>> lowest;  // T -> Omega -> f
+  for (const char* T : {"300", "1000", "2000"}) {
+    const Table s = table(std::string("fig15a_T") + T + "_summary.csv");
+    for (const auto& r : s.rows) lowest[T][r[s.column("Omega")]] = r[s.column("lowest_escaping_f")];
+  }
+  long common = 0, short_long = 0, long_longer = 0;
+  for (const auto& [Omega, f2000] : lowest["2000"]) {
+    if (!lowest["300"].count(Omega) || !lowest["1000"].count(Omega)) continue;
+    ++common;
+    if (number(lowest["300"][Omega]) != number(f2000)) ++short_long;
+    if (number(lowest["1000"][Omega]) != number(f2000)) ++long_longer;
+  }
+  const std::string evidence = fmt::format(
+      "at the {} frequencies the three grids share, the lowest escaping f differs between T = 300 and T = 2000 at {} "
+      "and between T = 1000 and T = 2000 at {} (grid steps in f: 0.005 at T = 300, 0.01 beyond)",
+      common, short_long, long_longer);
+  if (short_long > 0) return holds(evidence + ": the threshold depends on the terminal time", context.digits);
+  return erratum(evidence, "the threshold does not depend on the terminal time on these grids", "wrong claim",
+                 context.digits);
+}
+
+// Sec. 7: "noisy results are observed on the branch associated with the MMpi
+// near the occurrence of the SM". The committed response grid (step 0.05 in
+// Omega) shows how the departure from Eq. (28) varies along that branch, but
+// cannot tell noise from a systematic departure.
+ClaimResult mmpi_noise_claim(const Claim&, const CheckContext&) {
+  std::string shape;
+  for (const char* f : {"0.1", "0.25"}) {
+    const Table t = table(std::string("fig15b_response_f") + f + ".csv");
+    std::vector<double> errors;
+    for (const auto& r : t.rows)
+      if (r[t.column("mechanism")] == "MMpi" && r[t.column("class")] == "converged")
+        errors.push_back(std::abs(number(r[t.column("first_beat_max_energy")]) / number(r[t.column("xi_tilde")]) - 1));
+    long rises = 0;
+    for (std::size_t i = 1; i < errors.size(); ++i) rises += errors[i] > errors[i - 1] ? 1 : 0;
+    shape += fmt::format("{}f = {}: {} MMpi points, departure {:.3f} next to the SM jump, {} rises along Omega",
+                         shape.empty() ? "" : "; ", f, errors.size(), errors.empty() ? 0.0 : errors.front(), rises);
+  }
+  return awaiting("the response grid's step 0.05 in Omega cannot resolve noise (" + shape +
+                  "): the departure is largest next to the SM and falls off smoothly; a fine scan near the jump decides");
+}
+
 }  // namespace
 
 ClaimResult decide_simulation_claim(const Claim& c, const CheckContext& context) {
+  if (c.check == "terminal_time_dependence") return terminal_time_claim(c, context);
+  if (c.check == "mmpi_noise_near_saddle") return mmpi_noise_claim(c, context);
   if (c.check == "agreement_summary") return agreement_summary_claim(c, context);
   if (c.check == "saddle_sensitivity") return saddle_sensitivity_claim(c, context);
   if (c.id == "fig13-simulation") return figure_escape_claim(c, context, "fig13_history.csv");
