@@ -76,6 +76,11 @@ target_include_directories(qwell PUBLIC
   $<INSTALL_INTERFACE:include>)
 target_compile_features(qwell PUBLIC cxx_std_20)
 target_link_libraries(qwell PUBLIC Boost::headers MPFI::MPFI MPFR::MPFR GMP::GMP PRIVATE nlohmann_json::nlohmann_json)
+# Threads for `qwell constants --threads` (ConstantEngine::precompute): only
+# that file is compiled with OpenMP, so the rest of the library is unaffected.
+find_package(OpenMP REQUIRED)
+set_source_files_properties(src/qwell/model/constants.cpp PROPERTIES COMPILE_OPTIONS "${OpenMP_CXX_FLAGS}")
+target_link_libraries(qwell PRIVATE $<LINK_ONLY:OpenMP::OpenMP_CXX>)
 target_compile_options(qwell PRIVATE ${QWELL_WARNINGS})
 set_target_properties(qwell PROPERTIES EXPORT_NAME qwell POSITION_INDEPENDENT_CODE ON)
 

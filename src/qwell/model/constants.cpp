@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <future>
 #include <map>
 #include <stdexcept>
 
@@ -219,20 +220,50 @@ std::pair<const ConstantSpec*, const RouteSpec*> route_spec(Route r) {
 }  // namespace
 
 struct ConstantEngine::Level {
-  std::map<Route, Interval> routes;
-  std::map<Constant, Interval> values;
-  std::map<int, Interval> shared;
+  std::map<Route, std::shared_future<Interval>> routes;
+  std::map<Constant, std::shared_future<Interval>> values;
+  std::map<int, std::shared_future<Interval>> shared;
 };
 
+// The first caller for a key computes it, without the lock; later callers
+// (on any thread) wait for that future. An exception (PrecisionTooLow,
+// RoutesDisagree) is memoized like a value: at one precision it recurs.
+template <class Map, class Key>
+Interval ConstantEngine::memoized(Map Level::*memo, const Key& key, const std::string& name,
+                                  const std::function<Interval()>& compute) {
+  std::promise<Interval> promise;
+  std::shared_future<Interval> entry;
+  bool mine = false;
+  {
+    std::lock_guard lock(mutex_);
+    auto& m = level().*memo;
+    if (auto it = m.find(key); it != m.end()) {
+      entry = it->second;
+    } else {
+      entry = promise.get_future().share();
+      m.emplace(key, entry);
+      mine = true;
+    }
+  }
+  if (!mine) return entry.get();
+  try {
+    const auto start = std::chrono::steady_clock::now();
+    Interval v = compute();
+    const double seconds = seconds_since(start);
+    {
+      std::lock_guard lock(mutex_);
+      if (!name.empty()) timings_.push_back({name, current_bits(), seconds});
+    }
+    promise.set_value(v);
+    return v;
+  } catch (...) {
+    promise.set_exception(std::current_exception());
+    throw;
+  }
+}
+
 Interval ConstantEngine::shared(int intermediate, const std::function<Interval()>& compute) {
-  std::lock_guard lock(mutex_);
-  auto& memo = level().shared;
-  if (auto it = memo.find(intermediate); it != memo.end()) return it->second;
-  const auto start = std::chrono::steady_clock::now();
-  Interval v = compute();
-  timings_.push_back({std::string("shared/") + kIntermediateNames[intermediate], current_bits(), seconds_since(start)});
-  level().shared.emplace(intermediate, v);
-  return v;
+  return memoized(&Level::shared, intermediate, std::string("shared/") + kIntermediateNames[intermediate], compute);
 }
 
 ConstantEngine::ConstantEngine(long digits, RouteSelection selection) : digits_(digits), selection_(selection) {}
@@ -252,35 +283,49 @@ ConstantEngine::Level& ConstantEngine::level() {
 }
 
 Interval ConstantEngine::route(Route r) {
-  std::lock_guard lock(mutex_);
-  auto& memo = level().routes;
-  if (auto it = memo.find(r); it != memo.end()) return it->second;
   const auto [constant, spec] = route_spec(r);
-  const auto start = std::chrono::steady_clock::now();
-  Interval v = spec->enclose(*this);
-  timings_.push_back({constant->name + "/" + spec->id, current_bits(), seconds_since(start)});
-  level().routes.emplace(r, v);
-  return v;
+  return memoized(&Level::routes, r, constant->name + "/" + spec->id, [&] { return spec->enclose(*this); });
 }
 
 Interval ConstantEngine::value(Constant c) {
-  std::lock_guard lock(mutex_);
-  auto& memo = level().values;
-  if (auto it = memo.find(c); it != memo.end()) return it->second;
   const ConstantSpec& spec = constant_spec(c);
-  bool have = false;
-  Interval v;
-  for (const auto& r : spec.routes) {
-    if (r.kind != RouteKind::certified || !route_runs(r, digits_) || !selected(r, selection_)) continue;
-    Interval x = route(r.handle);
-    if (have && !overlaps(v, x))
-      throw RoutesDisagree("certified routes of " + spec.name + " disagree (route " + r.id + ")");
-    v = have ? Interval(boost::multiprecision::intersect(v, x)) : x;
-    have = true;
+  return memoized(&Level::values, c, std::string(), [&] {
+    bool have = false;
+    Interval v;
+    for (const auto& r : spec.routes) {
+      if (r.kind != RouteKind::certified || !route_runs(r, digits_) || !selected(r, selection_)) continue;
+      Interval x = route(r.handle);
+      if (have && !overlaps(v, x))
+        throw RoutesDisagree("certified routes of " + spec.name + " disagree (route " + r.id + ")");
+      v = have ? Interval(boost::multiprecision::intersect(v, x)) : x;
+      have = true;
+    }
+    if (!have) throw std::logic_error("no certified route of " + spec.name + " runs at this precision");
+    return v;
+  });
+}
+
+void ConstantEngine::precompute(const std::vector<const ConstantSpec*>& constants, int threads) {
+  // Routes with a digit limit grow fastest (theta, Gamma, the complex nome):
+  // started first, the other thread meanwhile computes the cheap ones.
+  std::vector<Route> tasks;
+  for (int limited = 1; limited >= 0; --limited)
+    for (const ConstantSpec* c : constants)
+      for (const auto& r : c->routes)
+        if (r.kind == RouteKind::certified && route_runs(r, digits_) && selected(r, selection_) &&
+            (r.max_digits != 0) == (limited == 1))
+          tasks.push_back(r.handle);
+  const long bits = bits_for_digits(digits_);  // the certify loop's first attempt
+  const auto n = static_cast<long>(tasks.size());
+#pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
+  for (long i = 0; i < n; ++i) {
+    PrecisionScope scope(bits);
+    try {
+      route(tasks[static_cast<std::size_t>(i)]);
+    } catch (...) {
+      // Memoized with the entry; evaluate() meets it again in its own order.
+    }
   }
-  if (!have) throw std::logic_error("no certified route of " + spec.name + " runs at this precision");
-  level().values.emplace(c, v);
-  return v;
 }
 
 ConstantReport ConstantEngine::evaluate(const ConstantSpec& spec, bool estimates) {

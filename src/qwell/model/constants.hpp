@@ -8,6 +8,7 @@
 #pragma once
 
 #include <functional>
+#include <future>
 #include <memory>
 #include <mutex>
 #include <stdexcept>
@@ -109,7 +110,9 @@ struct RouteTiming {
 // Evaluates certified constants at `digits` digits. Shares intermediate
 // results between constants (K feeds beta feeds Omega_hat ...), memoized per
 // working precision. Thread-safe: each thread's working precision is its own
-// (PrecisionScope), and the memo is guarded.
+// (PrecisionScope); each memo entry is a future, so independent routes
+// compute concurrently on different threads, and a thread asking for an entry
+// another thread is computing waits for that entry only.
 class ConstantEngine {
  public:
   explicit ConstantEngine(long digits, RouteSelection selection = RouteSelection::all);
@@ -133,16 +136,23 @@ class ConstantEngine {
   Interval shared(int intermediate, const std::function<Interval()>& compute);
   long digits() const { return digits_; }
   RouteSelection selection() const { return selection_; }
-  // Every first computation so far, in order.
+  // Every first computation so far, in order of completion.
   std::vector<RouteTiming> timings();
+  // Computes every certified route the selection runs at `digits` (and the
+  // values they feed), at the first precision the certify loop tries, on
+  // `threads` threads; evaluate() then finds them memoized. Output does not
+  // depend on the thread count: each entry has one value per precision.
+  void precompute(const std::vector<const ConstantSpec*>& constants, int threads);
 
  private:
   struct Level;
-  Level& level();
+  Level& level();  // of the current thread's working precision; mutex_ held
+  template <class Map, class Key>
+  Interval memoized(Map Level::*memo, const Key& key, const std::string& name, const std::function<Interval()>& compute);
   long digits_;
   RouteSelection selection_;
   std::vector<RouteTiming> timings_;
-  std::recursive_mutex mutex_;  // routes call value() and route() again
+  std::mutex mutex_;  // guards levels_ and timings_ only, never held while computing
   std::vector<std::pair<long, std::unique_ptr<Level>>> levels_;
 };
 
