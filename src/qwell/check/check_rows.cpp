@@ -58,14 +58,16 @@ Real power_of_ten(long k, mpfr_prec_t bits, mpfr_rnd_t rnd) {
   return r;
 }
 
-long decade_estimate(const Real& m) {
-  mpfr_t t;
-  mpfr_init2(t, 64);
-  mpfr_log10(t, m.backend().data(), MPFR_RNDN);
-  const double e = mpfr_get_d(t, MPFR_RNDN);
-  mpfr_clear(t);
-  return static_cast<long>(std::floor(e));
+// log10 of m > 0 in double, from its binary exponent and mantissa (no MPFR
+// logarithm: this runs several times a row). Only a starting guess: callers
+// prove the decade with directed powers of ten.
+double log10_estimate(const Real& m) {
+  long e = 0;
+  const double mantissa = mpfr_get_d_2exp(&e, m.backend().data(), MPFR_RNDN);
+  return std::log10(std::fabs(mantissa)) + static_cast<double>(e) * 0.30102999566398120;
 }
+
+long decade_estimate(const Real& m) { return static_cast<long>(std::floor(log10_estimate(m))); }
 
 // For m > 0: a k proved to satisfy k <= floor(log10 m) (10^k <= m), the
 // largest one the precision shows.
@@ -100,7 +102,7 @@ long correct_significant_digits(const Interval& reference, const Real& error_bou
     return error_bound <= half;
   };
   long d = static_cast<long>(std::floor(static_cast<double>(exponent) + 1 + std::log10(0.5) -
-                                        log10(error_bound).convert_to<double>()));
+                                        log10_estimate(error_bound)));
   d = std::clamp(d, 0L, cap);
   while (d > 0 && !correct_to(d)) --d;
   while (d < cap && correct_to(d + 1)) ++d;
