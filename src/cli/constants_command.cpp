@@ -107,6 +107,17 @@ int run_constants(const ConstantsOptions& options) {
       t += fmt::format("  route   {:<36} {:>8} bits {:>9.3f} s\n", rt.name, rt.bits, rt.seconds);
     for (std::size_t i = 0; i < reports.size(); ++i)
       t += fmt::format("  total   {:<36} {:>9.3f} s (routes, rounding, report)\n", reports[i].spec->name, seconds[i]);
+    // The route set chosen at these digits, and why the others did not run.
+    for (const auto& r : reports) {
+      std::vector<std::string> ran, skipped;
+      for (const auto& route : r.routes) {
+        if (route.spec->kind != RouteKind::certified) continue;
+        if (route.ran) ran.push_back(route.spec->id);
+        else skipped.push_back(route.spec->id + " (" + route.not_run + ")");
+      }
+      t += fmt::format("  set     {:<12} {}{}{}\n", r.spec->name, fmt::join(ran, ", "), skipped.empty() ? "" : "; not: ",
+                       fmt::join(skipped, ", "));
+    }
     std::cerr << t;
   }
 

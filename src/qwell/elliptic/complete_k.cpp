@@ -27,6 +27,11 @@ Interval complete_k_inv_sqrt2_theta() {
   return pi_interval() / 2 * t * t;
 }
 
+Interval complete_k_inv_sqrt2_theta_from_exp_half_pi(const Interval& exp_minus_half_pi) {
+  Interval t = theta3(exp_minus_half_pi * exp_minus_half_pi);
+  return pi_interval() / 2 * t * t;
+}
+
 Interval complete_k_i_from_inv_sqrt2(const Interval& k_inv_sqrt2) {
   return k_inv_sqrt2 / sqrt(Interval(2));
 }

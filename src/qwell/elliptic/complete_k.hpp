@@ -17,6 +17,9 @@ Interval complete_k_inv_sqrt2_gamma();
 
 // K(1/sqrt2) = (pi/2) theta_3(e^-pi)^2, enclosed (tail bound in theta3).
 Interval complete_k_inv_sqrt2_theta();
+// The same from an enclosure of exp(-pi/2) (shared with eta = exp(-pi/2)):
+// the nome e^-pi is its square, one multiplication instead of an exponential.
+Interval complete_k_inv_sqrt2_theta_from_exp_half_pi(const Interval& exp_minus_half_pi);
 
 // K(i) = K(1/sqrt2) / sqrt2 (imaginary-modulus transformation, DLMF 19.7.2).
 Interval complete_k_i_from_inv_sqrt2(const Interval& k_inv_sqrt2);

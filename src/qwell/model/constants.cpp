@@ -23,8 +23,12 @@ namespace qwell {
 namespace {
 
 // Digit limits of the routes whose cost grows fastest (measured on the
-// project's 2-core machine; see bench/).
-constexpr long kGammaMaxDigits = 3000;       // mpfr_gamma: ~40 s at 10^4 digits
+// project's 2-core machine; see bench/). The set that runs at each size keeps
+// a route sharing no code with the AGM routes for K(1/sqrt2) (theta, and
+// Gamma where it is cheap: 0.09 s of 0.1 s at 10^3 digits, so it stops at
+// 400), and one sharing no exp_ball with the others for eta and alpha (the
+// complex nome, to 10^4 digits).
+constexpr long kGammaMaxDigits = 400;        // mpfr_gamma: 0.09 s at 10^3 digits, ~40 s at 10^4
 constexpr long kThetaMaxDigits = 200000;     // ~sqrt(N) full products
 constexpr long kComplexNomeMaxDigits = 10000;  // cos and sin at full precision: 1.2 s of 3 s at 10^5
 
@@ -59,13 +63,19 @@ RouteSpec estimate(std::string id, std::string formula, std::function<Real(long)
 Interval sqrt2() { return sqrt(Interval(2)); }
 
 // Intermediates several routes share, memoized by the engine.
-enum Intermediate { agm_1_sqrt2, nome_inv_sqrt2_value };
-const char* const kIntermediateNames[] = {"agm_1_sqrt2", "nome_inv_sqrt2"};
+enum Intermediate { agm_1_sqrt2, nome_inv_sqrt2_value, exp_half_pi };
+const char* const kIntermediateNames[] = {"agm_1_sqrt2", "nome_inv_sqrt2", "exp_minus_half_pi"};
 
 // AGM(1, sqrt2), which K(i) = K(m = -1) and the second route to K(1/sqrt2)
 // both use: one full-precision AGM instead of two.
 Interval agm_one_sqrt2(ConstantEngine& e) {
   return e.shared(agm_1_sqrt2, [] { return agm(Interval(1), sqrt2()); });
+}
+
+// exp(-pi/2): eta's closed form, and squared the nome e^-pi of the theta
+// route to K(1/sqrt2) (an AGM-free route either way): one exponential.
+Interval exp_minus_half_pi(ConstantEngine& e) {
+  return e.shared(exp_half_pi, [] { return exp_ball(-pi_interval() / 2); });
 }
 
 // q(1/sqrt2) = exp(-pi K'/K), K' = K(k') evaluated by the other AGM route; an
@@ -88,7 +98,8 @@ std::vector<ConstantSpec> build_specs() {
         certified(Route::K_inv_sqrt2_gamma, "gamma", "Gamma(1/4)^2 / (4 sqrt(pi))",
                   [](ConstantEngine&) { return complete_k_inv_sqrt2_gamma(); }, kGammaMaxDigits),
         certified(Route::K_inv_sqrt2_theta, "theta", "(pi/2) theta_3(e^-pi)^2, tail bounded",
-                  [](ConstantEngine&) { return complete_k_inv_sqrt2_theta(); }, kThetaMaxDigits),
+                  [](ConstantEngine& e) { return complete_k_inv_sqrt2_theta_from_exp_half_pi(exp_minus_half_pi(e)); },
+                  kThetaMaxDigits),
         estimate("boost_ellint_1", "Boost.Math ellint_1(1/sqrt2), 110-digit type",
                  [](long) { return complete_k_inv_sqrt2_boost_estimate(); }, kBoostEstimateDigits)}});
   specs.push_back(
@@ -109,7 +120,7 @@ std::vector<ConstantSpec> build_specs() {
                   kComplexNomeMaxDigits),
         certified(Route::eta_real_nome, "real_nome", "sqrt(q(1/sqrt2)), |Q(i)| = q(1/sqrt2) by the imaginary-modulus transformation",
                   [](ConstantEngine& e) { return sqrt(real_nome(e)); }),
-        primary(certified(Route::eta_exp, "exp", "exp(-pi/2)", [](ConstantEngine&) { return exp_ball(-pi_interval() / 2); }))}});
+        primary(certified(Route::eta_exp, "exp", "exp(-pi/2)", [](ConstantEngine& e) { return exp_minus_half_pi(e); }))}});
   specs.push_back(
       {Constant::beta, "beta", "beta", "Eq. (12)", "J(xi) = beta xi^(3/4)",
        {primary(certified(Route::beta_eq12, "eq12", "4 K(1/sqrt2) / (3 pi)",
