@@ -4,6 +4,7 @@
 
 #include "qwell/elliptic/agm.hpp"
 #include "qwell/elliptic/complete_k.hpp"
+#include "qwell/elliptic/theta3.hpp"
 #include "qwell/precision/decimal_output.hpp"
 #include "qwell/precision/interval_ops.hpp"
 #include "qwell/precision/working_precision.hpp"
@@ -38,6 +39,26 @@ TEST(CompleteK, KOfImaginaryUnitByAgmAndByTransformation) {
     expect_overlap_and_tight(complete_k_agm(Interval(-1)),
                              complete_k_i_from_inv_sqrt2(complete_k_inv_sqrt2_theta()), digits,
                              "AGM(1, sqrt2) vs theta / sqrt2");
+  }
+}
+
+// theta_3 is increasing in q: the enclosure over a wide nome must contain
+// theta_3 at both ends (computed alone, at twice the precision), and be no
+// wider than their gap plus rounding.
+TEST(Theta3, EnclosureOverAWideNomeContainsBothEnds) {
+  for (long bits : {64L, 200L, 3000L}) {
+    SCOPED_TRACE("bits = " + std::to_string(bits));
+    PrecisionScope scope(bits);
+    const Interval low = rational(3, 10), high = rational(3, 10) + rational(1, 1000000);
+    const Interval q = boost::multiprecision::hull(low, high);
+    const Interval t = theta3(q);
+    PrecisionScope finer(2 * bits);
+    const Interval at_low = theta3(Interval(boost::multiprecision::lower(low)));
+    const Interval at_high = theta3(Interval(boost::multiprecision::upper(high)));
+    EXPECT_LE(boost::multiprecision::lower(t), boost::multiprecision::lower(at_low));
+    EXPECT_GE(boost::multiprecision::upper(t), boost::multiprecision::upper(at_high));
+    const Real gap = boost::multiprecision::upper(at_high) - boost::multiprecision::lower(at_low);
+    EXPECT_LE(boost::multiprecision::width(t), 2 * gap);
   }
 }
 

@@ -62,4 +62,23 @@ TEST(Constants, EveryRouteHandleHasExactlyOneSpec) {
   }
 }
 
+// Routes computed on two threads first (ConstantEngine::precompute) give the
+// report a single thread gives, value, radius and route digits alike.
+TEST(Constants, TwoThreadsGiveTheSingleThreadReport) {
+  for (long digits : {30L, 3000L}) {
+    SCOPED_TRACE("digits = " + std::to_string(digits));
+    ConstantEngine alone(digits), pair(digits);
+    std::vector<const ConstantSpec*> all;
+    for (const auto& s : constant_specs()) all.push_back(&s);
+    pair.precompute(all, 2);
+    for (const ConstantSpec* s : all) {
+      const ConstantReport a = alone.evaluate(*s, false), b = pair.evaluate(*s, false);
+      EXPECT_EQ(a.value.value, b.value.value) << s->name;
+      EXPECT_EQ(a.value.radius, b.value.radius) << s->name;
+      ASSERT_EQ(a.routes.size(), b.routes.size());
+      for (std::size_t i = 0; i < a.routes.size(); ++i) EXPECT_EQ(a.routes[i].digits, b.routes[i].digits) << s->name;
+    }
+  }
+}
+
 }  // namespace qwell
