@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <future>
 #include <map>
 #include <stdexcept>
 
@@ -22,8 +23,12 @@ namespace qwell {
 namespace {
 
 // Digit limits of the routes whose cost grows fastest (measured on the
-// project's 2-core machine; see bench/).
-constexpr long kGammaMaxDigits = 3000;       // mpfr_gamma: ~40 s at 10^4 digits
+// project's 2-core machine; see bench/). The set that runs at each size keeps
+// a route sharing no code with the AGM routes for K(1/sqrt2) (theta, and
+// Gamma where it is cheap: 0.09 s of 0.1 s at 10^3 digits, so it stops at
+// 400), and one sharing no exp_ball with the others for eta and alpha (the
+// complex nome, to 10^4 digits).
+constexpr long kGammaMaxDigits = 400;        // mpfr_gamma: 0.09 s at 10^3 digits, ~40 s at 10^4
 constexpr long kThetaMaxDigits = 200000;     // ~sqrt(N) full products
 constexpr long kComplexNomeMaxDigits = 10000;  // cos and sin at full precision: 1.2 s of 3 s at 10^5
 
@@ -58,13 +63,19 @@ RouteSpec estimate(std::string id, std::string formula, std::function<Real(long)
 Interval sqrt2() { return sqrt(Interval(2)); }
 
 // Intermediates several routes share, memoized by the engine.
-enum Intermediate { agm_1_sqrt2, nome_inv_sqrt2_value };
-const char* const kIntermediateNames[] = {"agm_1_sqrt2", "nome_inv_sqrt2"};
+enum Intermediate { agm_1_sqrt2, nome_inv_sqrt2_value, exp_half_pi };
+const char* const kIntermediateNames[] = {"agm_1_sqrt2", "nome_inv_sqrt2", "exp_minus_half_pi"};
 
 // AGM(1, sqrt2), which K(i) = K(m = -1) and the second route to K(1/sqrt2)
 // both use: one full-precision AGM instead of two.
 Interval agm_one_sqrt2(ConstantEngine& e) {
   return e.shared(agm_1_sqrt2, [] { return agm(Interval(1), sqrt2()); });
+}
+
+// exp(-pi/2): eta's closed form, and squared the nome e^-pi of the theta
+// route to K(1/sqrt2) (an AGM-free route either way): one exponential.
+Interval exp_minus_half_pi(ConstantEngine& e) {
+  return e.shared(exp_half_pi, [] { return exp_ball(-pi_interval() / 2); });
 }
 
 // q(1/sqrt2) = exp(-pi K'/K), K' = K(k') evaluated by the other AGM route; an
@@ -87,7 +98,8 @@ std::vector<ConstantSpec> build_specs() {
         certified(Route::K_inv_sqrt2_gamma, "gamma", "Gamma(1/4)^2 / (4 sqrt(pi))",
                   [](ConstantEngine&) { return complete_k_inv_sqrt2_gamma(); }, kGammaMaxDigits),
         certified(Route::K_inv_sqrt2_theta, "theta", "(pi/2) theta_3(e^-pi)^2, tail bounded",
-                  [](ConstantEngine&) { return complete_k_inv_sqrt2_theta(); }, kThetaMaxDigits),
+                  [](ConstantEngine& e) { return complete_k_inv_sqrt2_theta_from_exp_half_pi(exp_minus_half_pi(e)); },
+                  kThetaMaxDigits),
         estimate("boost_ellint_1", "Boost.Math ellint_1(1/sqrt2), 110-digit type",
                  [](long) { return complete_k_inv_sqrt2_boost_estimate(); }, kBoostEstimateDigits)}});
   specs.push_back(
@@ -108,7 +120,7 @@ std::vector<ConstantSpec> build_specs() {
                   kComplexNomeMaxDigits),
         certified(Route::eta_real_nome, "real_nome", "sqrt(q(1/sqrt2)), |Q(i)| = q(1/sqrt2) by the imaginary-modulus transformation",
                   [](ConstantEngine& e) { return sqrt(real_nome(e)); }),
-        primary(certified(Route::eta_exp, "exp", "exp(-pi/2)", [](ConstantEngine&) { return exp_ball(-pi_interval() / 2); }))}});
+        primary(certified(Route::eta_exp, "exp", "exp(-pi/2)", [](ConstantEngine& e) { return exp_minus_half_pi(e); }))}});
   specs.push_back(
       {Constant::beta, "beta", "beta", "Eq. (12)", "J(xi) = beta xi^(3/4)",
        {primary(certified(Route::beta_eq12, "eq12", "4 K(1/sqrt2) / (3 pi)",
@@ -219,20 +231,50 @@ std::pair<const ConstantSpec*, const RouteSpec*> route_spec(Route r) {
 }  // namespace
 
 struct ConstantEngine::Level {
-  std::map<Route, Interval> routes;
-  std::map<Constant, Interval> values;
-  std::map<int, Interval> shared;
+  std::map<Route, std::shared_future<Interval>> routes;
+  std::map<Constant, std::shared_future<Interval>> values;
+  std::map<int, std::shared_future<Interval>> shared;
 };
 
+// The first caller for a key computes it, without the lock; later callers
+// (on any thread) wait for that future. An exception (PrecisionTooLow,
+// RoutesDisagree) is memoized like a value: at one precision it recurs.
+template <class Map, class Key>
+Interval ConstantEngine::memoized(Map Level::*memo, const Key& key, const std::string& name,
+                                  const std::function<Interval()>& compute) {
+  std::promise<Interval> promise;
+  std::shared_future<Interval> entry;
+  bool mine = false;
+  {
+    std::lock_guard lock(mutex_);
+    auto& m = level().*memo;
+    if (auto it = m.find(key); it != m.end()) {
+      entry = it->second;
+    } else {
+      entry = promise.get_future().share();
+      m.emplace(key, entry);
+      mine = true;
+    }
+  }
+  if (!mine) return entry.get();
+  try {
+    const auto start = std::chrono::steady_clock::now();
+    Interval v = compute();
+    const double seconds = seconds_since(start);
+    {
+      std::lock_guard lock(mutex_);
+      if (!name.empty()) timings_.push_back({name, current_bits(), seconds});
+    }
+    promise.set_value(v);
+    return v;
+  } catch (...) {
+    promise.set_exception(std::current_exception());
+    throw;
+  }
+}
+
 Interval ConstantEngine::shared(int intermediate, const std::function<Interval()>& compute) {
-  std::lock_guard lock(mutex_);
-  auto& memo = level().shared;
-  if (auto it = memo.find(intermediate); it != memo.end()) return it->second;
-  const auto start = std::chrono::steady_clock::now();
-  Interval v = compute();
-  timings_.push_back({std::string("shared/") + kIntermediateNames[intermediate], current_bits(), seconds_since(start)});
-  level().shared.emplace(intermediate, v);
-  return v;
+  return memoized(&Level::shared, intermediate, std::string("shared/") + kIntermediateNames[intermediate], compute);
 }
 
 ConstantEngine::ConstantEngine(long digits, RouteSelection selection) : digits_(digits), selection_(selection) {}
@@ -252,35 +294,49 @@ ConstantEngine::Level& ConstantEngine::level() {
 }
 
 Interval ConstantEngine::route(Route r) {
-  std::lock_guard lock(mutex_);
-  auto& memo = level().routes;
-  if (auto it = memo.find(r); it != memo.end()) return it->second;
   const auto [constant, spec] = route_spec(r);
-  const auto start = std::chrono::steady_clock::now();
-  Interval v = spec->enclose(*this);
-  timings_.push_back({constant->name + "/" + spec->id, current_bits(), seconds_since(start)});
-  level().routes.emplace(r, v);
-  return v;
+  return memoized(&Level::routes, r, constant->name + "/" + spec->id, [&] { return spec->enclose(*this); });
 }
 
 Interval ConstantEngine::value(Constant c) {
-  std::lock_guard lock(mutex_);
-  auto& memo = level().values;
-  if (auto it = memo.find(c); it != memo.end()) return it->second;
   const ConstantSpec& spec = constant_spec(c);
-  bool have = false;
-  Interval v;
-  for (const auto& r : spec.routes) {
-    if (r.kind != RouteKind::certified || !route_runs(r, digits_) || !selected(r, selection_)) continue;
-    Interval x = route(r.handle);
-    if (have && !overlaps(v, x))
-      throw RoutesDisagree("certified routes of " + spec.name + " disagree (route " + r.id + ")");
-    v = have ? Interval(boost::multiprecision::intersect(v, x)) : x;
-    have = true;
+  return memoized(&Level::values, c, std::string(), [&] {
+    bool have = false;
+    Interval v;
+    for (const auto& r : spec.routes) {
+      if (r.kind != RouteKind::certified || !route_runs(r, digits_) || !selected(r, selection_)) continue;
+      Interval x = route(r.handle);
+      if (have && !overlaps(v, x))
+        throw RoutesDisagree("certified routes of " + spec.name + " disagree (route " + r.id + ")");
+      v = have ? Interval(boost::multiprecision::intersect(v, x)) : x;
+      have = true;
+    }
+    if (!have) throw std::logic_error("no certified route of " + spec.name + " runs at this precision");
+    return v;
+  });
+}
+
+void ConstantEngine::precompute(const std::vector<const ConstantSpec*>& constants, int threads) {
+  // Routes with a digit limit grow fastest (theta, Gamma, the complex nome):
+  // started first, the other thread meanwhile computes the cheap ones.
+  std::vector<Route> tasks;
+  for (int limited = 1; limited >= 0; --limited)
+    for (const ConstantSpec* c : constants)
+      for (const auto& r : c->routes)
+        if (r.kind == RouteKind::certified && route_runs(r, digits_) && selected(r, selection_) &&
+            (r.max_digits != 0) == (limited == 1))
+          tasks.push_back(r.handle);
+  const long bits = bits_for_digits(digits_);  // the certify loop's first attempt
+  const auto n = static_cast<long>(tasks.size());
+#pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
+  for (long i = 0; i < n; ++i) {
+    PrecisionScope scope(bits);
+    try {
+      route(tasks[static_cast<std::size_t>(i)]);
+    } catch (...) {
+      // Memoized with the entry; evaluate() meets it again in its own order.
+    }
   }
-  if (!have) throw std::logic_error("no certified route of " + spec.name + " runs at this precision");
-  level().values.emplace(c, v);
-  return v;
 }
 
 ConstantReport ConstantEngine::evaluate(const ConstantSpec& spec, bool estimates) {
