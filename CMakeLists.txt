@@ -157,7 +157,6 @@ add_executable(qwell_cli
   src/cli/response_command.cpp
   src/cli/simulate_command.cpp
 )
-find_package(OpenMP REQUIRED)
 target_link_libraries(qwell_cli PRIVATE qwell::qwell qwell::catalogue qwell::verify CLI11::CLI11 fmt::fmt
                       nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX)
 target_compile_options(qwell_cli PRIVATE ${QWELL_WARNINGS})
