@@ -60,6 +60,9 @@ add_library(qwell
   src/qwell/dynamics/reference_run.cpp
   src/qwell/dynamics/slow_flow.cpp
   src/qwell/dynamics/odeint_peers.cpp
+  src/qwell/dynamics/interval_taylor.cpp
+  src/qwell/dynamics/lohner_enclosure.cpp
+  src/qwell/dynamics/certified_escape.cpp
   src/qwell/tables/table_layout.cpp
   src/qwell/tables/csv.cpp
   src/qwell/tables/reference_tables.cpp

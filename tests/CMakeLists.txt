@@ -17,6 +17,7 @@ qwell_test(test_constants test_constants.cpp)
 qwell_test(test_model test_model.cpp)
 qwell_test(test_verify test_verify.cpp)
 qwell_test(test_dynamics test_dynamics.cpp)
+qwell_test(test_certified_escape test_certified_escape.cpp)
 qwell_test(test_dynamics_cli test_dynamics_cli.cpp)
 # A fixed subset of the committed reference runs, recomputed: rows must be byte-identical.
 add_test(NAME simulation_tables_subset

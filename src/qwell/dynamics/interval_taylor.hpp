@@ -1,0 +1,71 @@
+// Taylor coefficients of Eq. (2) in MPFI intervals, and the a priori
+// enclosure of one step with its Lagrange remainder. Certified: every
+// coefficient encloses the exact Taylor coefficient of every solution through
+// every point of the input box, about every time in the input time interval.
+//
+// The recurrences are those of taylor_series.hpp (Cauchy products for q^2 and
+// q^3, the forcing's coefficients f Omega^k / k! g^(k)(theta0) in closed
+// form), here with outward rounding; theta0 = Omega t0 + phi is an interval,
+// so the expansion point may be a whole time interval (the remainder needs it).
+//
+// A priori enclosure: the high-order enclosure (HOE) test of Nedialkov and
+// Jackson, in the form CAPD uses (capd/dynsys/highOrderEnclosure.h): with
+// Y = sum_{k<n} x_k([x], t0) [0,h]^k and a candidate W = Y + E, if
+// [0,h]^n x_n(W, t0 + [0,h]) lies inside E then every solution from [x]
+// exists on [t0, t0 + h] and stays in W, and x(t0 + s) - sum_{k<n} x_k s^k
+// lies in s^n x_n(W, t0 + [0,h]) (Lagrange's form of the remainder).
+#pragma once
+
+#include <array>
+#include <optional>
+#include <vector>
+
+#include "qwell/dynamics/taylor_series.hpp"
+#include "qwell/precision/types.hpp"
+
+namespace qwell {
+
+struct IntervalForcing {
+  Interval Omega, f, phi;  // f g(Omega t + phi), enclosures of the exact inputs
+  ForcingPhase phase = ForcingPhase::cosine;
+};
+
+using IntervalVector2 = std::array<Interval, 2>;  // (q, p)
+using IntervalMatrix2 = std::array<Interval, 4>;  // row-major (dq/dq0, dq/dp0, dp/dq0, dp/dp0)
+
+struct IntervalSeries {
+  int order = 0;
+  std::vector<Interval> q, p, square;
+  std::array<std::vector<Interval>, 2> u, v;  // first variation, columns started at the identity
+  bool variational = false;
+
+  void resize(int n, bool with_variation);
+  // Coefficients 0..order about the time interval t0, for every state in (q0, p0).
+  void compute(const IntervalForcing& forcing, const Interval& t0, const Interval& q0, const Interval& p0);
+};
+
+// sum_{k <= degree} c[k] s^k (Horner; encloses the range over the interval s).
+Interval evaluate_interval_polynomial(const std::vector<Interval>& c, int degree, const Interval& s);
+
+// Switches that break the proof on purpose, so tests can show they catch it.
+struct ProofMutation {
+  bool skip_a_priori_check = false;  // accept the first candidate W untested
+  double remainder_scale = 1;        // < 1 shrinks the Lagrange remainder (unsound)
+};
+
+// One validated step from the box (q, p) at time t: the step h (a point, at
+// most h_trial; shrunk until the HOE test passes), W, and the remainder
+// coefficient x_n(W, t + [0,h]) (n = series.order).
+struct AprioriEnclosure {
+  Interval h;
+  IntervalVector2 enclosure;              // W: every solution from the box on [t, t + h]
+  IntervalVector2 remainder_coefficient;  // x_n(W, t + [0,h]), scaled by the mutation
+};
+
+// `at_box` holds the coefficients about (t, box). Returns nullopt when no
+// step down to h_trial * 2^-20 passes.
+std::optional<AprioriEnclosure> a_priori_enclosure(const IntervalForcing& forcing, const Interval& t,
+                                                   const IntervalSeries& at_box, double h_trial,
+                                                   const ProofMutation& mutation);
+
+}  // namespace qwell
