@@ -1,13 +1,26 @@
 // The certified escape verdict (certified_escape.hpp) against facts from
-// outside it: a higher-precision reference run, the free period from the
-// certified elliptic constants, conservation of H0 when f = 0, and the
-// proof machinery broken on purpose.
+// outside it: a higher-precision Taylor run (a different, non-interval code
+// path), the free period 2 K(1/sqrt2) xi^(-1/4) from the certified elliptic
+// constants (Eq. (13)), exact conservation of H0 when f = 0, and the proof
+// machinery broken on purpose (ProofMutation), which must make them fail.
 #include <gtest/gtest.h>
 
+#include <sstream>
+#include <string>
+
 #include "qwell/dynamics/certified_escape.hpp"
+#include "qwell/dynamics/taylor_integrator.hpp"
+#include "qwell/elliptic/complete_k.hpp"
+#include "qwell/precision/interval_ops.hpp"
+#include "qwell/precision/working_precision.hpp"
 
 namespace {
+
+using qwell::CertifiedVerdict;
 using qwell::ExactDecimal;
+using qwell::Interval;
+using qwell::Real;
+
 qwell::EscapeProblem problem(const char* Omega, const char* f, const char* T) {
   qwell::EscapeProblem p;
   p.Omega = *ExactDecimal::parse(Omega);
@@ -15,9 +28,157 @@ qwell::EscapeProblem problem(const char* Omega, const char* f, const char* T) {
   p.T = *ExactDecimal::parse(T);
   return p;
 }
+
+bool contains(const Interval& x, const Real& v) { return lower(x) <= v && v <= upper(x); }
+double width(const Interval& x) { return Real(upper(x) - lower(x)).convert_to<double>(); }
+
+// The point Taylor integrator at `digits` (an independent, non-interval run).
+qwell::Trajectory<Real> point_run(const qwell::EscapeProblem& p, long digits) {
+  qwell::Forcing<Real> forcing{qwell::midpoint(p.Omega.to_interval()), qwell::midpoint(p.f.to_interval()), Real(0)};
+  qwell::IntegrationOptions o;
+  o.digits = digits;
+  return qwell::integrate_taylor<Real>(forcing, Real(0), Real(0), qwell::midpoint(p.T.to_interval()), o);
+}
+
+constexpr long kHigh = 70;  // digits of the comparison runs, far beyond the certified runs'
+
 }  // namespace
 
-TEST(CertifiedEscape, Compiles) {
-  const auto r = qwell::certified_escape(problem("1.1", "0.225", "40"));
-  EXPECT_EQ(r.verdict, qwell::CertifiedVerdict::escape);
+TEST(CertifiedEscape, EarlyEscapeEnclosesTheHigherPrecisionRunAndTightensWithDigits) {
+  qwell::PrecisionScope scope(qwell::bits_for_digits(kHigh));
+  const auto p = problem("1.1", "0.225", "40");  // escapes at t ~ 28.4 (issue 9)
+  const auto reference = point_run(p, kHigh);
+  ASSERT_TRUE(reference.escaped);
+  qwell::CertifiedEscapeOptions o;
+  o.digits = 20;
+  const auto low = qwell::certified_escape(p, o);
+  o.digits = 35;
+  const auto high = qwell::certified_escape(p, o);
+  for (const auto* r : {&low, &high}) {
+    ASSERT_EQ(r->verdict, CertifiedVerdict::escape) << r->reason;
+    EXPECT_TRUE(r->escape_unique);
+    EXPECT_TRUE(contains(r->t_escape, reference.t_end));
+  }
+  EXPECT_LT(width(high.t_escape), width(low.t_escape) * 1e-10);
+  EXPECT_LT(width(high.t_escape), 1e-25);
+}
+
+TEST(CertifiedEscape, NoEscapeEnclosesTheStateAndMaximaOfTheHigherPrecisionRun) {
+  qwell::PrecisionScope scope(qwell::bits_for_digits(kHigh));
+  const auto p = problem("1.184", "0.19", "30");
+  const auto reference = point_run(p, kHigh);
+  ASSERT_FALSE(reference.escaped);
+  qwell::CertifiedEscapeOptions o;
+  o.digits = 30;
+  const auto r = qwell::certified_escape(p, o);
+  ASSERT_EQ(r.verdict, CertifiedVerdict::no_escape) << r.reason;
+  EXPECT_EQ(upper(r.enclosed_until), 30);
+  EXPECT_EQ(lower(r.enclosed_until), 30);
+  EXPECT_TRUE(contains(r.q_end, reference.q_end));
+  EXPECT_TRUE(contains(r.p_end, reference.p_end));
+  EXPECT_LT(width(r.q_end), 1e-20);
+  // The reference's maxima are taken at turning points and forcing zeros only: attained values.
+  EXPECT_GE(upper(r.max_abs_q), reference.max_abs_q);
+  EXPECT_GE(upper(r.max_energy), reference.max_energy);
+  EXPECT_LT(width(r.max_abs_q), 1e-12);
+  EXPECT_LT(width(r.max_energy), 1e-12);
+  EXPECT_LT(upper(r.max_abs_q), 1);
+}
+
+TEST(CertifiedEscape, FreeMotionConservesEnergyExactly) {
+  qwell::PrecisionScope scope(qwell::bits_for_digits(kHigh));
+  qwell::CertifiedEscapeOptions o;
+  o.digits = 30;
+  o.p0 = *ExactDecimal::parse("1");  // H0 = 1/2 for ever
+  const auto r = qwell::certified_escape(problem("1", "0", "200"), o);
+  ASSERT_EQ(r.verdict, CertifiedVerdict::no_escape) << r.reason;
+  const Real half = Real(1) / 2;
+  EXPECT_TRUE(contains(r.max_energy, half));
+  const Interval q2 = r.q_end * r.q_end;
+  const Interval energy_end = r.p_end * r.p_end / 2 + q2 * q2;
+  EXPECT_TRUE(contains(energy_end, half));
+  EXPECT_LT(width(energy_end), 1e-20);
+  // max |q| = xi^(1/4) = 2^(-1/4), attained twice a period.
+  EXPECT_TRUE(contains(r.max_abs_q, Real(pow(half, Real(1) / 4))));
+}
+
+TEST(CertifiedEscape, FreePeriodMatchesTheEllipticFormula) {
+  qwell::PrecisionScope scope(qwell::bits_for_digits(kHigh));
+  // From (q, p) = (0, 1), xi = 1/2; q next rises through 0 at the period P = 2 K(1/sqrt2) xi^(-1/4), Eq. (13).
+  const Interval xi = qwell::rational(1, 2);
+  const Interval period = 2 * qwell::complete_k_agm(qwell::rational(1, 2)) / pow(xi, Interval(qwell::rational(1, 4)));
+  ASSERT_LT(width(period), 1e-50);
+  auto decimal = [](const Real& x) {
+    std::ostringstream s;
+    s.precision(45);
+    s << x;
+    return *ExactDecimal::parse(s.str());
+  };
+  const Real gap("1e-22");
+  qwell::CertifiedEscapeOptions o;
+  o.digits = 40;
+  o.p0 = *ExactDecimal::parse("1");
+  auto state_at = [&](const Real& t) {
+    auto p = problem("1", "0", "1");
+    p.T = decimal(t);
+    const auto r = qwell::certified_escape(p, o);
+    EXPECT_EQ(r.verdict, CertifiedVerdict::no_escape) << r.reason;
+    return r;
+  };
+  const auto before = state_at(Real(lower(period) - gap)), after = state_at(Real(upper(period) + gap));
+  // q < 0 just before and > 0 just after, rising: its zero (the period) lies within 1e-22 of the formula.
+  EXPECT_LT(upper(before.q_end), 0);
+  EXPECT_GT(lower(after.q_end), 0);
+  EXPECT_GT(lower(before.p_end), 0);
+}
+
+TEST(CertifiedEscape, GrazingEdgesAreNeverMisproved) {
+  qwell::PrecisionScope scope(qwell::bits_for_digits(kHigh));
+  const auto p = problem("1.184", "0.19", "30");
+  qwell::CertifiedEscapeOptions o;
+  o.digits = 30;
+  const auto r = qwell::certified_escape(p, o);
+  ASSERT_EQ(r.verdict, CertifiedVerdict::no_escape);
+  // Put the well's edge 1e-7 above and below the trajectory's true maximum of |q|.
+  auto edge_at = [](const Real& x) {
+    std::ostringstream s;
+    s.precision(30);
+    s << x;
+    return *ExactDecimal::parse(s.str());
+  };
+  o.edge = edge_at(Real(upper(r.max_abs_q) + Real("1e-7")));
+  const auto above = qwell::certified_escape(p, o);
+  EXPECT_NE(above.verdict, CertifiedVerdict::escape);
+  o.edge = edge_at(Real(lower(r.max_abs_q) - Real("1e-7")));
+  const auto below = qwell::certified_escape(p, o);
+  EXPECT_NE(below.verdict, CertifiedVerdict::no_escape);
+  // The excursion of 1e-7 past the edge is resolved at this precision, not left undecided.
+  EXPECT_EQ(above.verdict, CertifiedVerdict::no_escape) << above.reason;
+  EXPECT_EQ(below.verdict, CertifiedVerdict::escape) << below.reason;
+}
+
+// The proof machinery is what makes the enclosures contain the truth: at a low
+// order (12 digits) the truncation error dwarfs rounding, so a dropped
+// remainder or an untested a priori enclosure leaves the true state outside.
+TEST(CertifiedEscape, BrokenProofMachineryIsCaught) {
+  qwell::PrecisionScope scope(qwell::bits_for_digits(kHigh));
+  const auto p = problem("1.184", "0.19", "20");
+  const auto reference = point_run(p, kHigh);
+  auto encloses_reference = [&](const qwell::CertifiedEscapeOptions& o) {
+    const auto r = qwell::certified_escape(p, o);
+    EXPECT_EQ(r.verdict, CertifiedVerdict::no_escape) << r.reason;
+    return contains(r.q_end, reference.q_end) && contains(r.p_end, reference.p_end);
+  };
+  qwell::CertifiedEscapeOptions sound;
+  sound.digits = 12;
+  sound.step_factor = 3;  // trial steps past the series' reach: the HOE test must shrink them
+  EXPECT_TRUE(encloses_reference(sound));
+
+  auto dropped = sound;
+  dropped.mutation.remainder_scale = 0;
+  EXPECT_FALSE(encloses_reference(dropped));
+
+  auto unchecked = sound;
+  unchecked.mutation.skip_a_priori_check = true;
+  EXPECT_FALSE(encloses_reference(unchecked));
 }

@@ -2,13 +2,16 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
+#include <utility>
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
 #include <nlohmann/json.hpp>
 
 #include "common.hpp"
+#include "qwell/dynamics/certified_escape.hpp"
 #include "qwell/dynamics/odeint_peers.hpp"
 #include "qwell/dynamics/slow_flow.hpp"
 #include "qwell/model/envelope.hpp"
@@ -137,7 +140,34 @@ void setup_escape(CLI::App& app, EscapeOptions& o) {
   app.add_option("--f", o.f, "forcing amplitude, a positive decimal")->required();
   add_dynamics_options(app, o.dynamics);
   app.add_option("--format", o.format, "text or json (default text)");
+  app.add_flag("--certify", o.certify, "also prove the verdict by validated interval integration");
+  app.add_option("--certify-digits", o.certify_digits, "digits of the certified run (default auto)");
 }
+
+namespace {
+// The --certify fields, in order, as text (empty: not applicable).
+std::vector<std::pair<std::string, std::string>> certified_fields(const EscapeProblem& problem, const EscapeResult& r,
+                                                                  const std::string& digits_text) {
+  const long digits = digits_text == "auto"
+                          ? std::max(30L, 25 + static_cast<long>(std::ceil(r.log10_variational_growth)))
+                          : parse_digits(digits_text, "--certify-digits");
+  PrecisionScope scope(bits_for_digits(digits));
+  CertifiedEscapeOptions options;
+  options.digits = digits;
+  const CertifiedEscapeResult c = certified_escape(problem, options);
+  auto bounds = [](const Interval& x) { return "[" + lower_string(x, 20) + ", " + upper_string(x, 20) + "]"; };
+  const bool escaped = c.verdict == CertifiedVerdict::escape, none = c.verdict == CertifiedVerdict::no_escape;
+  return {{"certified", c.verdict == CertifiedVerdict::undecided ? "false" : "true"},
+          {"certified_verdict", certified_verdict_name(c.verdict)},
+          {"t_escape_enclosure", escaped ? bounds(c.t_escape) : ""},
+          {"no_escape_until", none ? problem.T.text() : ""},
+          {"max_abs_q_enclosure", none ? bounds(c.max_abs_q) : ""},
+          {"max_energy_enclosure", none ? bounds(c.max_energy) : ""},
+          {"enclosed_until", upper_string(c.enclosed_until, 20)},
+          {"certified_digits_used", std::to_string(digits)},
+          {"undecided_reason", c.reason}};
+}
+}  // namespace
 
 int run_escape(const EscapeOptions& o) {
   DynamicsSettings settings = parse_dynamics_settings(o.dynamics);
@@ -152,16 +182,25 @@ int run_escape(const EscapeOptions& o) {
   }
   problem.first_beat_end = analysis.first_beat_end;
   const EscapeResult r = escape_point(problem, settings);
-  const auto fields = escape_fields();
-  const auto values = escape_values(problem, r, analysis);
+  auto fields = escape_fields();
+  auto values = escape_values(problem, r, analysis);
+  bool proved = true;
+  if (o.certify) {
+    for (const auto& [k, v] : certified_fields(problem, r, o.certify_digits)) {
+      fields.push_back(k);
+      values.push_back(v);
+      if (k == "certified") proved = v == "true";
+    }
+  }
   if (format == Format::json) {
     nlohmann::ordered_json j;
     for (std::size_t i = 0; i < fields.size(); ++i) {
       const std::string& v = values[i];
       const std::string& k = fields[i];
       if (k == "escaped") j[k] = r.escaped;
+      else if (k == "certified") j[k] = v == "true";
       else if (v.empty()) j[k] = nullptr;
-      else if (k == "t_escape_digits" || k == "digits_used") j[k] = std::stol(v);
+      else if (k == "t_escape_digits" || k == "digits_used" || k == "certified_digits_used") j[k] = std::stol(v);
       else if (k == "max_abs_q" || k == "max_energy" || k == "first_beat_max_energy") j[k] = std::strtod(v.c_str(), nullptr);
       else j[k] = v;
     }
@@ -174,7 +213,7 @@ int run_escape(const EscapeOptions& o) {
     if (r.result_class != ResultClass::estimate)
       std::cout << fmt::format("{:<22} {}\n", "agreement", number_text(r.agreement));
   }
-  return r.result_class == ResultClass::unresolved ? kExitCheckFailed : kExitOk;
+  return r.result_class == ResultClass::unresolved || !proved ? kExitCheckFailed : kExitOk;
 }
 
 }  // namespace qwell::cli

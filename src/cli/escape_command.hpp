@@ -53,6 +53,8 @@ std::string number_text(double x);
 struct EscapeOptions {
   std::string Omega, f, format = "text";
   DynamicsOptions dynamics;
+  bool certify = false;               // --certify: add the certified verdict (certified_escape.hpp)
+  std::string certify_digits = "auto";  // auto: 25 + decades of the reference run's variational growth
 };
 void setup_escape(CLI::App& app, EscapeOptions& options);
 int run_escape(const EscapeOptions& options);

@@ -222,12 +222,12 @@ CertifiedEscapeResult certified_escape(const EscapeProblem& problem, const Certi
                                 std::abs(to_double(at_box.p[static_cast<std::size_t>(j)])));
       if (m > 0) rho = std::min(rho, std::pow(m, -1.0 / j));
     }
-    double h_trial = std::min(rho * safety * options.step_factor, 1.0);
+    // A double rounded to 24 bits: t stays exact while it is a sum of such steps.
+    Real h_trial = std::ldexp(std::floor(std::ldexp(std::min(rho * safety * options.step_factor, 1.0), 24)), -24);
     bool last = false;
     if (hi(t) + h_trial >= lo(T)) {
-      // Reach T from every time in t: h >= sup T - inf t, rounded up to a double.
-      const Real gap = hi(T) - lo(t);
-      h_trial = std::nextafter(gap.convert_to<double>(), 2.0);
+      // Reach T from every time in t: h >= sup T - inf t (exactly T when T and t are exact).
+      mpfr_sub(h_trial.backend().data(), hi(T).backend().data(), lo(t).backend().data(), MPFR_RNDU);
       last = true;
     }
     const auto apriori = a_priori_enclosure(forcing, t, at_box, h_trial, options.mutation);

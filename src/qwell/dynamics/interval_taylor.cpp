@@ -103,7 +103,7 @@ Interval evaluate_interval_polynomial(const std::vector<Interval>& c, int degree
 }
 
 std::optional<AprioriEnclosure> a_priori_enclosure(const IntervalForcing& forcing, const Interval& t,
-                                                   const IntervalSeries& at_box, double h_trial,
+                                                   const IntervalSeries& at_box, const Real& h_trial,
                                                    const ProofMutation& mutation) {
   const int n = at_box.order;
   IntervalSeries at_enclosure;
@@ -116,11 +116,11 @@ std::optional<AprioriEnclosure> a_priori_enclosure(const IntervalForcing& forcin
   Interval symmetric2 = 0;
   mpfi_interv_si(symmetric2.backend().data(), -2, 2);
 
-  double h_value = h_trial;
-  const double h_min = h_trial * std::ldexp(1.0, -20);
+  Real h_value = h_trial;
+  const Real h_min = h_trial / 1048576;
   while (h_value >= h_min) {
     AprioriEnclosure out;
-    out.h = Interval(h_value);  // a double: exact
+    out.h = point(h_value);
     const Interval range = unit_interval_times(out.h);
     const Interval range_n = power(range, n);
     IntervalVector2 polynomial, allowance;
@@ -153,7 +153,7 @@ std::optional<AprioriEnclosure> a_priori_enclosure(const IntervalForcing& forcin
       for (std::size_t i = 0; i < 2; ++i)
         allowance[i] = symmetric2 * (Interval(std::max(2 * magnitude(actual[i]), magnitude(allowance[i]))) + floor_width);
     }
-    h_value *= 0.5;
+    h_value /= 2;
   }
   return std::nullopt;
 }

@@ -63,9 +63,10 @@ struct AprioriEnclosure {
 };
 
 // `at_box` holds the coefficients about (t, box). Returns nullopt when no
-// step down to h_trial * 2^-20 passes.
+// step down to h_trial * 2^-20 passes. h_trial is a point at the working
+// precision (the last step of a run ends exactly at T).
 std::optional<AprioriEnclosure> a_priori_enclosure(const IntervalForcing& forcing, const Interval& t,
-                                                   const IntervalSeries& at_box, double h_trial,
+                                                   const IntervalSeries& at_box, const Real& h_trial,
                                                    const ProofMutation& mutation);
 
 }  // namespace qwell
