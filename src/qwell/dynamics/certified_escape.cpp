@@ -179,7 +179,7 @@ CertifiedEscapeResult certified_escape(const EscapeProblem& problem, const Certi
   const Interval T = problem.T.to_interval(), edge = options.edge.to_interval();
   const int n = taylor_order(options.digits);
   const double safety = std::exp(-2.0 - 0.7 / (n - 1));
-  const Real tolerance = options.max_tolerance;
+  const double base_tolerance = options.max_tolerance;
 
   LohnerSet set = LohnerSet::point(options.q0.to_interval(), options.p0.to_interval());
   Interval t = 0;
@@ -265,6 +265,8 @@ CertifiedEscapeResult certified_escape(const EscapeProblem& problem, const Certi
 
     // max |q| and max H0 over the step (over [0, T] on the last one).
     const Real last_point = last ? Real(lo(T) - hi(t)) : no_limit;
+    // Never ask the maxima for more than the set's own width allows (the subdivision would not end).
+    const Real tolerance = std::max(Real(base_tolerance), Real(1000 * out.final_width));
     bound_maximum([&](const Interval& S) { return magnitude_range(poly.q_range(S)); },
                   [&](const Interval& s) { return magnitude_range(poly.q(s)); },
                   [&](const Interval& S) { return !contains_zero(poly.p(S)); }, Real(0), h, q_lower, q_upper,
