@@ -159,10 +159,9 @@ TEST(CertifiedEscape, GrazingEdgesAreNeverMisproved) {
 
 // The proof machinery is what makes the enclosures contain the truth: at a low
 // order (12 digits) the truncation error dwarfs rounding, so a dropped
-// Lagrange remainder leaves the true state outside. (The skipped a priori
-// check is not yet caught by a test: its first candidate is valid at every
-// step size tried; see tables/certified/README.md.)
-TEST(CertifiedEscape, DroppedRemainderIsCaught) {
+// Lagrange remainder, or one taken at the step's start without a validated a
+// priori enclosure of the whole step, leaves the true state outside.
+TEST(CertifiedEscape, BrokenProofMachineryIsCaught) {
   qwell::PrecisionScope scope(qwell::bits_for_digits(kHigh));
   const auto p = problem("1.184", "0.19", "20");
   const auto reference = point_run(p, kHigh);
@@ -177,4 +176,7 @@ TEST(CertifiedEscape, DroppedRemainderIsCaught) {
   auto dropped = sound;
   dropped.mutation.remainder_scale = 0;
   EXPECT_FALSE(encloses_reference(dropped));
+  auto unchecked = sound;
+  unchecked.mutation.skip_a_priori_check = true;
+  EXPECT_FALSE(encloses_reference(unchecked));
 }

@@ -143,7 +143,13 @@ std::optional<AprioriEnclosure> a_priori_enclosure(const IntervalForcing& forcin
         actual[i] = range_n * out.remainder_coefficient[i];
         if (!strictly_inside(actual[i], allowance[i])) inside = false;
       }
-      if (inside || mutation.skip_a_priori_check) {
+      if (mutation.skip_a_priori_check) {
+        // The classic unsound shortcut: the remainder's coefficient taken at the
+        // step's start instead of over an enclosure validated for the whole step.
+        for (std::size_t i = 0; i < 2; ++i) out.remainder_coefficient[i] = (*coefficients[i])[static_cast<std::size_t>(n)];
+        inside = true;
+      }
+      if (inside) {
         if (mutation.remainder_scale != 1)
           for (auto& c : out.remainder_coefficient) c *= Interval(mutation.remainder_scale);
         return out;

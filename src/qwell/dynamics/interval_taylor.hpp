@@ -49,7 +49,7 @@ Interval evaluate_interval_polynomial(const std::vector<Interval>& c, int degree
 
 // Switches that break the proof on purpose, so tests can show they catch it.
 struct ProofMutation {
-  bool skip_a_priori_check = false;  // accept the first candidate W untested
+  bool skip_a_priori_check = false;  // no validated W: the remainder's coefficient at the step's start
   double remainder_scale = 1;        // < 1 shrinks the Lagrange remainder (unsound)
 };
 
