@@ -224,6 +224,10 @@ CertifiedEscapeResult certified_escape(const EscapeProblem& problem, const Certi
     }
     // A double rounded to 24 bits: t stays exact while it is a sum of such steps.
     Real h_trial = std::ldexp(std::floor(std::ldexp(std::min(rho * safety * options.step_factor, 1.0), 24)), -24);
+    if (h_trial <= 0) {
+      out.reason = "the Taylor series' radius of convergence collapsed";
+      return out;
+    }
     bool last = false;
     if (hi(t) + h_trial >= lo(T)) {
       // Reach T from every time in t: h >= sup T - inf t (exactly T when T and t are exact).
