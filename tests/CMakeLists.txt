@@ -56,3 +56,7 @@ if(QWELL_CLANGXX)
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_smoke.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/fuzz 20)
   set_tests_properties(fuzz_check_input_smoke PROPERTIES TIMEOUT 600)
 endif()
+
+# The committed certified verdict at Fig. 14's parameters is what the committed code proves (seconds).
+add_test(NAME certified_fig14_regenerates_identically
+  COMMAND bash -c "$<TARGET_FILE:qwell_cli> escape --Omega 1.184 --f 0.25 --T 2000 --certify --format json | diff ${PROJECT_SOURCE_DIR}/tables/certified/fig14.json -")
