@@ -60,3 +60,7 @@ endif()
 # The committed certified verdict at Fig. 14's parameters is what the committed code proves (seconds).
 add_test(NAME certified_fig14_regenerates_identically
   COMMAND bash -c "$<TARGET_FILE:qwell_cli> escape --Omega 1.184 --f 0.25 --T 2000 --certify --format json | diff ${PROJECT_SOURCE_DIR}/tables/certified/fig14.json -")
+
+# escape-scan --certify: the same bytes whatever the thread count.
+add_test(NAME certified_scan_threads_identical
+  COMMAND bash -c "a=$($<TARGET_FILE:qwell_cli> escape-scan --Omega 1.1:1.184:2 --f 0.22:0.225:2 --T 60 --certify --threads 1 --quiet) && b=$($<TARGET_FILE:qwell_cli> escape-scan --Omega 1.1:1.184:2 --f 0.22:0.225:2 --T 60 --certify --threads 2 --quiet) && [ \"$a\" = \"$b\" ] && echo \"$a\" | grep -q ',true,escape,'")

@@ -144,10 +144,8 @@ void setup_escape(CLI::App& app, EscapeOptions& o) {
   app.add_option("--certify-digits", o.certify_digits, "digits of the certified run (default auto)");
 }
 
-namespace {
-// The --certify fields, in order, as text (empty: not applicable).
-std::vector<std::pair<std::string, std::string>> certified_fields(const EscapeProblem& problem, const EscapeResult& r,
-                                                                  const std::string& digits_text) {
+std::vector<std::pair<std::string, std::string>> certified_columns(const EscapeProblem& problem, const EscapeResult& r,
+                                                                   const std::string& digits_text) {
   const long digits = digits_text == "auto"
                           ? std::max(30L, 25 + static_cast<long>(std::ceil(r.log10_variational_growth)))
                           : parse_digits(digits_text, "--certify-digits");
@@ -167,7 +165,6 @@ std::vector<std::pair<std::string, std::string>> certified_fields(const EscapePr
           {"certified_digits_used", std::to_string(digits)},
           {"undecided_reason", c.reason}};
 }
-}  // namespace
 
 int run_escape(const EscapeOptions& o) {
   DynamicsSettings settings = parse_dynamics_settings(o.dynamics);
@@ -185,8 +182,9 @@ int run_escape(const EscapeOptions& o) {
   auto fields = escape_fields();
   auto values = escape_values(problem, r, analysis);
   bool proved = true;
+  if (o.certify && o.certify_digits != "auto") parse_digits(o.certify_digits, "--certify-digits");
   if (o.certify) {
-    for (const auto& [k, v] : certified_fields(problem, r, o.certify_digits)) {
+    for (const auto& [k, v] : certified_columns(problem, r, o.certify_digits)) {
       fields.push_back(k);
       values.push_back(v);
       if (k == "certified") proved = v == "true";

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <CLI/CLI.hpp>
@@ -49,6 +50,12 @@ std::vector<std::string> escape_fields();
 std::vector<std::string> escape_values(const EscapeProblem& problem, const EscapeResult& r, const AnalysisColumns& a);
 // 11 significant digits, as a plain decimal; byte-identical on every machine.
 std::string number_text(double x);
+
+// --certify: the certified verdict's columns (certified_escape.hpp) for one
+// point whose reference result is r, as (field, text). digits_text: "auto" or
+// digits (validate with parse_digits first). Thread-safe.
+std::vector<std::pair<std::string, std::string>> certified_columns(const EscapeProblem& problem, const EscapeResult& r,
+                                                                   const std::string& digits_text);
 
 struct EscapeOptions {
   std::string Omega, f, format = "text";

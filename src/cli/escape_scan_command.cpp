@@ -134,6 +134,8 @@ void setup_escape_scan(CLI::App& app, EscapeScanOptions& o) {
   app.add_option("--out", o.out, "write the rows to FILE (atomically) instead of stdout");
   app.add_option("--summary", o.summary, "also write one row per Omega to FILE");
   app.add_flag("--quiet", o.quiet, "no progress on stderr");
+  app.add_flag("--certify", o.certify, "also prove each point's verdict by validated interval integration (columns appended)");
+  app.add_option("--certify-digits", o.certify_digits, "digits of the certified runs (default auto)");
 }
 
 int run_escape_scan(const EscapeScanOptions& o) {
@@ -169,6 +171,8 @@ int run_escape_scan(const EscapeScanOptions& o) {
   }
 
   std::vector<EscapeResult> results(static_cast<std::size_t>(count));
+  if (o.certify && o.certify_digits != "auto") parse_digits(o.certify_digits, "--certify-digits");
+  std::vector<std::vector<std::pair<std::string, std::string>>> certified(static_cast<std::size_t>(o.certify ? count : 0));
   const bool progress = !o.quiet && isatty(STDERR_FILENO);
   const auto start = std::chrono::steady_clock::now();
   long done = 0;
@@ -177,6 +181,9 @@ int run_escape_scan(const EscapeScanOptions& o) {
   for (long j = 0; j < count; ++j) {
     try {
       results[static_cast<std::size_t>(j)] = escape_point(problems[static_cast<std::size_t>(j)], settings);
+      if (o.certify)
+        certified[static_cast<std::size_t>(j)] = certified_columns(problems[static_cast<std::size_t>(j)],
+                                                                   results[static_cast<std::size_t>(j)], o.certify_digits);
     } catch (const std::exception& e) {
 #pragma omp critical(qwell_scan_failure)
       failure = e.what();
@@ -196,11 +203,17 @@ int run_escape_scan(const EscapeScanOptions& o) {
   if (progress) std::cerr << "\n";
   if (!failure.empty()) throw std::runtime_error("escape-scan: " + failure);
 
-  std::string rows = csv_line(escape_fields());
+  auto header = escape_fields();
+  if (o.certify && count > 0)
+    for (const auto& column : certified[0]) header.push_back(column.first);
+  std::string rows = csv_line(header);
   long unresolved = 0;
   for (long j = 0; j < count; ++j) {
     const auto k = static_cast<std::size_t>(j);
-    rows += csv_line(escape_values(problems[k], results[k], analysis[k]));
+    auto values = escape_values(problems[k], results[k], analysis[k]);
+    if (o.certify)
+      for (const auto& column : certified[k]) values.push_back(column.second);
+    rows += csv_line(values);
     unresolved += results[k].result_class == ResultClass::unresolved;
   }
   if (o.out.empty()) std::cout << rows;

@@ -17,6 +17,8 @@ struct EscapeScanOptions {
   std::string Omega, f, threads, shard = "1/1", out, summary;
   bool quiet = false;
   DynamicsOptions dynamics;
+  bool certify = false;                 // --certify: the certified verdict's columns per point
+  std::string certify_digits = "auto";
 };
 void setup_escape_scan(CLI::App& app, EscapeScanOptions& options);
 int run_escape_scan(const EscapeScanOptions& options);
