@@ -26,6 +26,7 @@ target_link_libraries(test_catalogue PRIVATE qwell::qwell qwell::catalogue GTest
 target_compile_options(test_catalogue PRIVATE ${QWELL_WARNINGS})
 gtest_discover_tests(test_catalogue DISCOVERY_TIMEOUT 60)
 qwell_test(test_dynamics test_dynamics.cpp)
+qwell_test(test_certified_escape test_certified_escape.cpp)
 qwell_test(test_dynamics_cli test_dynamics_cli.cpp)
 # A fixed subset of the committed reference runs, recomputed: rows must be byte-identical.
 add_test(NAME simulation_tables_subset
@@ -37,7 +38,7 @@ add_dependencies(test_cli qwell_cli)
 
 # The committed tables must be exactly what the committed code generates.
 add_test(NAME tables_regenerate_identically
-  COMMAND bash -c "out=$(mktemp -d) && $<TARGET_FILE:qwell_cli> tables --out $out && diff -r --exclude=verification-report.md --exclude=figures --exclude=simulation ${PROJECT_SOURCE_DIR}/tables $out && rm -rf $out")
+  COMMAND bash -c "out=$(mktemp -d) && $<TARGET_FILE:qwell_cli> tables --out $out && diff -r --exclude=verification-report.md --exclude=figures --exclude=simulation --exclude=certified ${PROJECT_SOURCE_DIR}/tables $out && rm -rf $out")
 
 # The committed verification report must be what the committed code reports.
 add_test(NAME verification_report_regenerates_identically
@@ -81,3 +82,11 @@ add_test(NAME figures_svg_and_png_are_well_formed
 
 qwell_test(test_figures test_figures.cpp)
 add_dependencies(test_figures qwell_cli)
+
+# The committed certified verdict at Fig. 14's parameters is what the committed code proves (seconds).
+add_test(NAME certified_fig14_regenerates_identically
+  COMMAND bash -c "$<TARGET_FILE:qwell_cli> escape --Omega 1.184 --f 0.25 --T 2000 --certify --format json | diff ${PROJECT_SOURCE_DIR}/tables/certified/fig14.json -")
+
+# escape-scan --certify: the same bytes whatever the thread count.
+add_test(NAME certified_scan_threads_identical
+  COMMAND bash -c "a=$($<TARGET_FILE:qwell_cli> escape-scan --Omega 1.1:1.184:2 --f 0.22:0.225:2 --T 60 --certify --threads 1 --quiet) && b=$($<TARGET_FILE:qwell_cli> escape-scan --Omega 1.1:1.184:2 --f 0.22:0.225:2 --T 60 --certify --threads 2 --quiet) && [ \"$a\" = \"$b\" ] && echo \"$a\" | grep -q ',true,escape,'")
