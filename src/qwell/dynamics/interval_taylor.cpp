@@ -8,12 +8,6 @@ namespace qwell {
 
 namespace {
 
-// acc += a * b, rounded outward, without temporaries (the O(n^2) loops).
-void add_product(Interval& acc, const Interval& a, const Interval& b, Interval& scratch) {
-  mpfi_mul(scratch.backend().data(), a.backend().data(), b.backend().data());
-  mpfi_add(acc.backend().data(), acc.backend().data(), scratch.backend().data());
-}
-
 Interval unit_interval_times(const Interval& h) {  // [0, h] for h >= 0
   Interval out = h;
   mpfi_put_si(out.backend().data(), 0);
@@ -39,58 +33,10 @@ bool strictly_inside(const Interval& inner, const Interval& outer) {
 
 }  // namespace
 
-void IntervalSeries::resize(int n, bool with_variation) {
-  order = n;
-  variational = with_variation;
-  const auto size = static_cast<std::size_t>(n + 1);
-  q.assign(size, Interval(0));
-  p.assign(size, Interval(0));
-  square.assign(size, Interval(0));
-  for (int c = 0; c < 2; ++c) {
-    u[c].assign(with_variation ? size : 0, Interval(0));
-    v[c].assign(with_variation ? size : 0, Interval(0));
-  }
-}
-
 void IntervalSeries::compute(const IntervalForcing& forcing, const Interval& t0, const Interval& q0,
                              const Interval& p0) {
-  q[0] = q0;
-  p[0] = p0;
-  const Interval theta0 = forcing.Omega * t0 + forcing.phi;
-  const Interval c0 = cos(theta0), s0 = sin(theta0);
-  // g^(k)(theta0) cycles with period 4: cos -> (c, -s, -c, s), sin -> (s, c, -s, -c).
-  const std::array<Interval, 4> cycle = forcing.phase == ForcingPhase::cosine
-                                            ? std::array<Interval, 4>{c0, -s0, -c0, s0}
-                                            : std::array<Interval, 4>{s0, c0, -s0, -c0};
-  Interval amplitude = forcing.f;  // f Omega^k / k!
-  if (variational) {
-    u[0][0] = 1;
-    v[0][0] = 0;
-    u[1][0] = 0;
-    v[1][0] = 1;
-  }
-  Interval scratch(0), cube(0), acc(0);
-  for (int k = 0; k < order; ++k) {
-    acc = 0;
-    for (int i = 0; 2 * i < k; ++i) add_product(acc, q[i], q[k - i], scratch);
-    acc *= 2;
-    if (k % 2 == 0) add_product(acc, q[k / 2], q[k / 2], scratch);
-    square[k] = acc;
-    cube = 0;
-    for (int i = 0; i <= k; ++i) add_product(cube, square[i], q[k - i], scratch);
-    const Interval forcing_k = amplitude * cycle[static_cast<std::size_t>(k % 4)];
-    q[k + 1] = p[k] / (k + 1);
-    p[k + 1] = (forcing_k - 4 * cube) / (k + 1);
-    amplitude = amplitude * forcing.Omega / (k + 1);
-    if (variational) {
-      for (int c = 0; c < 2; ++c) {
-        acc = 0;
-        for (int i = 0; i <= k; ++i) add_product(acc, square[i], u[c][k - i], scratch);
-        u[c][k + 1] = v[c][k] / (k + 1);
-        v[c][k + 1] = -12 * acc / (k + 1);
-      }
-    }
-  }
+  static const std::array<Interval, 4> identity{Interval(1), Interval(0), Interval(0), Interval(1)};
+  TaylorSeries<Interval>::compute(forcing, forcing.Omega * t0 + forcing.phi, q0, p0, variational ? &identity : nullptr);
 }
 
 Interval evaluate_interval_polynomial(const std::vector<Interval>& c, int degree, const Interval& s) {

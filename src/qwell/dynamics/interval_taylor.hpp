@@ -25,21 +25,15 @@
 
 namespace qwell {
 
-struct IntervalForcing {
-  Interval Omega, f, phi;  // f g(Omega t + phi), enclosures of the exact inputs
-  ForcingPhase phase = ForcingPhase::cosine;
-};
+// f g(Omega t + phi), with enclosures of the exact inputs.
+using IntervalForcing = Forcing<Interval>;
 
 using IntervalVector2 = std::array<Interval, 2>;  // (q, p)
 using IntervalMatrix2 = std::array<Interval, 4>;  // row-major (dq/dq0, dq/dp0, dp/dq0, dp/dp0)
 
-struct IntervalSeries {
-  int order = 0;
-  std::vector<Interval> q, p, square;
-  std::array<std::vector<Interval>, 2> u, v;  // first variation, columns started at the identity
-  bool variational = false;
-
-  void resize(int n, bool with_variation);
+// The reference integrator's recurrences (taylor_series.hpp) in interval
+// arithmetic; the first variation's columns start at the identity.
+struct IntervalSeries : TaylorSeries<Interval> {
   // Coefficients 0..order about the time interval t0, for every state in (q0, p0).
   void compute(const IntervalForcing& forcing, const Interval& t0, const Interval& q0, const Interval& p0);
 };

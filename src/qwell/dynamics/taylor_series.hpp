@@ -3,7 +3,8 @@
 // and of its first variation (u, v)' = (v, -12 q^2 u), about one point, by the
 // exact recurrences: q^2 and q^3 by Cauchy products, the forcing's Taylor
 // coefficients in closed form, f Omega^k / k! g^(k)(theta0). One template over
-// the scalar type: double, or qwell::Real at the thread's working precision.
+// the scalar type: double, qwell::Real at the thread's working precision, or
+// qwell::Interval (outward rounding: enclosures of the exact coefficients).
 // Nothing here rounds beyond the scalar's own arithmetic.
 #pragma once
 
@@ -28,6 +29,12 @@ inline void add_product(double& acc, double a, double b, double& /*scratch*/) { 
 inline void add_product(Real& acc, const Real& a, const Real& b, Real& scratch) {
   mpfr_mul(scratch.backend().data(), a.backend().data(), b.backend().data(), MPFR_RNDN);
   mpfr_add(acc.backend().data(), acc.backend().data(), scratch.backend().data(), MPFR_RNDN);
+}
+// For Interval, rounded outward: the certified escape's coefficients enclose
+// the exact ones (interval_taylor.hpp).
+inline void add_product(Interval& acc, const Interval& a, const Interval& b, Interval& scratch) {
+  mpfi_mul(scratch.backend().data(), a.backend().data(), b.backend().data());
+  mpfi_add(acc.backend().data(), acc.backend().data(), scratch.backend().data());
 }
 
 template <class S>
