@@ -14,9 +14,8 @@ struct CommandResult {
   std::string output;  // stdout, then stderr when `merge` is set
 };
 
-// `args` is appended to the qwell binary's path and run by the shell.
-inline CommandResult run(const std::string& args, bool merge = true) {
-  const std::string command = std::string(QWELL_CLI) + " " + args + (merge ? " 2>&1" : " 2>/dev/null");
+// A shell command line as is (pipes, FIFOs), capturing its stdout.
+inline CommandResult run_shell(const std::string& command) {
   CommandResult r;
   FILE* pipe = popen(command.c_str(), "r");
   if (!pipe) return r;
@@ -25,6 +24,11 @@ inline CommandResult run(const std::string& args, bool merge = true) {
   const int status = pclose(pipe);
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return r;
+}
+
+// `args` is appended to the qwell binary's path and run by the shell.
+inline CommandResult run(const std::string& args, bool merge = true) {
+  return run_shell(std::string(QWELL_CLI) + " " + args + (merge ? " 2>&1" : " 2>/dev/null"));
 }
 
 }  // namespace qwell::testing

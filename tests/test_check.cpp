@@ -33,17 +33,9 @@ std::vector<std::string> lines_of(const std::string& text) {
   return out;
 }
 
-// Runs a shell command line as is (for pipes and FIFOs), stdout and stderr
-// apart: stderr goes to `stderr_file`.
+// A shell command line with its stderr sent to `stderr_file`.
 CommandResult run_shell(const std::string& command, const std::string& stderr_file) {
-  CommandResult r;
-  FILE* pipe = popen((command + " 2>" + stderr_file).c_str(), "r");
-  if (!pipe) return r;
-  std::array<char, 4096> buffer{};
-  while (std::fgets(buffer.data(), static_cast<int>(buffer.size()), pipe)) r.output += buffer.data();
-  const int status = pclose(pipe);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
+  return qwell::testing::run_shell(command + " 2>" + stderr_file);
 }
 
 // value + units * (the unit of its last digit), exactly (digit string
