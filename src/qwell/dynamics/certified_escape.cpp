@@ -32,19 +32,7 @@ Real hi(const Interval& x) {
   mpfi_get_right(r.backend().data(), x.backend().data());
   return r;
 }
-Interval hull(const Real& a, const Real& b) { return from_bounds(a, b); }
-Interval intersect(const Interval& a, const Interval& b) {
-  Interval out;
-  mpfi_intersect(out.backend().data(), a.backend().data(), b.backend().data());
-  return out;
-}
 bool is_empty(const Interval& x) { return mpfi_is_empty(x.backend().data()) != 0; }
-Interval magnitude_range(const Interval& x) {
-  Interval out;
-  mpfi_abs(out.backend().data(), x.backend().data());
-  return out;
-}
-bool contains_zero(const Interval& x) { return lo(x) <= 0 && hi(x) >= 0; }
 Interval power(const Interval& x, int n) {
   Interval out(1);
   for (int i = 0; i < n; ++i) out *= x;
@@ -65,13 +53,13 @@ struct StepPolynomials {
   Interval component(const std::vector<Interval>& c, std::size_t i, const Interval& s) const {
     const int n = at_box->order;
     Interval direct = evaluate_interval_polynomial(c, n - 1, s) + apriori->remainder_coefficient[i] * power(s, n);
-    return intersect(direct, apriori->enclosure[i]);
+    return boost::multiprecision::intersect(direct, apriori->enclosure[i]);
   }
   // Centered forms: q(S) in q(m) + p(S)(S - m); H0(S) in H0(m) + H0'(S)(S - m),
   // H0' = p f g(Omega t + phi) along solutions of Eq. (2).
   Interval q_range(const Interval& S) const {
     const Interval m = point(midpoint(S));
-    return intersect(q(S), q(m) + p(S) * (S - m));
+    return boost::multiprecision::intersect(q(S), q(m) + p(S) * (S - m));
   }
   Interval energy_at(const Interval& s) const {
     const Interval qs = q(s), ps = p(s);
@@ -85,7 +73,7 @@ struct StepPolynomials {
   }
   Interval energy_range(const Interval& S) const {
     const Interval m = point(midpoint(S));
-    return intersect(energy_at(S), energy_at(m) + energy_slope(S) * (S - m));
+    return boost::multiprecision::intersect(energy_at(S), energy_at(m) + energy_slope(S) * (S - m));
   }
 };
 
@@ -103,14 +91,14 @@ struct EscapeScan {
   }
 
   ScanOutcome run(const Real& a, const Real& b, int depth) {
-    const Interval S = hull(a, b);
+    const Interval S = from_bounds(a, b);
     if (inside(poly.q_range(S))) return ScanOutcome::inside;
     // |q| < edge holds on [0, a]; if |q(b)| > edge for every solution, the
     // first crossing lies in (a, b].
     const Interval qb = poly.q(point(b));
     const int side = lo(qb) > hi(edge) ? 1 : (hi(qb) < -hi(edge) ? -1 : 0);
     // Newton needs q monotone on S (p without zero); otherwise subdivide further.
-    if (side != 0 && !contains_zero(poly.p(S))) {
+    if (side != 0 && !boost::multiprecision::zero_in(poly.p(S))) {
       newton(S, side);
       return ScanOutcome::escaped;
     }
@@ -127,11 +115,11 @@ struct EscapeScan {
     const Interval target = side > 0 ? edge : Interval(-edge);
     for (int iteration = 0; iteration < 60; ++iteration) {
       const Interval slope = poly.p(X);
-      if (contains_zero(slope)) break;
+      if (boost::multiprecision::zero_in(slope)) break;
       const Interval m = point(midpoint(X));
       const Interval N = m - (poly.q(m) - target) / slope;
       if (mpfi_is_strictly_inside(N.backend().data(), X.backend().data()) > 0) unique = true;  // N in the interior of X
-      const Interval next = intersect(N, X);
+      const Interval next = boost::multiprecision::intersect(N, X);
       if (is_empty(next)) break;  // cannot happen for a true crossing; keep X
       const bool shrinking = (hi(next) - lo(next)) < (hi(X) - lo(X)) * 0.75;
       X = next;
@@ -148,7 +136,7 @@ struct EscapeScan {
 template <class Range, class Value, class Monotone>
 void bound_maximum(const Range& range, const Value& value, const Monotone& monotone, const Real& a, const Real& b,
                    Real& lower, Real& upper, const Real& tolerance, int depth, int max_depth, const Real& last_point) {
-  const Interval S = hull(a, b);
+  const Interval S = from_bounds(a, b);
   const Interval R = range(S);
   if (hi(R) <= lower) return;
   if (monotone(S)) {
@@ -185,7 +173,7 @@ CertifiedEscapeResult certified_escape(const EscapeProblem& problem, const Certi
   Interval t = 0;
   {
     const IntervalVector2 b = set.box();
-    const Interval abs_q = magnitude_range(b[0]);
+    const Interval abs_q = abs(b[0]);
     if (!(hi(abs_q) < lo(edge))) {
       out.reason = "the start is not inside the well";
       out.enclosed_until = t;
@@ -271,13 +259,13 @@ CertifiedEscapeResult certified_escape(const EscapeProblem& problem, const Certi
     const Real last_point = last ? Real(lo(T) - hi(t)) : no_limit;
     // Never ask the maxima for more than the set's own width allows (the subdivision would not end).
     const Real tolerance = std::max(Real(base_tolerance), Real(1000 * out.final_width));
-    bound_maximum([&](const Interval& S) { return magnitude_range(poly.q_range(S)); },
-                  [&](const Interval& s) { return magnitude_range(poly.q(s)); },
-                  [&](const Interval& S) { return !contains_zero(poly.p(S)); }, Real(0), h, q_lower, q_upper,
+    bound_maximum([&](const Interval& S) { return abs(poly.q_range(S)); },
+                  [&](const Interval& s) { return abs(poly.q(s)); },
+                  [&](const Interval& S) { return !boost::multiprecision::zero_in(poly.p(S)); }, Real(0), h, q_lower, q_upper,
                   tolerance, 0, options.max_bisections, last_point);
     bound_maximum([&](const Interval& S) { return poly.energy_range(S); },
                   [&](const Interval& s) { return poly.energy_at(s); },
-                  [&](const Interval& S) { return !contains_zero(poly.energy_slope(S)); }, Real(0), h, e_lower,
+                  [&](const Interval& S) { return !boost::multiprecision::zero_in(poly.energy_slope(S)); }, Real(0), h, e_lower,
                   e_upper, tolerance, 0, options.max_bisections, last_point);
 
     // Advance the set: T(c) + R and the Jacobian of the Taylor polynomial over the hull.
@@ -300,8 +288,8 @@ CertifiedEscapeResult certified_escape(const EscapeProblem& problem, const Certi
       const IntervalVector2 b = set.box();
       out.q_end = b[0];
       out.p_end = b[1];
-      out.max_abs_q = hull(q_lower, q_upper);
-      out.max_energy = hull(e_lower, e_upper);
+      out.max_abs_q = from_bounds(q_lower, q_upper);
+      out.max_energy = from_bounds(e_lower, e_upper);
       return out;
     }
   }

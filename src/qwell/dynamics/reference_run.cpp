@@ -41,6 +41,11 @@ std::string fmt_double(double x) {
 
 Real exact(const ExactDecimal& d) { return midpoint(d.to_interval()); }
 
+// The problem's forcing at the current working precision.
+Forcing<Real> forcing_at_precision(const EscapeProblem& problem) {
+  return {exact(problem.Omega), exact(problem.f), exact(problem.phi), problem.phase};
+}
+
 // One run at `digits`, its numbers kept at its own precision.
 struct PrecisionRun {
   long digits = 0;
@@ -49,7 +54,7 @@ struct PrecisionRun {
 
 PrecisionRun run_at(const EscapeProblem& problem, long digits, bool variational) {
   PrecisionScope scope(bits_for_digits(digits));
-  const Forcing<Real> forcing{exact(problem.Omega), exact(problem.f), exact(problem.phi), problem.phase};
+  const Forcing<Real> forcing = forcing_at_precision(problem);
   IntegrationOptions options;
   options.digits = digits;
   options.variational = variational;
@@ -184,7 +189,7 @@ EscapeResult taylor_double_escape(const EscapeProblem& problem) {
 
 History simulate_history(const EscapeProblem& problem, double interval, long digits) {
   PrecisionScope scope(bits_for_digits(digits));
-  const Forcing<Real> forcing{exact(problem.Omega), exact(problem.f), exact(problem.phi), problem.phase};
+  const Forcing<Real> forcing = forcing_at_precision(problem);
   IntegrationOptions options;
   options.digits = digits;
   options.sample_interval = interval;
