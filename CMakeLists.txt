@@ -63,6 +63,7 @@ add_library(qwell
   src/qwell/dynamics/interval_taylor.cpp
   src/qwell/dynamics/lohner_enclosure.cpp
   src/qwell/dynamics/certified_escape.cpp
+  src/qwell/atlas/chunk_distribution.cpp
   src/qwell/tables/table_layout.cpp
   src/qwell/tables/csv.cpp
   src/qwell/tables/reference_tables.cpp
@@ -84,10 +85,11 @@ target_include_directories(qwell PUBLIC
   $<INSTALL_INTERFACE:include>)
 target_compile_features(qwell PUBLIC cxx_std_20)
 target_link_libraries(qwell PUBLIC Boost::headers MPFI::MPFI MPFR::MPFR GMP::GMP PRIVATE nlohmann_json::nlohmann_json)
-# Threads for `qwell constants --threads` (ConstantEngine::precompute): only
-# that file is compiled with OpenMP, so the rest of the library is unaffected.
+# Threads for `qwell constants --threads` (ConstantEngine::precompute) and the
+# atlas's chunk queue: only those files are compiled with OpenMP.
 find_package(OpenMP REQUIRED)
-set_source_files_properties(src/qwell/model/constants.cpp PROPERTIES COMPILE_OPTIONS "${OpenMP_CXX_FLAGS}")
+set_source_files_properties(src/qwell/model/constants.cpp src/qwell/atlas/chunk_distribution.cpp
+  PROPERTIES COMPILE_OPTIONS "${OpenMP_CXX_FLAGS}")
 target_link_libraries(qwell PRIVATE $<LINK_ONLY:OpenMP::OpenMP_CXX>)
 target_compile_options(qwell PRIVATE ${QWELL_WARNINGS})
 set_target_properties(qwell PROPERTIES EXPORT_NAME qwell POSITION_INDEPENDENT_CODE ON)
