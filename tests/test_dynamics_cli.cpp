@@ -4,8 +4,14 @@
 #include <gtest/gtest.h>
 
 #include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <vector>
+
+#include <unistd.h>
 
 #include "run_command.hpp"
 
@@ -13,6 +19,47 @@ namespace qwell::testing {
 
 namespace {
 std::string without_header(const std::string& csv) { return csv.substr(csv.find('\n') + 1); }
+
+// RFC 4180 fields of one CSV line (the certified enclosures "[a, b]" are quoted).
+std::vector<std::string> csv_fields(const std::string& line) {
+  std::vector<std::string> out(1);
+  bool quoted = false;
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    const char c = line[i];
+    if (quoted && c == '"' && i + 1 < line.size() && line[i + 1] == '"') out.back() += line[++i];
+    else if (c == '"') quoted = !quoted;
+    else if (c == ',' && !quoted) out.emplace_back();
+    else out.back() += c;
+  }
+  return out;
+}
+
+// A CSV file as rows of name -> value.
+std::vector<std::map<std::string, std::string>> csv_rows(const std::string& csv) {
+  std::istringstream in(csv);
+  std::string line;
+  std::vector<std::string> header;
+  std::vector<std::map<std::string, std::string>> rows;
+  while (std::getline(in, line)) {
+    const auto fields = csv_fields(line);
+    if (header.empty()) {
+      header = fields;
+      continue;
+    }
+    EXPECT_EQ(fields.size(), header.size()) << line;
+    std::map<std::string, std::string> row;
+    for (std::size_t i = 0; i < header.size() && i < fields.size(); ++i) row[header[i]] = fields[i];
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
 
 nlohmann::json escape_json(const std::string& args) {
   const CommandResult r = run("escape " + args + " --format json", false);
@@ -38,6 +85,76 @@ TEST(EscapeScan, ShardsConcatenateToTheUnshardedFile) {
     joined += k == 1 ? part : without_header(part);
   }
   EXPECT_EQ(joined, whole);
+}
+
+// --certify: the header is a fixed list, the same for a shard with no points
+// as for one with points, and every row has as many fields as it names.
+TEST(EscapeScan, CertifiedHeaderDoesNotDependOnTheData) {
+  const std::string grid = "escape-scan --quiet --Omega 1.1:1.1:1 --f 0.225:0.225:1 --T 40 --certify";
+  const CommandResult empty = run(grid + " --shard 1/2", false), full = run(grid + " --shard 2/2", false);
+  EXPECT_EQ(empty.exit_code, 0);
+  EXPECT_EQ(full.exit_code, 0) << full.output;
+  ASSERT_EQ(std::count(empty.output.begin(), empty.output.end(), '\n'), 1) << empty.output;
+  EXPECT_EQ(empty.output, full.output.substr(0, full.output.find('\n') + 1));
+  const auto header = csv_fields(empty.output.substr(0, empty.output.size() - 1));
+  for (const char* name : {"certified", "certified_verdict", "t_escape_enclosure", "undecided_reason"})
+    EXPECT_NE(std::find(header.begin(), header.end(), name), header.end()) << name;
+  const auto rows = csv_rows(full.output);
+  ASSERT_EQ(rows.size(), 1u);
+  EXPECT_EQ(rows[0].at("certified_verdict"), "escape");
+  EXPECT_EQ(rows[0].at("t_escape_enclosure").front(), '[');
+}
+
+// --summary with --certify: the proved alternations are those between adjacent
+// f points with proved, differing verdicts, recounted here from the rows; at
+// too few digits nothing is proved and every reference alternation is unproved.
+TEST(EscapeScan, CertifiedSummaryCountsProvedAlternationsFromTheRows) {
+  const auto dir = std::filesystem::temp_directory_path() / ("qwell_certified_summary_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const std::string rows_file = (dir / "rows.csv").string(), summary_file = (dir / "summary.csv").string();
+  const std::string grid = "escape-scan --quiet --Omega 1.1:1.184:2 --f 0.215:0.225:3 --T 40 --threads 2 --out " +
+                           rows_file + " --summary " + summary_file;
+  for (const std::string digits : {"auto", "4"}) {
+    const CommandResult r = run(grid + " --certify --certify-digits " + digits);
+    EXPECT_EQ(r.exit_code, digits == "auto" ? 0 : 1) << r.output;
+    const auto rows = csv_rows(read_text(rows_file));
+    const auto summary = csv_rows(read_text(summary_file));
+    ASSERT_EQ(rows.size(), 6u);
+    ASSERT_EQ(summary.size(), 2u);
+    long proved_total = 0;
+    for (std::size_t line = 0; line < 2; ++line) {
+      long proved = 0, reference = 0;
+      std::string lowest, highest;
+      for (std::size_t i = 3 * line; i < 3 * line + 3; ++i) {
+        const std::string v = rows[i].at("certified_verdict");
+        if (v == "escape" && lowest.empty()) lowest = rows[i].at("f");
+        if (v == "no-escape") highest = rows[i].at("f");
+        if (i == 3 * line) continue;
+        const std::string u = rows[i - 1].at("certified_verdict");
+        proved += u != "undecided" && v != "undecided" && u != v;
+        reference += rows[i - 1].at("escaped") != rows[i].at("escaped");
+      }
+      const auto& s = summary[line];
+      EXPECT_EQ(s.at("Omega"), rows[3 * line].at("Omega"));
+      EXPECT_EQ(std::stol(s.at("proved_alternations")), proved);
+      EXPECT_EQ(std::stol(s.at("proved_alternations")) + std::stol(s.at("unproved_alternations")), reference);
+      EXPECT_EQ(s.at("lowest_proved_escaping_f"), lowest);
+      EXPECT_EQ(s.at("highest_proved_non_escaping_f"), highest);
+      if (digits == "4") {
+        EXPECT_EQ(s.at("certified_counts"), "undecided:3");
+      }
+      proved_total += proved;
+    }
+    if (digits == "auto") {
+      EXPECT_GT(proved_total, 0) << "the grid must hold a proved alternation";
+    }
+  }
+  // Without --certify the summary keeps its columns.
+  ASSERT_EQ(run(grid).exit_code, 0);
+  const std::string plain = read_text(summary_file);
+  EXPECT_EQ(plain.substr(0, plain.find('\n')),
+            "Omega,lowest_escaping_f,highest_non_escaping_f,alternations,f_esc,points,unresolved,class_counts");
+  std::filesystem::remove_all(dir);
 }
 
 TEST(EscapeScan, UnusableInputExitsTwoNamingTheInput) {

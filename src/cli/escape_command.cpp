@@ -144,6 +144,12 @@ void setup_escape(CLI::App& app, EscapeOptions& o) {
   app.add_option("--certify-digits", o.certify_digits, "digits of the certified run (default auto)");
 }
 
+std::vector<std::string> certified_fields() {
+  return {"certified",           "certified_verdict",    "t_escape_enclosure", "no_escape_until",
+          "max_abs_q_enclosure", "max_energy_enclosure", "enclosed_until",     "certified_digits_used",
+          "undecided_reason"};
+}
+
 std::vector<std::pair<std::string, std::string>> certified_columns(const EscapeProblem& problem, const EscapeResult& r,
                                                                    const std::string& digits_text) {
   const long digits = digits_text == "auto"
@@ -155,15 +161,20 @@ std::vector<std::pair<std::string, std::string>> certified_columns(const EscapeP
   const CertifiedEscapeResult c = certified_escape(problem, options);
   auto bounds = [](const Interval& x) { return "[" + lower_string(x, 20) + ", " + upper_string(x, 20) + "]"; };
   const bool escaped = c.verdict == CertifiedVerdict::escape, none = c.verdict == CertifiedVerdict::no_escape;
-  return {{"certified", c.verdict == CertifiedVerdict::undecided ? "false" : "true"},
-          {"certified_verdict", certified_verdict_name(c.verdict)},
-          {"t_escape_enclosure", escaped ? bounds(c.t_escape) : ""},
-          {"no_escape_until", none ? problem.T.text() : ""},
-          {"max_abs_q_enclosure", none ? bounds(c.max_abs_q) : ""},
-          {"max_energy_enclosure", none ? bounds(c.max_energy) : ""},
-          {"enclosed_until", upper_string(c.enclosed_until, 20)},
-          {"certified_digits_used", std::to_string(digits)},
-          {"undecided_reason", c.reason}};
+  // In the order of certified_fields(), paired with those names.
+  const std::vector<std::string> values{c.verdict == CertifiedVerdict::undecided ? "false" : "true",
+                                        certified_verdict_name(c.verdict),
+                                        escaped ? bounds(c.t_escape) : "",
+                                        none ? problem.T.text() : "",
+                                        none ? bounds(c.max_abs_q) : "",
+                                        none ? bounds(c.max_energy) : "",
+                                        upper_string(c.enclosed_until, 20),
+                                        std::to_string(digits),
+                                        c.reason};
+  const std::vector<std::string> names = certified_fields();
+  std::vector<std::pair<std::string, std::string>> out;
+  for (std::size_t i = 0; i < names.size(); ++i) out.emplace_back(names[i], values[i]);
+  return out;
 }
 
 int run_escape(const EscapeOptions& o) {

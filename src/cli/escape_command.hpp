@@ -51,6 +51,10 @@ std::vector<std::string> escape_values(const EscapeProblem& problem, const Escap
 // 11 significant digits, as a plain decimal; byte-identical on every machine.
 std::string number_text(double x);
 
+// --certify: the names of the certified columns, in order (a fixed list: a
+// header never depends on the data).
+std::vector<std::string> certified_fields();
+
 // --certify: the certified verdict's columns (certified_escape.hpp) for one
 // point whose reference result is r, as (field, text). digits_text: "auto" or
 // digits (validate with parse_digits first). Thread-safe.

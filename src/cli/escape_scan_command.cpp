@@ -81,10 +81,26 @@ Shard parse_shard(const std::string& text) {
   return s;
 }
 
+// RFC 4180: a cell holding a comma or a quote is quoted (the certified
+// enclosures "[a, b]"); no other cell is, so the uncertified tables are plain.
+std::string csv_cell(const std::string& cell) {
+  if (cell.find_first_of(",\"") == std::string::npos) return cell;
+  std::string quoted = "\"";
+  for (char c : cell) quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return quoted + "\"";
+}
+
 std::string csv_line(const std::vector<std::string>& cells) {
   std::string line;
-  for (std::size_t i = 0; i < cells.size(); ++i) line += (i ? "," : "") + cells[i];
+  for (std::size_t i = 0; i < cells.size(); ++i) line += (i ? "," : "") + csv_cell(cells[i]);
   return line + "\n";
+}
+
+// --certify: the certified verdict of a point ("escape", "no-escape", "undecided").
+std::string certified_verdict_of(const std::vector<std::pair<std::string, std::string>>& columns) {
+  for (const auto& [name, value] : columns)
+    if (name == "certified_verdict") return value;
+  return "undecided";
 }
 
 }  // namespace
@@ -204,8 +220,8 @@ int run_escape_scan(const EscapeScanOptions& o) {
   if (!failure.empty()) throw std::runtime_error("escape-scan: " + failure);
 
   auto header = escape_fields();
-  if (o.certify && count > 0)
-    for (const auto& column : certified[0]) header.push_back(column.first);
+  if (o.certify)
+    for (const auto& name : certified_fields()) header.push_back(name);
   std::string rows = csv_line(header);
   long unresolved = 0;
   for (long j = 0; j < count; ++j) {
@@ -215,25 +231,49 @@ int run_escape_scan(const EscapeScanOptions& o) {
       for (const auto& column : certified[k]) values.push_back(column.second);
     rows += csv_line(values);
     unresolved += results[k].result_class == ResultClass::unresolved;
+    if (o.certify) unresolved += certified_verdict_of(certified[k]) == "undecided";  // as `escape --certify`: exit 1
   }
   if (o.out.empty()) std::cout << rows;
   else write_file_atomically(o.out, rows);
 
   if (!o.summary.empty()) {
-    std::string summary = csv_line({"Omega", "lowest_escaping_f", "highest_non_escaping_f", "alternations", "f_esc",
-                                    "points", "unresolved", "class_counts"});
+    std::vector<std::string> summary_header{"Omega",  "lowest_escaping_f", "highest_non_escaping_f", "alternations", "f_esc",
+                                            "points", "unresolved",        "class_counts"};
+    // --certify: which of the alternations are proved. An alternation between
+    // adjacent f points is proved when both verdicts are proved and differ;
+    // unproved: the reference verdicts of adjacent points differ, but not both are proved.
+    if (o.certify)
+      for (const char* name : {"proved_alternations", "unproved_alternations", "lowest_proved_escaping_f",
+                               "highest_proved_non_escaping_f", "certified_counts"})
+        summary_header.emplace_back(name);
+    std::string summary = csv_line(summary_header);
     for (long j = 0; j < count;) {
       const auto k0 = static_cast<std::size_t>(j);
       const std::string Omega = problems[k0].Omega.text();
-      std::string lowest, highest;
-      long alternations = 0, points = 0, open = 0;
+      std::string lowest, highest, lowest_proved, highest_proved;
+      long alternations = 0, points = 0, open = 0, proved_alternations = 0, unproved_alternations = 0;
       int previous = -1;
-      std::map<std::string, long> classes;
+      std::map<std::string, long> classes, verdicts;
       for (; j < count && problems[static_cast<std::size_t>(j)].Omega.text() == Omega; ++j) {
         const auto k = static_cast<std::size_t>(j);
         const auto& r = results[k];
         ++points;
         ++classes[result_class_name(r.result_class)];
+        if (o.certify) {
+          const std::string v = certified_verdict_of(certified[k]);
+          ++verdicts[v];
+          if (v == "escape" && lowest_proved.empty()) lowest_proved = problems[k].f.text();
+          if (v == "no-escape") highest_proved = problems[k].f.text();
+          if (j > static_cast<long>(k0)) {  // the point below in f, on this Omega
+            const std::string u = certified_verdict_of(certified[k - 1]);
+            const auto& q = results[k - 1];
+            const bool proved = u != "undecided" && v != "undecided" && u != v;
+            const bool reference = q.result_class != ResultClass::unresolved && r.result_class != ResultClass::unresolved &&
+                                   q.escaped != r.escaped;
+            proved_alternations += proved;
+            unproved_alternations += reference && !proved;
+          }
+        }
         if (r.result_class == ResultClass::unresolved) {
           ++open;
           continue;
@@ -243,10 +283,18 @@ int run_escape_scan(const EscapeScanOptions& o) {
         if (previous >= 0 && previous != static_cast<int>(r.escaped)) ++alternations;
         previous = static_cast<int>(r.escaped);
       }
-      std::string counts;
-      for (const auto& [name, n] : classes) counts += (counts.empty() ? "" : " ") + name + ":" + std::to_string(n);
-      summary += csv_line({Omega, lowest, highest, std::to_string(alternations), analysis[k0].f_esc,
-                           std::to_string(points), std::to_string(open), counts});
+      auto counts_text = [](const std::map<std::string, long>& m) {
+        std::string text;
+        for (const auto& [name, n] : m) text += (text.empty() ? "" : " ") + name + ":" + std::to_string(n);
+        return text;
+      };
+      std::vector<std::string> cells{Omega,  lowest, highest, std::to_string(alternations), analysis[k0].f_esc,
+                                     std::to_string(points), std::to_string(open), counts_text(classes)};
+      if (o.certify)
+        for (const std::string& cell : {std::to_string(proved_alternations), std::to_string(unproved_alternations),
+                                        lowest_proved, highest_proved, counts_text(verdicts)})
+          cells.push_back(cell);
+      summary += csv_line(cells);
     }
     write_file_atomically(o.summary, summary);
   }
