@@ -118,6 +118,16 @@ configure_file(verify/simulation_tables_data.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/
 # The histories are longer than the 64 KiB literal ISO C++ guarantees; GCC has no such limit.
 set_source_files_properties(${CMAKE_CURRENT_BINARY_DIR}/generated/simulation_tables_data.cpp PROPERTIES
   COMPILE_OPTIONS -Wno-overlength-strings)
+# The committed certified verdicts (tables/certified/*.json, issue 13), compiled in the same way.
+file(GLOB QWELL_CERTIFIED_TABLES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tables/certified/*.json)
+set(QWELL_CERTIFIED_ENTRIES "")
+foreach(table ${QWELL_CERTIFIED_TABLES})
+  get_filename_component(table_name ${table} NAME)
+  file(READ ${table} table_content)
+  string(APPEND QWELL_CERTIFIED_ENTRIES "    {\"${table_name}\", R\"qwelltable(${table_content})qwelltable\"},\n")
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${table})
+endforeach()
+configure_file(verify/certified_tables_data.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/certified_tables_data.cpp @ONLY)
 add_library(qwell_verify
   verify/check_support.cpp
   verify/checker.cpp
@@ -126,6 +136,7 @@ add_library(qwell_verify
   verify/report.cpp
   verify/simulation_claims.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/generated/simulation_tables_data.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/generated/certified_tables_data.cpp
   verify/derivations/model_equations.cpp
   verify/derivations/action_angle.cpp
   verify/derivations/saddle_mechanism.cpp

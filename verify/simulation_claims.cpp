@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <nlohmann/json.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -109,6 +111,39 @@ Classification classify(const Table& history, double t_escape, double xi_s) {
   return c;
 }
 
+// The committed certified verdict at (Omega, f) and the reference run's T
+// (tables/certified/*.json, written by `qwell escape --certify --format json`),
+// as one sentence for the evidence; empty when none is committed. A certified
+// enclosure that misses the converged reference time is said so: the two
+// grades of number disagreeing is itself a finding.
+std::string certified_evidence(const std::string& Omega, const std::string& f, const std::string& T,
+                               const std::string& reference_t_escape) {
+  for (const auto& [name, text] : certified_tables()) {
+    const nlohmann::json j = nlohmann::json::parse(text);
+    if (j.value("Omega", "") != Omega || j.value("f", "") != f || j.value("T", "") != T) continue;
+    const std::string source = "tables/certified/" + name;
+    const std::string verdict = j.value("certified_verdict", "");
+    const long digits = j.value("certified_digits_used", 0L);
+    if (verdict == "escape") {
+      const std::string e = j.at("t_escape_enclosure").get<std::string>();
+      std::string check;
+      if (!reference_t_escape.empty()) {
+        const auto comma = e.find(',');
+        const double lo = std::stod(e.substr(1, comma - 1)), hi = std::stod(e.substr(comma + 1));
+        const double t = std::stod(reference_t_escape), slack = 1e-12 * std::abs(t);
+        check = t >= lo - slack && t <= hi + slack ? ", holding the reference time"
+                                                   : ", NOT holding the reference time (inconsistent)";
+      }
+      return fmt::format("escape proved: t in {} ({} digits, {}{})", e, digits, source, check);
+    }
+    if (verdict == "no-escape")
+      return fmt::format("no escape proved on [0, {}], max |q| in {} ({} digits, {})", T,
+                         j.at("max_abs_q_enclosure").get<std::string>(), digits, source);
+    return fmt::format("certified run undecided at {} digits: {} ({})", digits, j.value("undecided_reason", ""), source);
+  }
+  return "";
+}
+
 ClaimResult figure_escape_claim(const Claim& c, const CheckContext& context, const std::string& history_file) {
   const Table escapes = table("fig13_fig14_escape.csv");
   const auto cO = escapes.column("Omega"), cf = escapes.column("f");
@@ -134,14 +169,21 @@ ClaimResult figure_escape_claim(const Claim& c, const CheckContext& context, con
                   "simulation {}",
                   a.xi_tilde, a.mechanism, a.f_esc, a.first_beat, r[escapes.column("first_beat_max_energy")]);
   if (!escaped)
-    return erratum(evidence + "no escape; " + analysis_text,
+    return erratum(evidence + "no escape; " +
+                       [&] {
+                         const std::string proof = certified_evidence(c.Omega, c.f, r[escapes.column("T")], "");
+                         return proof.empty() ? proof : proof + "; ";
+                       }() +
+                       analysis_text,
                    "no escape before T = " + r[escapes.column("T")] + " at (" + c.Omega + ", " + c.f + ")", "wrong claim",
                    context.digits);
   const double t_escape = number(r[escapes.column("t_escape")]);
   const Classification k = classify(table(history_file), t_escape, a.xi_s);
-  evidence += fmt::format("escape at t = {} ({} digits agree); classified '{}' (rise {:.4g}, plateau near xi_s = "
+  const std::string proof = certified_evidence(c.Omega, c.f, r[escapes.column("T")], r[escapes.column("t_escape")]);
+  evidence += fmt::format("escape at t = {} ({} digits agree){}; classified '{}' (rise {:.4g}, plateau near xi_s = "
                           "{:.4g}: {:.4g}); ",
-                          r[escapes.column("t_escape")], r[escapes.column("t_escape_digits")], k.kind, k.rise, a.xi_s,
+                          r[escapes.column("t_escape")], r[escapes.column("t_escape_digits")],
+                          proof.empty() ? std::string() : "; " + proof, k.kind, k.rise, a.xi_s,
                           k.plateau) +
               analysis_text;
   const std::string expected = c.mechanism == "SM" ? "jump" : "gradual";
