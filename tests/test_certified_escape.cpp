@@ -5,10 +5,14 @@
 // machinery broken on purpose (ProofMutation), which must make them fail.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <random>
 #include <sstream>
 #include <string>
 
 #include "qwell/dynamics/certified_escape.hpp"
+#include "qwell/dynamics/reference_run.hpp"
 #include "qwell/dynamics/taylor_integrator.hpp"
 #include "qwell/elliptic/complete_k.hpp"
 #include "qwell/precision/interval_ops.hpp"
@@ -179,4 +183,87 @@ TEST(CertifiedEscape, BrokenProofMachineryIsCaught) {
   auto unchecked = sound;
   unchecked.mutation.skip_a_priori_check = true;
   EXPECT_FALSE(encloses_reference(unchecked));
+}
+
+namespace {
+
+// A decimal k / 1000 as text (exact: the draws below are whole thousandths).
+std::string thousandths(unsigned k) {
+  std::string s = std::to_string(k / 1000) + ".";
+  const std::string frac = std::to_string(1000 + k % 1000).substr(1);
+  return s + frac;
+}
+
+// The certified run at the digits `qwell escape --certify` chooses from the reference run.
+qwell::CertifiedEscapeResult certified_like_the_cli(const qwell::EscapeProblem& p, const qwell::EscapeResult& reference) {
+  qwell::CertifiedEscapeOptions o;
+  o.digits = std::max(30L, 25 + static_cast<long>(std::ceil(reference.log10_variational_growth)));
+  return qwell::certified_escape(p, o);
+}
+
+// |x - v| within tol of the interval x (the reference's numbers are doubles agreeing to `agreement`).
+bool near(const Interval& x, double v, double tol) {
+  return Real(lower(x) - tol) <= Real(v) && Real(v) <= Real(upper(x) + tol);
+}
+
+}  // namespace
+
+// Points drawn from a fixed seed (std::mt19937's sequence is fixed by the
+// standard): early escapes (t < 60) and no-escape runs to T = 100, each
+// against the converged reference run (reference_run.hpp, a different code
+// path: point MPFR Taylor at P and 2P digits) and a 70-digit point run. The
+// tolerance is the reference's own agreement (at least a double's rounding).
+TEST(CertifiedEscape, RandomPointsAgreeWithTheReferenceRun) {
+  qwell::PrecisionScope scope(qwell::bits_for_digits(kHigh));
+  std::mt19937 draw(20261216);
+  int escapes = 0, stays = 0, draws = 0;
+  while ((escapes < 4 || stays < 3) && draws < 40) {
+    ++draws;
+    const std::string Omega = thousandths(900 + static_cast<unsigned>(draw() % 401));  // [0.9, 1.3]
+    const std::string f = thousandths(200 + static_cast<unsigned>(draw() % 201));      // [0.2, 0.4]
+    const auto p = problem(Omega.c_str(), f.c_str(), "100");
+    const qwell::EscapeResult reference = qwell::reference_escape(p);
+    ASSERT_EQ(reference.result_class, qwell::ResultClass::converged) << Omega << ", " << f;
+    const bool early = reference.escaped && reference.t_escape < 60;
+    if (reference.escaped ? !early || escapes >= 4 : stays >= 3) continue;
+    const auto c = certified_like_the_cli(p, reference);
+    const auto high = point_run(p, kHigh);
+    const std::string where = "(" + Omega + ", " + f + ")";
+    ASSERT_EQ(high.escaped, reference.escaped) << where;
+    const double rel = std::max(reference.agreement, 4e-16);
+    if (early) {
+      ++escapes;
+      ASSERT_EQ(c.verdict, CertifiedVerdict::escape) << where << " " << c.reason;
+      EXPECT_TRUE(c.escape_unique) << where;
+      EXPECT_TRUE(near(c.t_escape, reference.t_escape, rel * reference.t_escape)) << where;
+      EXPECT_TRUE(contains(c.t_escape, high.t_end)) << where;
+      EXPECT_LT(width(c.t_escape), 1e-15) << where;
+    } else {
+      ++stays;
+      ASSERT_EQ(c.verdict, CertifiedVerdict::no_escape) << where << " " << c.reason;
+      EXPECT_TRUE(contains(c.q_end, high.q_end)) << where;
+      EXPECT_TRUE(contains(c.p_end, high.p_end)) << where;
+      EXPECT_TRUE(near(c.max_abs_q, reference.max_abs_q, rel * reference.max_abs_q)) << where;
+      EXPECT_TRUE(near(c.max_energy, reference.max_energy, rel * reference.max_energy)) << where;
+      EXPECT_LT(upper(c.max_abs_q), 1) << where;
+    }
+  }
+  EXPECT_EQ(escapes, 4) << "draws: " << draws;
+  EXPECT_EQ(stays, 3) << "draws: " << draws;
+}
+
+// A late-ish escape (t ~ 200, from the T = 300 grid's reference runs): the
+// enclosure holds the reference time after ~10^11 growth of the first variation.
+TEST(CertifiedEscape, LateishEscapeEnclosesTheReferenceTime) {
+  qwell::PrecisionScope scope(qwell::bits_for_digits(kHigh));
+  const auto p = problem("1.18", "0.25", "300");
+  const qwell::EscapeResult reference = qwell::reference_escape(p);
+  ASSERT_EQ(reference.result_class, qwell::ResultClass::converged);
+  ASSERT_TRUE(reference.escaped);
+  ASSERT_GT(reference.t_escape, 150);
+  const auto c = certified_like_the_cli(p, reference);
+  ASSERT_EQ(c.verdict, CertifiedVerdict::escape) << c.reason;
+  EXPECT_TRUE(c.escape_unique);
+  EXPECT_TRUE(near(c.t_escape, reference.t_escape, std::max(reference.agreement, 4e-16) * reference.t_escape));
+  EXPECT_LT(width(c.t_escape), 1e-12);
 }
