@@ -90,3 +90,9 @@ add_test(NAME certified_fig14_regenerates_identically
 # escape-scan --certify: the same bytes whatever the thread count.
 add_test(NAME certified_scan_threads_identical
   COMMAND bash -c "a=$($<TARGET_FILE:qwell_cli> escape-scan --Omega 1.1:1.184:2 --f 0.22:0.225:2 --T 60 --certify --threads 1 --quiet) && b=$($<TARGET_FILE:qwell_cli> escape-scan --Omega 1.1:1.184:2 --f 0.22:0.225:2 --T 60 --certify --threads 2 --quiet) && [ \"$a\" = \"$b\" ] && echo \"$a\" | grep -q ',true,escape,'")
+
+# The committed certified Fig. 15 grid (tables/certified/fig15_T300.csv, bench/certified_escape.sh fig15):
+# two fixed rows of it, a proved alternation at Omega = 1.13 (no escape to T = 300 at f = 0.215, escape at
+# 0.22), are what the committed code proves, byte for byte (seconds).
+add_test(NAME certified_fig15_rows_regenerate_identically
+  COMMAND bash -c "table=${PROJECT_SOURCE_DIR}/tables/certified/fig15_T300.csv && diff <($<TARGET_FILE:qwell_cli> escape-scan --quiet --Omega 1.13:1.13:1 --f 0.215:0.22:2 --T 300 --certify --threads 2) <(head -1 $table && grep -E '^1[.]13,0[.](215|22),' $table)")
