@@ -118,8 +118,9 @@ configure_file(verify/simulation_tables_data.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/
 # The histories are longer than the 64 KiB literal ISO C++ guarantees; GCC has no such limit.
 set_source_files_properties(${CMAKE_CURRENT_BINARY_DIR}/generated/simulation_tables_data.cpp PROPERTIES
   COMPILE_OPTIONS -Wno-overlength-strings)
-# The committed certified verdicts (tables/certified/*.json, issue 13), compiled in the same way.
-file(GLOB QWELL_CERTIFIED_TABLES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tables/certified/*.json)
+# The committed certified verdicts (tables/certified/*.json, *_summary.csv; issue 13), compiled in the same way.
+file(GLOB QWELL_CERTIFIED_TABLES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tables/certified/*.json
+     ${CMAKE_CURRENT_SOURCE_DIR}/tables/certified/*_summary.csv)
 set(QWELL_CERTIFIED_ENTRIES "")
 foreach(table ${QWELL_CERTIFIED_TABLES})
   get_filename_component(table_name ${table} NAME)

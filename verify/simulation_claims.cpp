@@ -38,12 +38,9 @@ struct Table {
   }
 };
 
-Table table(const std::string& name) {
-  const auto& all = simulation_tables();
-  const auto it = all.find(name);
-  if (it == all.end()) throw std::runtime_error("tables/simulation/" + name + " is not committed");
+Table parse_table(const std::string& text) {
   Table t;
-  std::istringstream in(it->second);
+  std::istringstream in(text);
   std::string line;
   while (std::getline(in, line)) {
     if (line.empty() || line[0] == '#') continue;
@@ -56,6 +53,13 @@ Table table(const std::string& name) {
     else t.rows.push_back(fields);
   }
   return t;
+}
+
+Table table(const std::string& name) {
+  const auto& all = simulation_tables();
+  const auto it = all.find(name);
+  if (it == all.end()) throw std::runtime_error("tables/simulation/" + name + " is not committed");
+  return parse_table(it->second);
 }
 
 double number(const std::string& s) { return s.empty() ? std::nan("") : std::stod(s); }
@@ -234,6 +238,21 @@ ClaimResult fig15_claim(const Claim&, const CheckContext& context) {
     const WellParameters w = well_parameters();
     Omega_star = to_double(coexistence_frequency_root(w.beta, w.alpha));
   }
+  std::string certified_note;
+  // The certified T = 300 grid (tables/certified, issue 13): how many of the alternations near Omega* are proved.
+  if (const auto it = certified_tables().find("fig15_T300_summary.csv"); it != certified_tables().end()) {
+    const Table s = parse_table(it->second);
+    long proved = 0, unproved = 0, lines = 0;
+    for (const auto& r : s.rows) {
+      if (std::abs(number(r[s.column("Omega")]) - Omega_star) > 0.02) continue;
+      ++lines;
+      proved += std::stol(r[s.column("proved_alternations")]);
+      unproved += std::stol(r[s.column("unproved_alternations")]);
+    }
+    certified_note = fmt::format(" ({} lines certified: {} alternations proved, {} not; "
+                                 "tables/certified/fig15_T300_summary.csv)",
+                                 lines, proved, unproved);
+  }
   std::string part_a;
   bool agree = true;
   double worst_ratio = 1;
@@ -259,8 +278,8 @@ ClaimResult fig15_claim(const Claim&, const CheckContext& context) {
     }
     alternations += alt;
     if (lo < 0.9 || hi > 1.1 || alt > 0) agree = false;
-    part_a += fmt::format("{}T = {}: lowest escaping f / f_esc in [{:.3f}, {:.3f}], {} alternations", part_a.empty() ? "" : "; ",
-                          T, lo, hi, alt);
+    part_a += fmt::format("{}T = {}: lowest escaping f / f_esc in [{:.3f}, {:.3f}], {} alternations{}",
+                          part_a.empty() ? "" : "; ", T, lo, hi, alt, std::string(T) == "300" ? certified_note : "");
   }
   std::string part_b;
   double worst_response = 0;
@@ -405,6 +424,14 @@ ClaimResult saddle_sensitivity_claim(const Claim&, const CheckContext& context) 
       ++sm_lines;
       sm_alternations += std::stol(r[summary.column("alternations")]);
     }
+  std::string proved_text;  // the certified T = 300 grid (tables/certified, issue 13), when committed
+  if (const auto it = certified_tables().find("fig15_T300_summary.csv"); it != certified_tables().end()) {
+    const Table s = parse_table(it->second);
+    long proved = 0;
+    for (const auto& r : s.rows)
+      if (number(r[s.column("Omega")]) > Omega_star) proved += std::stol(r[s.column("proved_alternations")]);
+    proved_text = fmt::format(" ({} of them proved by the certified grid, tables/certified/fig15_T300_summary.csv)", proved);
+  }
   const Table grid = table("fig15a_T300.csv");
   double largest_growth = 0;  // log10
   for (const auto& r : grid.rows) {
@@ -413,9 +440,9 @@ ClaimResult saddle_sensitivity_claim(const Claim&, const CheckContext& context) 
   }
   const std::string evidence = fmt::format(
       "on the T = 300 reference grid, the {} lines of fixed Omega > Omega* (the SM side) show {} escape/no-escape "
-      "alternations along f, and the first variation grows by up to 10^{:.1f} by T = 300: the escape set is not an "
+      "alternations along f{}, and the first variation grows by up to 10^{:.1f} by T = 300: the escape set is not an "
       "interval and the runs are sensitive",
-      sm_lines, sm_alternations, largest_growth);
+      sm_lines, sm_alternations, proved_text, largest_growth);
   if (sm_alternations > 0 && largest_growth > 6) return holds(evidence, context.digits);
   return erratum(evidence, "no chaotic-like signature on the SM side at T = 300", "wrong claim", context.digits);
 }

@@ -13,7 +13,7 @@ namespace qwell::verify {
 
 // File name -> contents of tables/simulation/*.csv at build time.
 const std::map<std::string, std::string>& simulation_tables();
-// File name -> contents of tables/certified/*.json at build time (the proved verdicts, issue 13).
+// File name -> contents of tables/certified/*.json and *_summary.csv at build time (the proved verdicts, issue 13).
 const std::map<std::string, std::string>& certified_tables();
 
 ClaimResult decide_simulation_claim(const Claim& claim, const CheckContext& context);
