@@ -51,6 +51,7 @@ add_library(qwell
   src/qwell/model/fourier_coefficients.cpp
   src/qwell/model/resonance_manifold.cpp
   src/qwell/model/maximal_energy.cpp
+  src/qwell/model/maximal_energy_first_pass.cpp
   src/qwell/model/envelope.cpp
   src/qwell/model/frequency_response.cpp
   src/qwell/model/call_syntax.cpp

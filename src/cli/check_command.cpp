@@ -26,6 +26,8 @@ void setup_check(CLI::App& app, CheckOptions& options) {
   options.abs_tol_option = app.add_option("--abs-tol", options.abs_tol, "pass when the absolute error is at most X");
   options.digits_option = app.add_option("--digits", options.digits, "pass with at least D correct significant digits");
   app.add_option("--format", options.format, "text, json or junit (default text)");
+  app.add_flag("--no-first-pass", options.no_first_pass,
+               "decide every row by the full path, not by a first pass at 64 bits (same output, slower)");
   app.footer(
       "Default tolerance: faithful rounding, a value within one unit of its own last digit of the true value\n"
       "(beta = 0.78689...: 0.7869 and 0.7868 pass, 0.7870, 0 and 1e400 fail). Every verdict is decided with\n"
@@ -136,6 +138,19 @@ class Report {
     }
   }
 
+  // Which rows row() prints with their fields; the others it only counts.
+  CheckDetail detail(bool first_pass) const {
+    CheckDetail d;
+    d.first_pass = first_pass;
+    if (format_ == Format::text) {
+      d.pass_fields = passes_.size() < kShown;
+      d.fail_fields = not_passed_.size() < kShown;
+    } else if (format_ == Format::junit) {
+      d.pass_fields = false;  // a passing test case is its name only
+    }
+    return d;
+  }
+
   void row(const CheckItem& item, const ItemVerdict& verdict) {
     switch (verdict.verdict) {
       case Verdict::pass: ++passed_; break;
@@ -143,6 +158,10 @@ class Report {
       case Verdict::uncertified: ++uncertified_; break;
     }
     const bool pass = verdict.verdict == Verdict::pass;
+    if (format_ == Format::text && (pass ? passes_.size() : not_passed_.size()) >= kShown) {
+      first_ = false;
+      return;  // counted only
+    }
     const std::string name = verdict_name(verdict.verdict);
     const std::string where = fmt::format("{}:{}", file_, item.line);
     const std::string what = item.column == "value" ? item.expression : item.column + " = " + item.expression;
@@ -269,7 +288,7 @@ int run_check(const CheckOptions& options) {
       const ValidatedItem v = validate_item(item, source.name);
       ItemVerdict verdict;
       try {
-        verdict = check_item(v, tolerance);
+        verdict = check_item(v, tolerance, report.detail(!options.no_first_pass));
       } catch (const ExpressionError& e) {
         throw InputError(source.name + ":" + std::to_string(item.line) + ": " + e.what());
       }

@@ -12,6 +12,7 @@ struct CheckOptions {
   std::string file;
   std::string rel_tol, abs_tol, digits;
   std::string format = "text";
+  bool no_first_pass = false;  // every row by the full path (the output is the same)
   // Set by setup_check, so that an option given with an empty value is an
   // error rather than "not given".
   const CLI::Option* rel_tol_option = nullptr;

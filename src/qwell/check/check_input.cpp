@@ -29,8 +29,10 @@ class CsvReader {
     bool quoted = false, field_started = false, after_quote = false, any = false;
     std::size_t bytes = 0;
     start = line_;
+    // Straight from the stream buffer: no sentry per character.
+    std::streambuf& in = *in_.rdbuf();
     for (;;) {
-      const int c = in_.get();
+      const int c = in.sbumpc();
       if (c == std::char_traits<char>::eof()) {
         if (quoted) fail(file_, start, "unterminated quoted field");
         if (!any) return false;
@@ -43,8 +45,8 @@ class CsvReader {
       const char ch = static_cast<char>(c);
       if (quoted) {
         if (ch == '"') {
-          if (in_.peek() == '"') {
-            in_.get();
+          if (in.sgetc() == '"') {
+            in.sbumpc();
             field.push_back('"');
           } else {
             quoted = false;
@@ -61,7 +63,7 @@ class CsvReader {
         field.clear();
         field_started = after_quote = false;
       } else if (ch == '\n' || ch == '\r') {
-        if (ch == '\r' && in_.peek() == '\n') in_.get();
+        if (ch == '\r' && in.sgetc() == '\n') in.sbumpc();
         fields.push_back(field);
         ++line_;
         return true;

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
+#include <tuple>
 #include <optional>
 
 #include "qwell/model/constants.hpp"
@@ -46,8 +48,14 @@ namespace {
 using boost::multiprecision::lower;
 using boost::multiprecision::upper;
 
-// 10^k rounded in the direction `rnd` (MPFR_RNDD or MPFR_RNDU).
-Real power_of_ten(long k, mpfr_prec_t bits, mpfr_rnd_t rnd) {
+// 10^k rounded in the direction `rnd` (MPFR_RNDD or MPFR_RNDU). Rows ask for
+// the same few powers again and again: they are kept per thread (a bounded
+// number). The reference is valid until the next call.
+const Real& power_of_ten(long k, mpfr_prec_t bits, mpfr_rnd_t rnd) {
+  thread_local std::map<std::tuple<long, mpfr_prec_t, int>, Real> cache;
+  const auto key = std::make_tuple(k, bits, static_cast<int>(rnd));
+  if (auto it = cache.find(key); it != cache.end()) return it->second;
+  if (cache.size() >= 4096) cache.clear();
   Real r;
   mpfr_set_prec(r.backend().data(), bits);
   mpfr_t ten;
@@ -55,7 +63,7 @@ Real power_of_ten(long k, mpfr_prec_t bits, mpfr_rnd_t rnd) {
   mpfr_set_ui(ten, 10, MPFR_RNDN);
   mpfr_pow_si(r.backend().data(), ten, k, rnd);
   mpfr_clear(ten);
-  return r;
+  return cache.emplace(key, std::move(r)).first->second;
 }
 
 // log10 of m > 0 in double, from its binary exponent and mantissa (no MPFR
@@ -208,11 +216,39 @@ std::string uncertified_reason(const CertifiedValue& value, long digits) {
          (why.empty() ? "" : ": " + why);
 }
 
+// The first pass: the verdict from one enclosure at about 64 bits, or
+// nothing where it does not decide (the full path then decides, or says
+// uncertified).
+std::optional<Verdict> first_pass_verdict(const ValidatedItem& v, const Tolerance& tolerance) {
+  const FunctionSpec& spec = resolve(v.call);
+  PrecisionScope scope(64);
+  const std::optional<Evaluation> e = evaluate_once(spec, v.call.args);
+  if (!e) return std::nullopt;
+  const CheckItem& item = v.item;
+  if (item.kind == CheckItem::Kind::mechanism) return e->mechanism == item.text ? Verdict::pass : Verdict::fail;
+  if (item.kind == CheckItem::Kind::escaped)
+    return (e->escaped ? "true" : "false") == item.text ? Verdict::pass : Verdict::fail;
+  const auto theirs = ExactDecimal::parse(item.text);
+  PrecisionScope decision(std::max(current_bits(), bits_for_digits(theirs->significant_digits())) + 64);
+  return decide(e->value, *theirs, tolerance).verdict;
+}
+
 }  // namespace
 
-ItemVerdict check_item(const ValidatedItem& v, const Tolerance& tolerance) {
+ItemVerdict check_item(const ValidatedItem& v, const Tolerance& tolerance, const CheckDetail& detail) {
   ItemVerdict out;
   const CheckItem& item = v.item;
+
+  if (detail.first_pass && !(detail.pass_fields && detail.fail_fields)) {
+    if (const auto verdict = first_pass_verdict(v, tolerance)) {
+      const bool fields = *verdict == Verdict::pass ? detail.pass_fields : detail.fail_fields;
+      if (!fields) {
+        out.verdict = *verdict;
+        if (item.kind == CheckItem::Kind::value) out.supplied_digits = ExactDecimal::parse(item.text)->significant_digits();
+        return out;
+      }
+    }
+  }
 
   if (item.kind == CheckItem::Kind::mechanism || item.kind == CheckItem::Kind::escaped) {
     constexpr long kDigits = 20;

@@ -52,9 +52,24 @@ struct ItemVerdict {
   std::string reason;          // why it failed, or why it could not be decided
 };
 
+// Which rows the report prints with their fields (reference, radius, errors,
+// reason). A row whose verdict the report only counts may be decided by the
+// first pass: one certified enclosure at about 64 bits (evaluate_once). A
+// verdict it decides is the full path's verdict (both are certified facts
+// about the true value); rows it cannot decide, and rows whose fields are
+// printed, take the full path, so every printed field is the same whether
+// the first pass is on or off.
+struct CheckDetail {
+  bool pass_fields = true;  // a passing row is printed with its fields
+  bool fail_fields = true;  // a failing or uncertified row is
+  bool first_pass = true;   // off: every row takes the full path
+};
+
 // Evaluates the reference only as accurately as deciding the row needs:
 // from the supplied digits (or the tolerance's, whichever is fewer) plus a
-// margin, raised while the enclosure does not decide, up to a bound.
-ItemVerdict check_item(const ValidatedItem& item, const Tolerance& tolerance);
+// margin, raised while the enclosure does not decide, up to a bound. A row
+// decided by the first pass without its fields has only `verdict` (and
+// `supplied_digits`) set.
+ItemVerdict check_item(const ValidatedItem& item, const Tolerance& tolerance, const CheckDetail& detail = {});
 
 }  // namespace qwell

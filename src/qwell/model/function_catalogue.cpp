@@ -9,6 +9,7 @@
 #include "qwell/model/fourier_coefficients.hpp"
 #include "qwell/model/frequency_response.hpp"
 #include "qwell/model/maximal_energy.hpp"
+#include "qwell/model/maximal_energy_first_pass.hpp"
 #include "qwell/model/mechanisms.hpp"
 #include "qwell/model/resonance_manifold.hpp"
 #include "qwell/model/well_parameters.hpp"
@@ -170,6 +171,11 @@ std::vector<FunctionSpec> build() {
                      MaximalEnergy m = maximal_transient_energy(arg(a, 0), arg(a, 1), well_parameters());
                      return Evaluation{m.xi, mechanism_name(m.mechanism), m.escaped};
                    }));
+  v.back().first_pass = [](const std::vector<ExactDecimal>& a) -> std::optional<Evaluation> {
+    auto m = maximal_transient_energy_from_seed(arg(a, 0), arg(a, 1), well_parameters());
+    if (!m) return std::nullopt;
+    return Evaluation{m->xi, mechanism_name(m->mechanism), m->escaped};
+  };
   v.push_back(make("Omega_jump", {f_positive_}, "Sec. 6",
                    "frequency of the saddle-mechanism jump of the response at amplitude f: f_s(Omega) = f",
                    [](const auto& a) { return plain(saddle_jump_frequency(arg(a, 0), well_parameters())); }));
@@ -207,6 +213,9 @@ const std::vector<FunctionSpec>& function_specs() {
 }
 
 const FunctionSpec& resolve(const Call& call) {
+  // The first spec of that name and arity; the lists below only for errors.
+  for (const auto& s : function_specs())
+    if (s.params.size() == call.args.size() && s.name == call.name) return s;
   std::vector<std::string> names;
   std::vector<const FunctionSpec*> same_name;
   for (const auto& s : function_specs()) {
@@ -225,6 +234,19 @@ const FunctionSpec& resolve(const Call& call) {
   }
   throw ExpressionError(call.name + " takes " + accepted + "; got " + std::to_string(call.args.size()) +
                         " argument" + (call.args.size() == 1 ? "" : "s"));
+}
+
+std::optional<Evaluation> evaluate_once(const FunctionSpec& spec, const std::vector<ExactDecimal>& args) {
+  try {
+    if (spec.first_pass) return spec.first_pass(args);
+    return spec.evaluate(args);
+  } catch (const PrecisionTooLow&) {
+    return std::nullopt;
+  } catch (const RoutesDisagree&) {
+    return std::nullopt;  // the full path reports it
+  } catch (const std::domain_error&) {
+    return std::nullopt;  // the full path reports it (a validator bug)
+  }
 }
 
 CallResult evaluate_call(const Call& call, long digits) {

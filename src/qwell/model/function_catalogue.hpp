@@ -38,6 +38,9 @@ struct FunctionSpec {
   std::function<void(const std::vector<ExactDecimal>&)> validate;
   // Evaluates at the current working precision.
   std::function<Evaluation(const std::vector<ExactDecimal>&)> evaluate;
+  // Where set: a cheaper certified enclosure at the current precision, or
+  // nothing where it cannot decide (see evaluate_once).
+  std::function<std::optional<Evaluation>(const std::vector<ExactDecimal>&)> first_pass;
   std::string signature() const;    // "f_s(Omega)"
 };
 
@@ -58,6 +61,13 @@ struct CallResult {
 // The closest of `known` to `name` by edit distance, for "did you mean".
 std::vector<std::string> closest_names(const std::string& name, const std::vector<std::string>& known,
                                        std::size_t how_many = 3);
+
+// One certified enclosure at the current working precision, with no retry:
+// the spec's first_pass where it has one, else its evaluate. Nothing where
+// that precision does not decide (PrecisionTooLow) or a constant's certified
+// routes disagree. The arguments must have been validated. For `qwell check`'s
+// cheap first pass, which decides most rows at about 64 bits.
+std::optional<Evaluation> evaluate_once(const FunctionSpec& spec, const std::vector<ExactDecimal>& args);
 
 // Validates, then evaluates certified to `digits` significant digits.
 CallResult evaluate_call(const Call& call, long digits);

@@ -13,14 +13,28 @@ Interval branch_root(const Interval& Omega, const Interval& f, Mechanism branch,
   const bool pi_branch = branch == Mechanism::maximum_pi;
   const double sign = pi_branch ? 1.0 : -1.0;
   const Interval s_c = 2 * w.beta * Omega / 3;
+  // beta and alpha rounded to the search's current bits, rounded once per
+  // level rather than on every evaluation (the same values).
+  struct Rounded {
+    long bits = -1;
+    Interval beta, alpha;
+  } rounded;
+  auto at_bits = [&](long bits) -> const Rounded& {
+    if (rounded.bits != bits) {
+      rounded.beta = at_precision(w.beta, bits);
+      rounded.alpha = at_precision(w.alpha, bits);
+      rounded.bits = bits;
+    }
+    return rounded;
+  };
   // Eq. (28) in s: s^3 - beta Omega s^2 + sign (alpha/2) f.
   auto g = [&](const Interval& s, long bits) -> Interval {
-    Interval b = at_precision(w.beta, bits), a = at_precision(w.alpha, bits);
-    return s * s * (s - b * Omega) + sign * a * f / 2;
+    const Rounded& r = at_bits(bits);
+    return s * s * (s - r.beta * Omega) + sign * r.alpha * f / 2;
   };
   auto dg = [&](const Interval& s, long bits) -> Interval {
-    Interval b = at_precision(w.beta, bits);
-    return s * (3 * s - 2 * b * Omega);
+    const Rounded& r = at_bits(bits);
+    return s * (3 * s - 2 * r.beta * Omega);
   };
   if (pi_branch) {
     // g(0) = (alpha/2) f > 0 and g(s_c) < 0 below f_s; g' < 0 on (0, s_c).

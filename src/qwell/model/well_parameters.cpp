@@ -3,10 +3,22 @@
 #include <stdexcept>
 
 #include "qwell/model/constants.hpp"
+#include "qwell/precision/working_precision.hpp"
 
 namespace qwell {
 
-WellParameters well_parameters() { return {constant_value(Constant::beta), constant_value(Constant::alpha)}; }
+WellParameters well_parameters() {
+  // The engine memoizes per precision; the last precision's pair is kept per
+  // thread as well, which spares the engine's locks on every row of `qwell check`.
+  thread_local long bits = 0;
+  thread_local WellParameters last;
+  const long now = current_bits();
+  if (now != bits) {
+    last = {constant_value(Constant::beta), constant_value(Constant::alpha)};
+    bits = now;
+  }
+  return last;
+}
 
 std::string mechanism_name(Mechanism m) {
   switch (m) {

@@ -109,7 +109,35 @@ std::string ExactDecimal::rational_string() const {
   return out;
 }
 
+namespace {
+__extension__ typedef __int128 Wide;  // holds m * 10^k for m, 10^k < 10^19
+
+// 10^k for 0 <= k <= 19 (all below 2^64).
+unsigned long power_of_ten(long k) {
+  unsigned long p = 1;
+  for (long i = 0; i < k; ++i) p *= 10;
+  return p;
+}
+
+// The mantissa and exponent in machine words when both are small: then the
+// exact operations below need no rational (this runs several times a row of
+// `qwell check`). Nothing otherwise.
+bool small(const std::string& digits, long exponent) {
+  return digits.size() <= 19 && exponent >= -19 && exponent <= 19;
+}
+}  // namespace
+
 int ExactDecimal::compare(long n) const {
+  if (small(digits_, exponent_)) {
+    // value * 10^-e against n * 10^-e, exactly (both below 2^127).
+    Wide lhs = static_cast<Wide>(std::stoull(digits_)), rhs = n;
+    if (negative_) lhs = -lhs;
+    if (exponent_ >= 0)
+      lhs *= static_cast<Wide>(power_of_ten(exponent_));
+    else
+      rhs *= static_cast<Wide>(power_of_ten(-exponent_));
+    return (lhs > rhs) - (lhs < rhs);
+  }
   Rational r(digits_, exponent_, negative_);
   const int c = mpq_cmp_si(r.q, n, 1);
   return (c > 0) - (c < 0);
@@ -122,6 +150,27 @@ int ExactDecimal::compare_exact(const ExactDecimal& other) const {
 }
 
 Interval ExactDecimal::to_interval() const {
+  if (small(digits_, exponent_) && !is_zero()) {
+    // m * 10^e with m and 10^|e| exact in 64 bits: one correctly rounded
+    // operation per endpoint gives [RNDD(value), RNDU(value)], the same
+    // interval as mpfi_set_q on the rational.
+    Interval x;
+    auto* v = x.backend().data();
+    mpfr_t m;
+    mpfr_init2(m, 64);
+    mpfr_set_ui(m, std::stoul(digits_), MPFR_RNDN);  // exact
+    const unsigned long p = power_of_ten(exponent_ >= 0 ? exponent_ : -exponent_);
+    if (negative_) mpfr_neg(m, m, MPFR_RNDN);
+    if (exponent_ >= 0) {
+      mpfr_mul_ui(&v->left, m, p, MPFR_RNDD);
+      mpfr_mul_ui(&v->right, m, p, MPFR_RNDU);
+    } else {
+      mpfr_div_ui(&v->left, m, p, MPFR_RNDD);
+      mpfr_div_ui(&v->right, m, p, MPFR_RNDU);
+    }
+    mpfr_clear(m);
+    return x;
+  }
   Rational r(digits_, exponent_, negative_);
   Interval x;
   mpfi_set_q(x.backend().data(), r.q);

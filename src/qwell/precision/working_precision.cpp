@@ -37,8 +37,17 @@ PrecisionScope::~PrecisionScope() {
 }
 
 long current_bits() {
-  Interval probe;
-  return static_cast<long>(mpfi_get_prec(probe.backend().data()));
+  // The bits a new Interval gets, probed once per thread default (Boost's
+  // digits10 -> bits map is fixed): this runs several times a row of `qwell check`.
+  thread_local unsigned probed_digits10 = 0;
+  thread_local long probed_bits = 0;
+  const unsigned digits10 = Interval::thread_default_precision();
+  if (digits10 != probed_digits10 || probed_bits == 0) {
+    Interval probe;
+    probed_bits = static_cast<long>(mpfi_get_prec(probe.backend().data()));
+    probed_digits10 = digits10;
+  }
+  return probed_bits;
 }
 
 }  // namespace qwell
