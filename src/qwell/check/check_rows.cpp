@@ -219,16 +219,24 @@ std::string uncertified_reason(const CertifiedValue& value, long digits) {
 // The first pass: the verdict from one enclosure at about 64 bits, or
 // nothing where it does not decide (the full path then decides, or says
 // uncertified).
+constexpr long kFirstPassDigits = 18;
+
 std::optional<Verdict> first_pass_verdict(const ValidatedItem& v, const Tolerance& tolerance) {
+  const CheckItem& item = v.item;
+  std::optional<ExactDecimal> theirs;
+  if (item.kind == CheckItem::Kind::value) {
+    theirs = ExactDecimal::parse(item.text);
+    // Past about 18 digits 64 bits cannot show a correct value correct: not worth trying.
+    if (std::min(theirs->significant_digits(), threshold_digits(tolerance, theirs->significant_digits())) > kFirstPassDigits)
+      return std::nullopt;
+  }
   const FunctionSpec& spec = resolve(v.call);
   PrecisionScope scope(64);
   const std::optional<Evaluation> e = evaluate_once(spec, v.call.args);
   if (!e) return std::nullopt;
-  const CheckItem& item = v.item;
   if (item.kind == CheckItem::Kind::mechanism) return e->mechanism == item.text ? Verdict::pass : Verdict::fail;
   if (item.kind == CheckItem::Kind::escaped)
     return (e->escaped ? "true" : "false") == item.text ? Verdict::pass : Verdict::fail;
-  const auto theirs = ExactDecimal::parse(item.text);
   PrecisionScope decision(std::max(current_bits(), bits_for_digits(theirs->significant_digits())) + 64);
   return decide(e->value, *theirs, tolerance).verdict;
 }

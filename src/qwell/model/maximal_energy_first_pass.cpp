@@ -124,6 +124,8 @@ std::optional<MaximalEnergy> maximal_transient_energy_from_seed(const Interval& 
   // Narrowing: N(X) ∩ X keeps the one root; stop when a step gains little.
   for (int step = 0; step < 8; ++step) {
     mpfi_diam_abs(k.mid, k.x);
+    // Within 2^8 units of the last bit: at the working precision already.
+    if (mpfr_zero_p(k.mid) || mpfr_get_exp(k.mid) < mpfr_get_exp(&k.x->right) + 8 - static_cast<long>(p)) break;
     const double before = mpfr_get_d(k.mid, MPFR_RNDU);
     if (!newton(k)) break;
     mpfi_intersect(k.n, k.n, k.x);
