@@ -237,7 +237,8 @@ std::optional<Verdict> first_pass_verdict(const ValidatedItem& v, const Toleranc
   if (item.kind == CheckItem::Kind::mechanism) return e->mechanism == item.text ? Verdict::pass : Verdict::fail;
   if (item.kind == CheckItem::Kind::escaped)
     return (e->escaped ? "true" : "false") == item.text ? Verdict::pass : Verdict::fail;
-  PrecisionScope decision(std::max(current_bits(), bits_for_digits(theirs->significant_digits())) + 64);
+  // Decided at the same 64 bits: coarser than the full path's decision
+  // precision, so it decides fewer rows, never another verdict.
   return decide(e->value, *theirs, tolerance).verdict;
 }
 

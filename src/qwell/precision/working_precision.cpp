@@ -1,5 +1,6 @@
 #include "qwell/precision/working_precision.hpp"
 
+#include <array>
 #include <cmath>
 
 #include "qwell/precision/types.hpp"
@@ -38,16 +39,22 @@ PrecisionScope::~PrecisionScope() {
 
 long current_bits() {
   // The bits a new Interval gets, probed once per thread default (Boost's
-  // digits10 -> bits map is fixed): this runs several times a row of `qwell check`.
-  thread_local unsigned probed_digits10 = 0;
-  thread_local long probed_bits = 0;
+  // digits10 -> bits map is fixed) and kept for the last few defaults: this
+  // runs several times a row of `qwell check`, which alternates precisions.
+  struct Probed {
+    unsigned digits10 = 0;
+    long bits = 0;
+  };
+  thread_local std::array<Probed, 4> probed{};
+  thread_local std::size_t next = 0;
   const unsigned digits10 = Interval::thread_default_precision();
-  if (digits10 != probed_digits10 || probed_bits == 0) {
-    Interval probe;
-    probed_bits = static_cast<long>(mpfi_get_prec(probe.backend().data()));
-    probed_digits10 = digits10;
-  }
-  return probed_bits;
+  for (const Probed& p : probed)
+    if (p.bits != 0 && p.digits10 == digits10) return p.bits;
+  Interval probe;
+  const long bits = static_cast<long>(mpfi_get_prec(probe.backend().data()));
+  probed[next] = {digits10, bits};
+  next = (next + 1) % probed.size();
+  return bits;
 }
 
 }  // namespace qwell
