@@ -1,7 +1,9 @@
 #include "qwell/precision/certified_root.hpp"
 
 #include <algorithm>
+#include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "qwell/precision/certify.hpp"
 #include "qwell/precision/interval_ops.hpp"
@@ -16,6 +18,8 @@ Interval at_precision(const Interval& x, long bits) {
 }
 
 namespace {
+
+constexpr long kHalvingLadderBits = 32768;
 
 const mpfr_t& lo_of(const Interval& x) { return reinterpret_cast<const mpfr_t&>(x.backend().data()->left); }
 const mpfr_t& hi_of(const Interval& x) { return reinterpret_cast<const mpfr_t&>(x.backend().data()->right); }
@@ -137,7 +141,22 @@ Interval certified_root(const BitsFunction& g, const BitsFunction& dg, const Int
   const long target = current_bits();
   Interval x = bracket;
   int sign_lo = 0;  // the sign of g left of the root, once the bracket's ends decide it
-  for (long bits = std::min(64L, target);; bits = std::min(2 * bits, target)) {
+  // The precision ladder: doubling from 64 bits. At high precision the rungs
+  // are target / 2^k instead, so the last-but-one level has half the bits (a
+  // doubling ladder can end at 262144 then 332264 bits: two levels of nearly
+  // full cost). Below kHalvingLadderBits the committed tables record the
+  // doubling ladder's enclosures.
+  std::vector<long> ladder;
+  if (target >= kHalvingLadderBits) {
+    for (long b = target; b > 64; b = (b + 1) / 2) ladder.push_back(b);
+    std::reverse(ladder.begin(), ladder.end());
+  } else {
+    for (long b = std::min(64L, target);; b = std::min(2 * b, target)) {
+      ladder.push_back(b);
+      if (b == target) break;
+    }
+  }
+  for (const long bits : ladder) {
     PrecisionScope scope(bits);
     const Search search{g, dg, what, bits};
     Interval level = at_precision(x, bits);
@@ -157,6 +176,7 @@ Interval certified_root(const BitsFunction& g, const BitsFunction& dg, const Int
     x = search.narrow(level, sign_lo);
     if (bits == target) return search.prove(x);
   }
+  throw std::logic_error("certified_root: the ladder ends below the working precision");
 }
 
 }  // namespace qwell
