@@ -244,8 +244,8 @@ std::optional<Evaluation> evaluate_once(const FunctionSpec& spec, const std::vec
     return std::nullopt;
   } catch (const RoutesDisagree&) {
     return std::nullopt;  // the full path reports it
-  } catch (const std::domain_error&) {
-    return std::nullopt;  // the full path reports it (a validator bug)
+  } catch (const std::exception&) {
+    return std::nullopt;  // anything else: the full path meets and reports it
   }
 }
 

@@ -64,8 +64,9 @@ std::vector<std::string> closest_names(const std::string& name, const std::vecto
 
 // One certified enclosure at the current working precision, with no retry:
 // the spec's first_pass where it has one, else its evaluate. Nothing where
-// that precision does not decide (PrecisionTooLow) or a constant's certified
-// routes disagree. The arguments must have been validated. For `qwell check`'s
+// that precision does not decide (PrecisionTooLow), a constant's certified
+// routes disagree, or anything else throws (the full evaluation reports it).
+// The arguments must have been validated. For `qwell check`'s
 // cheap first pass, which decides most rows at about 64 bits.
 std::optional<Evaluation> evaluate_once(const FunctionSpec& spec, const std::vector<ExactDecimal>& args);
 
