@@ -96,3 +96,5 @@ add_test(NAME certified_scan_threads_identical
 # 0.22), are what the committed code proves, byte for byte (seconds).
 add_test(NAME certified_fig15_rows_regenerate_identically
   COMMAND bash -c "table=${PROJECT_SOURCE_DIR}/tables/certified/fig15_T300.csv && diff <($<TARGET_FILE:qwell_cli> escape-scan --quiet --Omega 1.13:1.13:1 --f 0.215:0.22:2 --T 300 --certify --threads 2) <(head -1 $table && grep -E '^1[.]13,0[.](215|22),' $table)")
+qwell_test(test_check_first_pass test_check_first_pass.cpp)
+add_dependencies(test_check_first_pass qwell_cli)

@@ -1,5 +1,6 @@
 #include "qwell/precision/working_precision.hpp"
 
+#include <array>
 #include <cmath>
 
 #include "qwell/precision/types.hpp"
@@ -37,8 +38,23 @@ PrecisionScope::~PrecisionScope() {
 }
 
 long current_bits() {
+  // The bits a new Interval gets, probed once per thread default (Boost's
+  // digits10 -> bits map is fixed) and kept for the last few defaults: this
+  // runs several times a row of `qwell check`, which alternates precisions.
+  struct Probed {
+    unsigned digits10 = 0;
+    long bits = 0;
+  };
+  thread_local std::array<Probed, 4> probed{};
+  thread_local std::size_t next = 0;
+  const unsigned digits10 = Interval::thread_default_precision();
+  for (const Probed& p : probed)
+    if (p.bits != 0 && p.digits10 == digits10) return p.bits;
   Interval probe;
-  return static_cast<long>(mpfi_get_prec(probe.backend().data()));
+  const long bits = static_cast<long>(mpfi_get_prec(probe.backend().data()));
+  probed[next] = {digits10, bits};
+  next = (next + 1) % probed.size();
+  return bits;
 }
 
 }  // namespace qwell
