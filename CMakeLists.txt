@@ -12,6 +12,9 @@ list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 
 option(QWELL_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(QWELL_BUILD_BENCH "Build the benchmarks" ON)
+# The atlas over MPI ranks (`mpirun -n R qwell atlas ...`); off by default, so the
+# default build and the installed package never need MPI.
+option(QWELL_MPI "Distribute the atlas over MPI ranks (OpenMPI's C API)" OFF)
 
 # 1.81: Boost.Multiprecision's default precision is thread-local (PrecisionScope).
 find_package(Boost 1.81 REQUIRED CONFIG)
@@ -91,6 +94,15 @@ find_package(OpenMP REQUIRED)
 set_source_files_properties(src/qwell/model/constants.cpp src/qwell/atlas/chunk_distribution.cpp
   PROPERTIES COMPILE_OPTIONS "${OpenMP_CXX_FLAGS}")
 target_link_libraries(qwell PRIVATE $<LINK_ONLY:OpenMP::OpenMP_CXX>)
+if(QWELL_MPI)
+  # The C API, found through the CXX component (the project enables only C++).
+  set(MPI_CXX_SKIP_MPICXX ON)
+  find_package(MPI REQUIRED COMPONENTS CXX)
+  target_sources(qwell PRIVATE src/qwell/atlas/mpi_session.cpp src/qwell/atlas/mpi_manager_worker.cpp)
+  set_source_files_properties(src/qwell/atlas/mpi_manager_worker.cpp PROPERTIES COMPILE_OPTIONS "${OpenMP_CXX_FLAGS}")
+  set_source_files_properties(src/qwell/atlas/chunk_distribution.cpp PROPERTIES COMPILE_DEFINITIONS QWELL_WITH_MPI)
+  target_link_libraries(qwell PRIVATE $<LINK_ONLY:MPI::MPI_CXX>)
+endif()
 target_compile_options(qwell PRIVATE ${QWELL_WARNINGS})
 set_target_properties(qwell PROPERTIES EXPORT_NAME qwell POSITION_INDEPENDENT_CODE ON)
 
@@ -176,6 +188,10 @@ install(TARGETS qwell EXPORT qwellTargets
 install(TARGETS qwell_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY src/qwell DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.hpp")
 install(EXPORT qwellTargets NAMESPACE qwell:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/qwell)
+set(QWELL_CONFIG_MPI "")
+if(QWELL_MPI)
+  set(QWELL_CONFIG_MPI "find_dependency(MPI COMPONENTS CXX)")
+endif()
 configure_package_config_file(cmake/qwellConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/qwellConfig.cmake
   INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/qwell)
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/qwellConfigVersion.cmake COMPATIBILITY SameMajorVersion)

@@ -90,3 +90,15 @@ add_test(NAME certified_fig14_regenerates_identically
 # escape-scan --certify: the same bytes whatever the thread count.
 add_test(NAME certified_scan_threads_identical
   COMMAND bash -c "a=$($<TARGET_FILE:qwell_cli> escape-scan --Omega 1.1:1.184:2 --f 0.22:0.225:2 --T 60 --certify --threads 1 --quiet) && b=$($<TARGET_FILE:qwell_cli> escape-scan --Omega 1.1:1.184:2 --f 0.22:0.225:2 --T 60 --certify --threads 2 --quiet) && [ \"$a\" = \"$b\" ] && echo \"$a\" | grep -q ',true,escape,'")
+
+# The MPI backend of the chunk queue (-DQWELL_MPI=ON only; label `mpi`, run by scripts/test-mpi.sh).
+if(QWELL_MPI)
+  add_executable(mpi_distribution_probe mpi_distribution_probe.cpp)
+  target_link_libraries(mpi_distribution_probe PRIVATE qwell::qwell CLI11::CLI11 fmt::fmt)
+  target_compile_options(mpi_distribution_probe PRIVATE ${QWELL_WARNINGS})
+  foreach(scenario bytes_identical worker_throws manager_throws manager_exits_early rank_killed)
+    add_test(NAME mpi_probe_${scenario}
+      COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpi_distribution.sh ${scenario} $<TARGET_FILE:mpi_distribution_probe>)
+    set_tests_properties(mpi_probe_${scenario} PROPERTIES LABELS mpi TIMEOUT 120)
+  endforeach()
+endif()

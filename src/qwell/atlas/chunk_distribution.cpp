@@ -5,9 +5,21 @@
 #include <exception>
 #include <mutex>
 
+#ifdef QWELL_WITH_MPI
+#include "qwell/atlas/mpi_manager_worker.hpp"
+#include "qwell/atlas/mpi_session.hpp"
+#endif
+
 namespace qwell::atlas {
 
-#ifndef QWELL_WITH_MPI
+#ifdef QWELL_WITH_MPI
+namespace {
+// MPI only under a launcher with more than one rank: otherwise MPI is never initialised.
+bool mpi_job() { return mpi::launched_with_ranks() && mpi::job().size > 1; }
+}  // namespace
+bool is_manager_process() { return !mpi_job() || mpi::job().rank == 0; }
+std::string distribution_backend() { return mpi_job() ? "mpi" : "threads"; }
+#else
 bool is_manager_process() { return true; }
 std::string distribution_backend() { return "threads"; }
 #endif
@@ -44,11 +56,12 @@ DistributionReport distribute_chunks_threaded(const std::vector<std::size_t>& pe
   return report;
 }
 
-#ifndef QWELL_WITH_MPI
 DistributionReport distribute_chunks(const std::vector<std::size_t>& pending, const ChunkCompute& compute,
                                      const ChunkCommit& commit, const DistributionOptions& options) {
+#ifdef QWELL_WITH_MPI
+  if (mpi_job()) return distribute_chunks_mpi(pending, compute, commit, options);
+#endif
   return distribute_chunks_threaded(pending, compute, commit, options);
 }
-#endif
 
 }  // namespace qwell::atlas

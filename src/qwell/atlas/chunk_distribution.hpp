@@ -8,7 +8,9 @@
 // So what the caller writes does not depend on the number of threads or ranks.
 //
 // Backends: threads (OpenMP) always; MPI ranks when the binary is built with
-// -DQWELL_MPI=ON and started under mpirun with more than one rank.
+// -DQWELL_MPI=ON and started under mpirun with more than one rank (manager-worker,
+// mpi_manager_worker.hpp). Without mpirun (or with one rank) a QWELL_MPI=ON binary
+// uses the threads and never initialises MPI.
 #pragma once
 
 #include <cstddef>
@@ -31,6 +33,9 @@ struct DistributionReport {
   unsigned threads = 1;  // computing threads per process
   std::size_t chunks_computed = 0;   // by the whole job
   double manager_overhead_seconds = 0;  // the manager's time spent dispatching, not computing or committing
+  // MPI only: this process's compute threads' time between handing in a chunk and
+  // receiving the next (round trips to the manager), summed over threads.
+  double wait_seconds = 0;
 };
 
 // True on the process that must write output: the only process, or MPI rank 0.
@@ -44,7 +49,14 @@ std::string distribution_backend();
 // indices from it) and commits each on the manager. Collective under MPI:
 // every rank calls it, with the same compute. An exception from compute or
 // commit ends the job with that exception on the manager.
+// Every rank must call it the same number of times (one call per layer, say);
+// a manager that exits early (bad input found on the manager only) releases the
+// workers at exit, so they return with nothing computed.
 DistributionReport distribute_chunks(const std::vector<std::size_t>& pending, const ChunkCompute& compute,
                                      const ChunkCommit& commit, const DistributionOptions& options = {});
+
+// The threaded backend alone (what distribute_chunks uses without MPI).
+DistributionReport distribute_chunks_threaded(const std::vector<std::size_t>& pending, const ChunkCompute& compute,
+                                              const ChunkCommit& commit, const DistributionOptions& options = {});
 
 }  // namespace qwell::atlas

@@ -1,0 +1,202 @@
+#include "qwell/atlas/mpi_manager_worker.hpp"
+
+#include <omp.h>
+
+#include <atomic>
+#include <chrono>
+#include <exception>
+#include <mutex>
+#include <stdexcept>
+#include <string>
+#include <thread>
+
+#include "qwell/atlas/mpi_session.hpp"
+
+namespace qwell::atlas {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
+
+unsigned compute_threads(const DistributionOptions& options) {
+  return options.threads > 0 ? options.threads : static_cast<unsigned>(omp_get_max_threads());
+}
+
+// The shared queue of one round on the manager: local threads and the manager
+// thread (for remote workers) take indices from it.
+class Queue {
+ public:
+  explicit Queue(const std::vector<std::size_t>& pending) : pending_(pending) {}
+  // The next chunk, or nothing when the queue is empty or the round failed.
+  bool take(std::size_t& chunk) {
+    std::lock_guard<std::mutex> lock(lock_);
+    if (failure_ || next_ >= pending_.size()) return false;
+    chunk = pending_[next_++];
+    return true;
+  }
+  void fail(std::exception_ptr e) {
+    std::lock_guard<std::mutex> lock(lock_);
+    if (!failure_) failure_ = e;
+  }
+  std::exception_ptr failure() {
+    std::lock_guard<std::mutex> lock(lock_);
+    return failure_;
+  }
+
+ private:
+  const std::vector<std::size_t>& pending_;
+  std::size_t next_ = 0;
+  std::exception_ptr failure_;
+  std::mutex lock_;
+};
+
+DistributionReport run_manager(const std::vector<std::size_t>& pending, const ChunkCompute& compute,
+                               const ChunkCommit& commit, unsigned threads, int size, int tag) {
+  DistributionReport report;
+  report.ranks = size;
+  report.threads = threads;
+  Queue queue(pending);
+  std::mutex commit_lock;
+  std::atomic<std::size_t> committed{0};
+  std::atomic<unsigned> local_done{0};
+  unsigned local_threads = 0;  // as OpenMP gave them
+
+  auto commit_once = [&](std::size_t chunk, const std::string& bytes) {
+    std::lock_guard<std::mutex> lock(commit_lock);
+    if (queue.failure()) return;
+    try {
+      commit(chunk, bytes);
+      ++committed;
+    } catch (...) {
+      queue.fail(std::current_exception());
+    }
+  };
+
+#pragma omp parallel num_threads(static_cast<int>(threads) + 1)
+  {
+    if (omp_get_thread_num() != 0) {
+      std::size_t chunk = 0;
+      while (queue.take(chunk)) {
+        try {
+          std::string bytes = compute(chunk);
+          commit_once(chunk, bytes);
+        } catch (...) {
+          queue.fail(std::current_exception());
+        }
+      }
+      ++local_done;
+    } else {
+      // The manager thread (the process's main thread: MPI calls stay on it).
+      local_threads = static_cast<unsigned>(omp_get_num_threads() - 1);
+      std::vector<long> threads_of(static_cast<std::size_t>(size), -1), finished(static_cast<std::size_t>(size), 0);
+      std::vector<std::size_t> outstanding(static_cast<std::size_t>(size), 0);
+      double committing = 0;
+      auto rank_finished = [&](int r) {
+        const auto i = static_cast<std::size_t>(r);
+        return mpi::rank_gone(r) || (threads_of[i] >= 0 && finished[i] == threads_of[i]);
+      };
+      long delay = 2;
+      for (;;) {
+        const auto start = Clock::now();
+        if (auto arrived = mpi::try_receive(tag)) {
+          const auto [source, message] = std::move(*arrived);
+          const auto s = static_cast<std::size_t>(source);
+          threads_of[s] = message.threads;
+          if (message.kind == mpi::Kind::result) {
+            --outstanding[s];
+            const auto before_commit = Clock::now();
+            commit_once(message.chunk, message.payload);
+            committing += seconds_since(before_commit);
+          } else if (message.kind == mpi::Kind::error) {
+            --outstanding[s];
+            queue.fail(std::make_exception_ptr(std::runtime_error(
+                "chunk " + std::to_string(message.chunk) + " on rank " + std::to_string(source) + ": " + message.payload)));
+          }
+          std::size_t chunk = 0;
+          if (queue.take(chunk)) {
+            ++outstanding[s];
+            mpi::send(source, tag, mpi::Message{mpi::Kind::assign, 0, chunk, {}});
+          } else {
+            ++finished[s];
+            mpi::send(source, tag, mpi::Message{mpi::Kind::no_more, 0, 0, {}});
+          }
+          report.manager_overhead_seconds += seconds_since(start);
+          delay = 2;
+          continue;
+        }
+        if (auto bye = mpi::try_receive(mpi::kByeTag)) {
+          const int source = bye->first;
+          mpi::mark_rank_gone(source);
+          if (outstanding[static_cast<std::size_t>(source)] > 0)
+            queue.fail(std::make_exception_ptr(std::runtime_error(
+                "rank " + std::to_string(source) + " left the job with a chunk unfinished")));
+          continue;
+        }
+        bool done = local_done.load() == local_threads;
+        for (int r = 1; r < size && done; ++r) done = rank_finished(r);
+        report.manager_overhead_seconds += seconds_since(start);
+        if (done) break;
+        std::this_thread::sleep_for(std::chrono::microseconds(delay));
+        delay = delay < 200 ? delay * 2 : 200;
+      }
+      report.manager_overhead_seconds -= committing;
+    }
+  }
+  report.chunks_computed = committed.load();
+  if (auto failure = queue.failure()) std::rethrow_exception(failure);
+  return report;
+}
+
+DistributionReport run_worker(const ChunkCompute& compute, unsigned threads, int size, int tag) {
+  DistributionReport report;
+  report.manager = false;
+  report.ranks = size;
+  report.threads = threads;
+  std::mutex transport;  // MPI_THREAD_SERIALIZED: one thread messages at a time
+  std::atomic<std::size_t> computed{0};
+  double waited = 0;
+#pragma omp parallel num_threads(static_cast<int>(threads)) reduction(+ : waited)
+  {
+    mpi::Message out{mpi::Kind::request, static_cast<std::uint32_t>(omp_get_num_threads()), 0, {}};
+    for (;;) {
+      mpi::Message in;
+      {
+        std::lock_guard<std::mutex> lock(transport);
+        const auto start = Clock::now();
+        mpi::send(0, tag, out);
+        in = mpi::receive(0, tag);
+        waited += seconds_since(start);
+      }
+      if (in.kind != mpi::Kind::assign) break;
+      try {
+        out.payload = compute(static_cast<std::size_t>(in.chunk));
+        out.kind = mpi::Kind::result;
+        ++computed;
+      } catch (const std::exception& e) {
+        out.kind = mpi::Kind::error;
+        out.payload = e.what();
+      } catch (...) {
+        out.kind = mpi::Kind::error;
+        out.payload = "unknown exception";
+      }
+      out.chunk = in.chunk;
+    }
+  }
+  report.chunks_computed = computed.load();
+  report.wait_seconds = waited;
+  return report;
+}
+
+}  // namespace
+
+DistributionReport distribute_chunks_mpi(const std::vector<std::size_t>& pending, const ChunkCompute& compute,
+                                         const ChunkCommit& commit, const DistributionOptions& options) {
+  const mpi::Job& job = mpi::job();
+  const int tag = mpi::round_tag(mpi::next_round());
+  const unsigned threads = compute_threads(options);
+  return job.rank == 0 ? run_manager(pending, compute, commit, threads, job.size, tag)
+                       : run_worker(compute, threads, job.size, tag);
+}
+
+}  // namespace qwell::atlas
