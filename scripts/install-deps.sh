@@ -3,7 +3,9 @@
 # Boost 1.81 (not Debian's default 1.74): its multiprecision default precision
 # is thread-local, which qwell's per-thread PrecisionScope relies on.
 # Installs only what is missing; runs `apt-get update` once, and only if something is missing.
+# Optional lists (add their flag): --mpi  OpenMPI for the -DQWELL_MPI=ON build (scripts/test-mpi.sh).
 set -euo pipefail
+mpi_packages=(openmpi-bin libopenmpi-dev)
 packages=(
   build-essential cmake pkg-config
   libboost1.81-dev libmpfr-dev libmpfi-dev libgmp-dev
@@ -14,6 +16,12 @@ packages=(
   gnuplot-nox
   clang libclang-rt-14-dev
 )
+for option in "$@"; do
+  case $option in
+    --mpi) packages+=("${mpi_packages[@]}") ;;
+    *) echo "install-deps: unknown option $option (known: --mpi)" >&2; exit 2 ;;
+  esac
+done
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
