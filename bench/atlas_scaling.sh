@@ -1,0 +1,59 @@
+#!/usr/bin/env bash
+# The atlas's work distribution: cost per point class, scaling 1 -> 2 ranks,
+# and the manager's overhead per chunk against a median point's cost.
+#   bench/atlas_scaling.sh BUILD_MPI [CLASSES]
+# BUILD_MPI: a -DQWELL_MPI=ON build dir (qwell, tests/mpi_distribution_probe).
+# CLASSES (default "early no-escape-300"; add late-2000 for a converged T = 2000
+# run, ~1 min): each is one grid point run alone on one thread (escape-scan).
+# State the machine's load (printed) with any figure: 2 shared cores here.
+set -euo pipefail
+build=$(cd "${1:?usage: atlas_scaling.sh BUILD_MPI [CLASSES]}" && pwd)
+classes=${2:-early no-escape-300}
+qwell=$build/qwell probe=$build/tests/mpi_distribution_probe
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_btl_vader_single_copy_mechanism=none
+now() { date +%s.%N; }
+echo "load: $(cut -d' ' -f1-3 /proc/loadavg), $(nproc) cores"
+
+# 1. Points per second per core, per class (one point, one thread, whole process).
+median_point=""
+for class in $classes; do
+  case $class in
+    early) point=(--Omega 1.1:1.1:1 --f 0.26:0.26:1 --T 300) ;;          # escapes near t = 14
+    no-escape-300) point=(--Omega 1.1:1.1:1 --f 0.18:0.18:1 --T 300) ;;  # bounded to T = 300
+    late-2000) point=(--Omega 1.16:1.16:1 --f 0.19:0.19:1 --T 2000) ;;   # escapes near t = 845
+    *) echo "unknown class $class" >&2; exit 2 ;;
+  esac
+  t0=$(now)
+  "$qwell" escape-scan --quiet --threads 1 "${point[@]}" > /dev/null || [ $? -eq 1 ]
+  t1=$(now)
+  python3 -c "s=$t1-$t0; print(f'class {\"$class\":14s} {s:8.3f} s/point  {1/s:8.3f} points/s/core  (${point[*]})')"
+  [ -z "$median_point" ] && median_point=$(python3 -c "print($t1-$t0)")
+done
+
+# 2. Scaling 1 -> 2 ranks: the probe's 200 chunks of uneven cost (one in 25 is
+# 1000x the lightest), one compute thread per rank; rank 0 also runs the manager thread.
+iterations=${ITERATIONS:-400000}
+t0=$(now); "$probe" --threads 1 --iterations "$iterations" --out /dev/null 2> /dev/null; t1=$(now)
+mpirun -n 2 --bind-to none "$probe" --threads 1 --iterations "$iterations" --report --out /dev/null 2> "${TMPDIR:-/tmp}/atlas_scaling.$$"
+t2=$(now)
+python3 - "$t0" "$t1" "$t2" "${TMPDIR:-/tmp}/atlas_scaling.$$" "$median_point" <<'PY'
+import json, sys
+t0, t1, t2 = map(float, sys.argv[1:4])
+reports = [json.loads(l) for l in open(sys.argv[4]) if l.startswith("{")]
+manager = next(r for r in reports if r["manager"])
+worker = next(r for r in reports if not r["manager"])
+one, two = t1 - t0, t2 - t1
+print(f"probe 1 rank x 1 thread: {one:.3f} s; mpirun -n 2 x 1 thread: {two:.3f} s (whole processes); "
+      f"speed-up {one / two:.2f}, efficiency {one / (2 * two):.2f}; inside distribute_chunks {manager['wall_seconds']:.3f} s")
+chunks = manager["chunks"]
+per_chunk = manager["manager_overhead_seconds"] / chunks
+round_trip = worker["wait_seconds"] / max(worker["chunks"], 1)
+print(f"manager thread busy {manager['manager_overhead_seconds'] * 1e3:.2f} ms for {chunks} chunks "
+      f"({per_chunk * 1e6:.1f} us/chunk); worker round trip per chunk {round_trip * 1e6:.1f} us "
+      f"({worker['chunks']} chunks on rank 1)")
+if sys.argv[5]:
+    median = float(sys.argv[5])
+    print(f"against the first class's point ({median:.3f} s): manager {100 * per_chunk / median:.4f} %, "
+          f"worker round trip {100 * round_trip / median:.4f} % per chunk (a chunk holds one or more points)")
+PY
+rm -f "${TMPDIR:-/tmp}/atlas_scaling.$$"
