@@ -30,11 +30,13 @@ for class in $classes; do
   [ -z "$median_point" ] && median_point=$(python3 -c "print($t1-$t0)")
 done
 
-# 2. Scaling 1 -> 2 ranks: the probe's 200 chunks of uneven cost (one in 25 is
-# 1000x the lightest), one compute thread per rank; rank 0 also runs the manager thread.
-iterations=${ITERATIONS:-400000}
-t0=$(now); "$probe" --threads 1 --iterations "$iterations" --out /dev/null 2> /dev/null; t1=$(now)
-mpirun -n 2 --bind-to none "$probe" --threads 1 --iterations "$iterations" --report --out /dev/null 2> "${TMPDIR:-/tmp}/atlas_scaling.$$"
+# 2. Scaling 1 -> 2 ranks: the probe's chunks of uneven cost (one in 25 is 1000x
+# the lightest; ITERATIONS=3000000 makes a light chunk 5-40 ms, a heavy one ~5 s
+# here), one compute thread per rank; rank 0 also runs the manager thread.
+iterations=${ITERATIONS:-3000000} chunks=${CHUNKS:-100}
+t0=$(now); "$probe" --threads 1 --chunks "$chunks" --iterations "$iterations" --out /dev/null 2> /dev/null; t1=$(now)
+mpirun -n 2 --bind-to none "$probe" --threads 1 --chunks "$chunks" --iterations "$iterations" --report --out /dev/null \
+  2> "${TMPDIR:-/tmp}/atlas_scaling.$$"
 t2=$(now)
 python3 - "$t0" "$t1" "$t2" "${TMPDIR:-/tmp}/atlas_scaling.$$" "$median_point" <<'PY'
 import json, sys
@@ -48,7 +50,7 @@ print(f"probe 1 rank x 1 thread: {one:.3f} s; mpirun -n 2 x 1 thread: {two:.3f} 
 chunks = manager["chunks"]
 per_chunk = manager["manager_overhead_seconds"] / chunks
 round_trip = worker["wait_seconds"] / max(worker["chunks"], 1)
-print(f"manager thread busy {manager['manager_overhead_seconds'] * 1e3:.2f} ms for {chunks} chunks "
+print(f"manager thread CPU {manager['manager_overhead_seconds'] * 1e3:.2f} ms for {chunks} chunks "
       f"({per_chunk * 1e6:.1f} us/chunk); worker round trip per chunk {round_trip * 1e6:.1f} us "
       f"({worker['chunks']} chunks on rank 1)")
 if sys.argv[5]:

@@ -33,8 +33,10 @@ struct DistributionReport {
   unsigned threads = 1;  // computing threads per process
   std::size_t chunks_computed = 0;   // by the whole job
   double manager_overhead_seconds = 0;  // the manager's time spent dispatching, not computing or committing
-  // MPI only: this process's compute threads' time between handing in a chunk and
-  // receiving the next (round trips to the manager), summed over threads.
+                                        // (MPI: the manager thread's CPU seconds, idle polls included)
+  // MPI workers only: this process's compute threads' wall time between handing in
+  // a chunk and receiving the next (round trips to the manager; the first request,
+  // which also waits for the manager to start, not counted), summed over threads.
   double wait_seconds = 0;
 };
 

@@ -1,7 +1,9 @@
 #include "qwell/atlas/mpi_manager_worker.hpp"
 
 #include <omp.h>
+#include <time.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <exception>
@@ -18,6 +20,25 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
+
+// CPU time of the calling thread: what the manager thread takes from rank 0's
+// compute threads, whatever the machine's load (wall time would count waiting
+// for a core).
+double thread_cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+// The manager's idle poll: at most 2 ms between looks, so a worker's request waits
+// at most that long (an atlas chunk is seconds of work). Each look costs a wake-up:
+// ~25 us of CPU measured in this project's VM, so ~1% of a core while idle. (MPI
+// has no blocking receive that does not spin a core.) Workers do not ask ahead:
+// with costs 1000x apart, a thread holding a second heavy chunk while the others
+// go idle at the end costs a heavy chunk's time, far more than the round trips it
+// hides (tried: with one chunk of look-ahead, the probe's two heavy chunks 72 and
+// 75 went to one rank, and 2 ranks took longer than 1).
+constexpr long kMaxIdleMicroseconds = 2000;
 
 unsigned compute_threads(const DistributionOptions& options) {
   return options.threads > 0 ? options.threads : static_cast<unsigned>(omp_get_max_threads());
@@ -92,22 +113,22 @@ DistributionReport run_manager(const std::vector<std::size_t>& pending, const Ch
       std::vector<long> threads_of(static_cast<std::size_t>(size), -1), finished(static_cast<std::size_t>(size), 0);
       std::vector<std::size_t> outstanding(static_cast<std::size_t>(size), 0);
       double committing = 0;
+      const double cpu_at_start = thread_cpu_seconds();
       auto rank_finished = [&](int r) {
         const auto i = static_cast<std::size_t>(r);
         return mpi::rank_gone(r) || (threads_of[i] >= 0 && finished[i] == threads_of[i]);
       };
       long delay = 2;
       for (;;) {
-        const auto start = Clock::now();
         if (auto arrived = mpi::try_receive(tag)) {
           const auto [source, message] = std::move(*arrived);
           const auto s = static_cast<std::size_t>(source);
           threads_of[s] = message.threads;
           if (message.kind == mpi::Kind::result) {
             --outstanding[s];
-            const auto before_commit = Clock::now();
+            const double before_commit = thread_cpu_seconds();
             commit_once(message.chunk, message.payload);
-            committing += seconds_since(before_commit);
+            committing += thread_cpu_seconds() - before_commit;
           } else if (message.kind == mpi::Kind::error) {
             --outstanding[s];
             queue.fail(std::make_exception_ptr(std::runtime_error(
@@ -121,7 +142,6 @@ DistributionReport run_manager(const std::vector<std::size_t>& pending, const Ch
             ++finished[s];
             mpi::send(source, tag, mpi::Message{mpi::Kind::no_more, 0, 0, {}});
           }
-          report.manager_overhead_seconds += seconds_since(start);
           delay = 2;
           continue;
         }
@@ -135,12 +155,12 @@ DistributionReport run_manager(const std::vector<std::size_t>& pending, const Ch
         }
         bool done = local_done.load() == local_threads;
         for (int r = 1; r < size && done; ++r) done = rank_finished(r);
-        report.manager_overhead_seconds += seconds_since(start);
         if (done) break;
         std::this_thread::sleep_for(std::chrono::microseconds(delay));
-        delay = delay < 200 ? delay * 2 : 200;
+        delay = std::min(2 * delay, kMaxIdleMicroseconds);
       }
-      report.manager_overhead_seconds -= committing;
+      // Everything the manager thread did but commit: messages, the queue, idle polls.
+      report.manager_overhead_seconds = thread_cpu_seconds() - cpu_at_start - committing;
     }
   }
   report.chunks_computed = committed.load();
@@ -159,14 +179,14 @@ DistributionReport run_worker(const ChunkCompute& compute, unsigned threads, int
 #pragma omp parallel num_threads(static_cast<int>(threads)) reduction(+ : waited)
   {
     mpi::Message out{mpi::Kind::request, static_cast<std::uint32_t>(omp_get_num_threads()), 0, {}};
-    for (;;) {
+    for (bool first = true;; first = false) {
       mpi::Message in;
       {
         std::lock_guard<std::mutex> lock(transport);
         const auto start = Clock::now();
         mpi::send(0, tag, out);
         in = mpi::receive(0, tag);
-        waited += seconds_since(start);
+        if (!first) waited += seconds_since(start);  // the first also waits for the manager to start
       }
       if (in.kind != mpi::Kind::assign) break;
       try {
