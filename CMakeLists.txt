@@ -64,6 +64,11 @@ add_library(qwell
   src/qwell/dynamics/lohner_enclosure.cpp
   src/qwell/dynamics/certified_escape.cpp
   src/qwell/atlas/chunk_distribution.cpp
+  src/qwell/atlas/atlas_grid.cpp
+  src/qwell/atlas/atlas_layers.cpp
+  src/qwell/atlas/atlas_manifest.cpp
+  src/qwell/atlas/atlas_assembly.cpp
+  src/qwell/atlas/chunk_store.cpp
   src/qwell/tables/table_layout.cpp
   src/qwell/tables/csv.cpp
   src/qwell/tables/reference_tables.cpp
@@ -161,6 +166,7 @@ add_executable(qwell_cli
   src/cli/escape_scan_command.cpp
   src/cli/response_command.cpp
   src/cli/simulate_command.cpp
+  src/cli/atlas_command.cpp
 )
 target_link_libraries(qwell_cli PRIVATE qwell::qwell qwell::catalogue qwell::verify CLI11::CLI11 fmt::fmt
                       nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX)

@@ -7,6 +7,7 @@
 
 #include "common.hpp"
 #include "qwell/model/constants.hpp"
+#include "atlas_command.hpp"
 #include "check_command.hpp"
 #include "constants_command.hpp"
 #include "escape_command.hpp"
@@ -60,6 +61,10 @@ int main(int argc, char** argv) {
   auto* simulate = app.add_subcommand("simulate", "time history of Eq. (2) from rest beside the slow flow Eq. (10)");
   setup_simulate(*simulate, simulate_options);
 
+  AtlasOptions atlas_options;
+  auto* atlas = app.add_subcommand("atlas", "the escape atlas: grid, horizons, ensembles, lines; chunked, resumable");
+  setup_atlas(*atlas, atlas_options);
+
   PlotOptions plot_options;
   auto* plot = app.add_subcommand("plot", "draw the paper's figures with gnuplot from the tables and the model");
   setup_plot(*plot, plot_options);
@@ -100,6 +105,7 @@ int main(int argc, char** argv) {
     if (escape_scan->parsed()) return run_escape_scan(escape_scan_options);
     if (response->parsed()) return run_response(response_options);
     if (simulate->parsed()) return run_simulate(simulate_options);
+    if (atlas->parsed()) return run_atlas(atlas_options);
   } catch (const UsageError& e) {
     std::cerr << "qwell " << app.get_subcommands().front()->get_name() << ": " << e.what() << "\n";
     return kExitBadInput;

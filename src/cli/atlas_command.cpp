@@ -1,0 +1,161 @@
+#include "atlas_command.hpp"
+
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <iostream>
+#include <filesystem>
+#include <optional>
+#include <tuple>
+
+#include "common.hpp"
+#include "escape_command.hpp"
+#include "escape_scan_command.hpp"
+#include "qwell/atlas/atlas_assembly.hpp"
+#include "qwell/atlas/atlas_layers.hpp"
+#include "qwell/atlas/atlas_manifest.hpp"
+#include "qwell/atlas/chunk_distribution.hpp"
+#include "qwell/atlas/chunk_store.hpp"
+#include "qwell/precision/working_precision.hpp"
+
+namespace qwell::cli {
+
+namespace {
+
+constexpr const char* kQwellVersion = "0.1.0";  // as `qwell --version`
+
+long whole_number(const std::string& text, const std::string& option, long lowest, long highest) {
+  const std::string expected =
+      option + ": expected a whole number from " + std::to_string(lowest) + " to " + std::to_string(highest) + ", got '" + text + "'";
+  if (text.empty() || text.size() > 18 || text.find_first_not_of("0123456789") != std::string::npos)
+    throw UsageError(expected);
+  const long long n = std::stoll(text);
+  if (n < lowest || n > highest) throw UsageError(expected);
+  return static_cast<long>(n);
+}
+
+// "C:D": two positive decimals, C < D.
+std::pair<ExactDecimal, ExactDecimal> parse_range(const std::string& text, const std::string& option) {
+  const auto colon = text.find(':');
+  const std::string expected = option + ": expected C:D with 0 < C < D, e.g. 0.15:0.3, got '" + text + "'";
+  if (colon == std::string::npos) throw UsageError(expected);
+  const auto a = ExactDecimal::parse(text.substr(0, colon)), b = ExactDecimal::parse(text.substr(colon + 1));
+  if (!a || !b || a->negative() || a->is_zero() || a->compare_exact(*b) >= 0) throw UsageError(expected);
+  return {*a, *b};
+}
+
+atlas::AtlasSpec parse_spec(const AtlasOptions& o) {
+  atlas::AtlasSpec s;
+  s.Omega_text = o.Omega;
+  s.f_text = o.f;
+  s.Omegas = parse_grid(o.Omega, "--Omega");
+  s.fs = parse_grid(o.f, "--f");
+  if (o.T.empty()) throw UsageError("--T: expected the horizons, e.g. --T 100,300");
+  std::string error;
+  s.horizons = atlas::parse_horizons(o.T, error);
+  if (s.horizons.empty()) throw UsageError("--T: " + error);
+  s.max_digits = parse_digits(o.max_digits, "--max-digits");
+  s.ensemble = whole_number(o.ensemble, "--ensemble", 0, 1000000);
+  s.seed = static_cast<std::uint64_t>(whole_number(o.seed, "--seed", 0, 999999999999999999L));
+  s.ensemble_T = o.ensemble_T.empty() ? s.horizons.front() : parse_positive_decimal(o.ensemble_T, "--ensemble-T");
+  if (!o.lines.empty()) {
+    std::string lines_error;
+    s.lines.Omegas = atlas::parse_horizons(o.lines, lines_error);
+    if (s.lines.Omegas.empty()) throw UsageError("--lines: expected increasing Omega values such as 1.1,1.15, got '" + o.lines + "'");
+    if (o.line_f.empty()) {
+      s.lines.f_lo = s.fs.front();
+      s.lines.f_hi = s.fs.back();
+      if (s.lines.f_lo.compare_exact(s.lines.f_hi) == 0) throw UsageError("--line-f: needed when --f is a single value");
+    } else {
+      std::tie(s.lines.f_lo, s.lines.f_hi) = parse_range(o.line_f, "--line-f");
+    }
+    s.lines.levels = static_cast<int>(whole_number(o.line_levels, "--line-levels", 1, 24));
+    s.lines.T = o.line_T.empty() ? s.largest_horizon() : parse_positive_decimal(o.line_T, "--line-T");
+  }
+  return s;
+}
+
+}  // namespace
+
+void setup_atlas(CLI::App& app, AtlasOptions& o) {
+  app.add_option("--Omega", o.Omega, "frequencies A:B:N (default 0.8:1.6:9)");
+  app.add_option("--f", o.f, "amplitudes C:D:M (default 0.05:0.4:8)");
+  app.add_option("--T", o.T, "horizons T1[,T2,...], increasing (one run per point to the largest)")->required();
+  app.add_option("--ensemble", o.ensemble, "phase-ensemble samples per grid point (default 0: no ensemble layer)");
+  app.add_option("--seed", o.seed, "seed of the ensemble phases (default 1)");
+  app.add_option("--ensemble-T", o.ensemble_T, "horizon of the ensemble runs (default: the smallest --T)");
+  app.add_option("--lines", o.lines, "Omega1[,Omega2,...]: lines of fixed Omega refined in f");
+  app.add_option("--line-f", o.line_f, "C:D: the f range of the lines (default: the --f range)");
+  app.add_option("--line-levels", o.line_levels, "refinement levels of each line (default 6)");
+  app.add_option("--line-T", o.line_T, "horizon of the line runs (default: the largest --T)");
+  app.add_option("--out", o.out, "the atlas folder (manifest, chunks, layer CSVs)")->required();
+  app.add_flag("--resume", o.resume, "continue the run in --out (its manifest must match)");
+  app.add_flag("--quiet", o.quiet, "no progress on stderr");
+  app.add_option("--threads", o.threads, "computing threads per process (default: OpenMP's default)");
+  app.add_option("--max-digits", o.max_digits, "reference mode: digit budget of the higher run (default 400)");
+}
+
+int run_atlas(const AtlasOptions& o) {
+  // Every process (MPI rank) parses the same command line and prepares the same inputs.
+  atlas::AtlasInputs inputs;
+  inputs.spec = parse_spec(o);
+  const atlas::AtlasSpec& spec = inputs.spec;
+  atlas::DistributionOptions distribution;
+  if (!o.threads.empty()) distribution.threads = static_cast<unsigned>(whole_number(o.threads, "--threads", 1, 9999));
+  {
+    // Serially: the constants cache is not for worker threads.
+    PrecisionScope scope(bits_for_digits(30));
+    const WellParameters w = well_parameters();
+    for (const auto& Omega : spec.Omegas)
+      for (const auto& f : spec.fs) {
+        const AnalysisColumns a = analysis_at(Omega, f, w);
+        inputs.analysis.push_back({a.xi_tilde, a.f_esc, a.mechanism, a.first_beat_end});
+      }
+  }
+  const auto chunks = atlas::atlas_chunks(spec);
+  const atlas::ChunkCompute compute = [&](std::size_t i) { return atlas::compute_chunk(inputs, chunks.at(i)); };
+
+  if (!atlas::is_manager_process()) {  // a worker: compute what the manager hands out, silently
+    atlas::distribute_chunks({}, compute, [](std::size_t, const std::string&) {}, distribution);
+    return kExitOk;
+  }
+
+  std::optional<atlas::ChunkStore> store;
+  try {
+    if (o.out.empty()) throw UsageError("--out: expected a folder");
+    store.emplace(std::filesystem::path(o.out), atlas::atlas_manifest(spec, kQwellVersion), o.resume);
+  } catch (const atlas::StoreRefused& e) {
+    throw UsageError(e.what());
+  }
+  std::vector<std::size_t> pending;
+  for (std::size_t i = 0; i < chunks.size(); ++i)
+    if (!store->has(atlas::chunk_name(chunks[i]))) pending.push_back(i);
+  // Under MPI the workers wait in distribute_chunks: call it even with nothing to do, so they are released.
+
+  const bool progress = !o.quiet && isatty(STDERR_FILENO);
+  const auto start = std::chrono::steady_clock::now();
+  std::size_t done = 0;
+  const atlas::ChunkCommit commit = [&](std::size_t i, const std::string& bytes) {
+    store->commit(atlas::chunk_name(chunks[i]), bytes);
+    ++done;
+    if (progress) {
+      const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      std::cerr << fmt::format("\r{}/{} chunks ({} done before), {:.0f} s   ", done, pending.size(),
+                               chunks.size() - pending.size(), seconds)
+                << std::flush;
+    }
+  };
+  atlas::distribute_chunks(pending, compute, commit, distribution);
+  if (progress) std::cerr << "\n";
+
+  const atlas::ChunkReader read = [&](const atlas::ChunkId& c) { return store->read(atlas::chunk_name(c)); };
+  for (const auto& [name, content] : atlas::assemble_atlas(spec, read)) store->write_output(name, content);
+  const atlas::AtlasTally tally = atlas::tally_escape_chunks(spec, read);
+  if (!o.quiet)
+    std::cerr << fmt::format("atlas: {} points, {} unresolved; {} chunks computed now, {} resumed; {}\n", tally.points,
+                             tally.unresolved_runs, pending.size(), chunks.size() - pending.size(), o.out);
+  return tally.unresolved_runs == 0 ? kExitOk : kExitCheckFailed;
+}
+
+}  // namespace qwell::cli

@@ -1,0 +1,35 @@
+// The atlas's output files, assembled from its chunk files in chunk order (so
+// the bytes do not depend on the order chunks finished in):
+//   escape.csv      per grid point and horizon T_i: escape before T_i from rest.
+//                   One reference run to the largest horizon T_n decides every
+//                   T_i: escaped before T_i iff the run escaped at t_escape < T_i.
+//                   A run that is unresolved at T_n is unresolved at every T_i,
+//                   and a verdict whose T_i lies within t_escape's agreed digits
+//                   is unresolved too (never guessed);
+//   first_beat.csv  per grid point: the first-beat maximal energy of the same
+//                   run, xi_tilde(Omega, f) of Eq. (28), their ratio and its
+//                   distance from 1;
+//   ensemble.csv, lines.csv, lines_summary.csv: when those layers are present.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "qwell/atlas/atlas_grid.hpp"
+
+namespace qwell::atlas {
+
+using ChunkReader = std::function<std::string(const ChunkId&)>;
+
+// (file name, content) for every output file of the spec, in a fixed order.
+std::vector<std::pair<std::string, std::string>> assemble_atlas(const AtlasSpec& spec, const ChunkReader& read);
+
+// Counts over the assembled escape rows, for the command's exit code.
+struct AtlasTally {
+  long points = 0, unresolved_runs = 0;
+};
+AtlasTally tally_escape_chunks(const AtlasSpec& spec, const ChunkReader& read);
+
+}  // namespace qwell::atlas

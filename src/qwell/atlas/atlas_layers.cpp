@@ -1,0 +1,95 @@
+#include "qwell/atlas/atlas_layers.hpp"
+
+#include <cstdio>
+#include <stdexcept>
+
+#include "qwell/dynamics/reference_run.hpp"
+
+namespace qwell::atlas {
+
+std::string csv_line(const std::vector<std::string>& cells) {
+  std::string line;
+  for (std::size_t i = 0; i < cells.size(); ++i) line += (i ? "," : "") + cells[i];
+  return line + "\n";
+}
+
+std::vector<std::string> split_csv_line(const std::string& line) {
+  std::vector<std::string> cells;
+  std::size_t start = 0;
+  for (;;) {
+    const auto comma = line.find(',', start);
+    cells.push_back(line.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
+    if (comma == std::string::npos) return cells;
+    start = comma + 1;
+  }
+}
+
+std::string number_text(double x) {
+  char buffer[40];
+  std::snprintf(buffer, sizeof buffer, "%.11g", x);
+  return buffer;
+}
+
+namespace {
+
+ReferenceOptions reference_options(const AtlasSpec& spec) {
+  ReferenceOptions o;
+  o.tolerance = spec.tolerance;
+  o.max_digits = spec.max_digits;
+  return o;
+}
+
+std::string growth_text(const EscapeResult& r) {
+  if (r.log10_variational_growth <= 0) return "";
+  char buffer[40];
+  std::snprintf(buffer, sizeof buffer, "1e%.1f", r.log10_variational_growth);
+  return buffer;
+}
+
+// One escape chunk: the Omega column's points, f ascending.
+std::string escape_chunk(const AtlasInputs& in, std::size_t column) {
+  const AtlasSpec& s = in.spec;
+  std::string out = csv_line(chunk_fields(Layer::escape));
+  for (std::size_t j = 0; j < s.fs.size(); ++j) {
+    const std::size_t point = column * s.fs.size() + j;
+    const PointAnalysis& a = in.analysis.at(point);
+    EscapeProblem p;
+    p.Omega = s.Omegas[column];
+    p.f = s.fs[j];
+    p.T = s.largest_horizon();
+    p.first_beat_end = a.first_beat_end;
+    const EscapeResult r = reference_escape(p, reference_options(s));
+    out += csv_line({p.Omega.text(), p.f.text(), p.T.text(), r.escaped ? "true" : "false",
+                     r.escaped ? r.t_escape_text : "", r.escaped && r.t_escape_digits > 0 ? std::to_string(r.t_escape_digits) : "",
+                     result_class_name(r.result_class), std::to_string(r.digits_used), number_text(r.max_abs_q),
+                     number_text(r.max_energy), a.first_beat_end >= 0 ? number_text(a.first_beat_end) : "",
+                     r.first_beat_max_energy >= 0 ? number_text(r.first_beat_max_energy) : "", a.xi_tilde, a.f_esc,
+                     a.mechanism, growth_text(r)});
+  }
+  return out;
+}
+
+}  // namespace
+
+std::vector<std::string> chunk_fields(Layer layer) {
+  switch (layer) {
+    case Layer::escape:
+      return {"Omega", "f", "T", "escaped", "t_escape", "t_escape_digits", "class", "digits_used", "max_abs_q",
+              "max_energy", "first_beat_end", "first_beat_max_energy", "xi_tilde", "f_esc", "mechanism",
+              "variational_growth"};
+    case Layer::ensemble:
+    case Layer::lines: break;
+  }
+  throw std::logic_error("atlas: layer " + layer_name(layer) + " is not built yet");
+}
+
+std::string compute_chunk(const AtlasInputs& inputs, const ChunkId& chunk) {
+  switch (chunk.layer) {
+    case Layer::escape: return escape_chunk(inputs, chunk.index);
+    case Layer::ensemble:
+    case Layer::lines: break;
+  }
+  throw std::logic_error("atlas: layer " + layer_name(chunk.layer) + " is not built yet");
+}
+
+}  // namespace qwell::atlas

@@ -1,0 +1,44 @@
+// The atlas's chunks computed (atlas_grid.hpp gives the layout): a pure
+// function of the spec and the serially prepared analysis, so that the same
+// chunk gives the same bytes on any thread, MPI rank or run.
+//
+// Chunk files are CSV with a header line. Escape chunks hold one reference
+// run per grid point of their Omega column, to the largest horizon; the
+// verdicts before the smaller horizons and the first-beat layer are derived
+// from these rows at assembly (atlas_assembly.hpp).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "qwell/atlas/atlas_grid.hpp"
+
+namespace qwell::atlas {
+
+// The analysis of Secs. 4-5 at one grid point, prepared serially (it uses the
+// constants cache, which is not for worker threads): xi_tilde of Eq. (28) and
+// f_esc to 10 digits (certified, printed), the mechanism, and the LPT's
+// first-beat duration (an estimate) where the first-beat maximal energy is read.
+struct PointAnalysis {
+  std::string xi_tilde, f_esc, mechanism;
+  double first_beat_end = -1;
+};
+
+struct AtlasInputs {
+  AtlasSpec spec;
+  std::vector<PointAnalysis> analysis;  // one per grid point, in point order
+};
+
+// The CSV header of a layer's chunk files.
+std::vector<std::string> chunk_fields(Layer layer);
+
+// One chunk's file content. Thread-safe (each run sets its own precision).
+std::string compute_chunk(const AtlasInputs& inputs, const ChunkId& chunk);
+
+// Plain CSV helpers shared by the atlas files (our cells never hold commas).
+std::string csv_line(const std::vector<std::string>& cells);
+std::vector<std::string> split_csv_line(const std::string& line);
+// 11 significant digits (%.11g): byte-identical on every machine (glibc rounds correctly).
+std::string number_text(double x);
+
+}  // namespace qwell::atlas

@@ -1,0 +1,94 @@
+#include "qwell/atlas/chunk_store.hpp"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+#include <system_error>
+
+#include "qwell/atlas/atlas_manifest.hpp"
+
+namespace qwell::atlas {
+
+namespace fs = std::filesystem;
+
+namespace {
+const char* kTemporaryMark = ".qwell-partial-";
+
+std::string read_file(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error("atlas: cannot read " + path.string());
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// Temporary files of killed runs: never results, removed on start.
+void remove_partial_files(const fs::path& folder) {
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator(folder, ec))
+    if (entry.path().filename().string().find(kTemporaryMark) != std::string::npos) fs::remove(entry.path(), ec);
+}
+}  // namespace
+
+void write_atomically(const fs::path& path, const std::string& bytes) {
+  const fs::path temporary =
+      path.parent_path() / ("." + path.filename().string() + kTemporaryMark + std::to_string(getpid()));
+  const int fd = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  if (fd < 0) throw std::runtime_error("atlas: cannot write " + temporary.string() + ": " + std::strerror(errno));
+  std::size_t written = 0;
+  while (written < bytes.size()) {
+    const ssize_t n = ::write(fd, bytes.data() + written, bytes.size() - written);
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      ::close(fd);
+      throw std::runtime_error("atlas: cannot write " + temporary.string() + ": " + std::strerror(errno));
+    }
+    written += static_cast<std::size_t>(n);
+  }
+  if (::fsync(fd) != 0 || ::close(fd) != 0)
+    throw std::runtime_error("atlas: cannot write " + temporary.string() + ": " + std::strerror(errno));
+  fs::rename(temporary, path);
+}
+
+ChunkStore::ChunkStore(fs::path dir, const std::string& manifest, bool resume) : dir_(std::move(dir)) {
+  const fs::path manifest_path = dir_ / "manifest.json";
+  std::error_code ec;
+  const bool exists = fs::exists(dir_, ec);
+  if (exists && !fs::is_directory(dir_, ec)) throw StoreRefused("--out: " + dir_.string() + " is not a folder");
+  bool empty = true;  // ignoring the temporary files of a run killed before its manifest
+  if (exists)
+    for (const auto& entry : fs::directory_iterator(dir_, ec))
+      if (entry.path().filename().string().find(kTemporaryMark) == std::string::npos) empty = false;
+  if (!empty) {
+    if (!resume)
+      throw StoreRefused("--out: " + dir_.string() + " is not empty (add --resume to continue the run in it)");
+    if (!fs::exists(manifest_path))
+      throw StoreRefused("--resume: " + dir_.string() + " has no manifest.json: not an atlas folder");
+    const std::string difference = manifest_difference(read_file(manifest_path), manifest);
+    if (!difference.empty())
+      throw StoreRefused("--resume: " + manifest_path.string() + " is another atlas: " + difference);
+  }
+  fs::create_directories(dir_);
+  remove_partial_files(dir_);
+  if (empty) write_atomically(manifest_path, manifest);  // first: a folder with chunks always has its manifest
+  fs::create_directories(dir_ / "chunks");
+  remove_partial_files(dir_ / "chunks");
+}
+
+bool ChunkStore::has(const std::string& chunk) const { return fs::exists(dir_ / "chunks" / (chunk + ".csv")); }
+
+std::string ChunkStore::read(const std::string& chunk) const { return read_file(dir_ / "chunks" / (chunk + ".csv")); }
+
+void ChunkStore::commit(const std::string& chunk, const std::string& bytes) const {
+  write_atomically(dir_ / "chunks" / (chunk + ".csv"), bytes);
+}
+
+void ChunkStore::write_output(const std::string& file, const std::string& bytes) const {
+  write_atomically(dir_ / file, bytes);
+}
+
+}  // namespace qwell::atlas
