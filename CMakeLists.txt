@@ -64,6 +64,9 @@ add_library(qwell
   src/qwell/dynamics/lohner_enclosure.cpp
   src/qwell/dynamics/certified_escape.cpp
   src/qwell/atlas/chunk_distribution.cpp
+  src/qwell/atlas/phase_ensemble.cpp
+  src/qwell/atlas/escape_set_lines.cpp
+  src/qwell/atlas/box_counting.cpp
   src/qwell/tables/table_layout.cpp
   src/qwell/tables/csv.cpp
   src/qwell/tables/reference_tables.cpp

@@ -90,3 +90,6 @@ add_test(NAME certified_fig14_regenerates_identically
 # escape-scan --certify: the same bytes whatever the thread count.
 add_test(NAME certified_scan_threads_identical
   COMMAND bash -c "a=$($<TARGET_FILE:qwell_cli> escape-scan --Omega 1.1:1.184:2 --f 0.22:0.225:2 --T 60 --certify --threads 1 --quiet) && b=$($<TARGET_FILE:qwell_cli> escape-scan --Omega 1.1:1.184:2 --f 0.22:0.225:2 --T 60 --certify --threads 2 --quiet) && [ \"$a\" = \"$b\" ] && echo \"$a\" | grep -q ',true,escape,'")
+
+# The atlas's statistics: phases, Wilson intervals, quantiles, lines, box counting.
+qwell_test(test_atlas_statistics test_atlas_statistics.cpp)
