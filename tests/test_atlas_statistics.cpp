@@ -125,11 +125,12 @@ std::string column(const std::vector<std::vector<std::string>>& rows, std::size_
 }
 
 // A line on [0, 1] at `levels`, every grid point given, verdict from v(j).
+// Only the levels up to `given` are supplied (default: all).
 template <class Verdict>
-std::string synthetic_line(int levels, Verdict v) {
+std::string synthetic_line(int levels, Verdict v, int given = -1) {
   LineSpec spec{dec("1.1"), dec("0"), dec("1"), dec("300"), levels};
   std::vector<std::pair<ExactDecimal, EscapeResult>> points;
-  for (int k = 0; k <= levels; ++k)
+  for (int k = 0; k <= (given < 0 ? levels : given); ++k)
     for (const ExactDecimal& f : line_level_points(spec, k)) {
       const long long j = std::llround(std::stod(f.text()) * std::ldexp(1.0, levels));
       points.emplace_back(f, run(v(j), 10));
@@ -319,6 +320,13 @@ TEST(BoxCounting, SingleThresholdHasDimensionZero) {
   EXPECT_EQ(column(rows, 11, "boxes"), "1");
   EXPECT_EQ(column(rows, 11, "dimension"), "0.000000");
   EXPECT_EQ(column(rows, 11, "dimension_error"), "0.000000");
+  EXPECT_EQ(column(rows, 11, "fit_levels"), "11");
+  // levels 7..10 missing: shown (their boxes cover the unlocated change widely), not fitted
+  const auto partial = parse_csv(synthetic_line(10, [](long long j) { return j > 377; }, 6));
+  EXPECT_EQ(column(partial, 11, "boxes"), "16");  // the change in (368, 384) (finest units): 16 boxes of level 10
+  EXPECT_EQ(column(partial, 11, "fit_levels"), "7");
+  EXPECT_EQ(column(partial, 11, "dimension"), "0.000000");
+  EXPECT_NE(column(partial, 11, "note").find("incomplete"), std::string::npos);
 }
 
 TEST(BoxCounting, AlternationFillingTheLineHasDimensionOne) {

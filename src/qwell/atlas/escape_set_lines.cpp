@@ -213,11 +213,14 @@ std::string line_summary_csv(const LineSpec& spec,
       median_length = line.span(median, L + 2);
     }
     const long boxes = count_boxes(changes, L, k);
-    counts.push_back({k, boxes});
-    const DimensionFit fit = fit_box_dimension(counts);
     const long expected = (1L << k) + 1;
+    // A level with missing points covers the changes it cannot locate by
+    // wide boxes: it is shown, never fitted.
+    const bool complete = present == expected;
+    if (complete) counts.push_back({k, boxes});
+    const DimensionFit fit = fit_box_dimension(counts);
     std::string note = fit.note;
-    if (present < expected) note += std::string(note.empty() ? "" : "; ") + "incomplete";
+    if (!complete) note += std::string(note.empty() ? "" : "; ") + "incomplete (not fitted)";
     csv += csv_line({spec.Omega.text(), spec.T.text(), spec.f_lo.text(), spec.f_hi.text(), std::to_string(k),
                      line.span(1, k), std::to_string(present), std::to_string(expected), std::to_string(escape),
                      std::to_string(no_escape), std::to_string(unresolved), std::to_string(alternations),

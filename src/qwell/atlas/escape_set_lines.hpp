@@ -19,10 +19,12 @@
 //     meet a verdict change located by ALL the points given (the finest data):
 //     a change between f-consecutive resolved points a < b lies in (a, b);
 //   dimension, dimension_error, fit_levels: the box-counting fit
-//     (box_counting.hpp) of the boxes of levels 0..k, i.e. of this row and
-//     the rows above it; the last row is the estimate from every level;
-//   note: "fewer than 3 levels" and the like, "incomplete" when points of
-//     level <= k are missing.
+//     (box_counting.hpp) of the boxes of the complete levels among 0..k, i.e.
+//     of this row and the rows above it; the last row is the estimate from
+//     every level;
+//   note: "fewer than 3 levels" and the like; "incomplete (not fitted)" when
+//     points of level <= k are missing (a level is complete when all its
+//     2^k + 1 points are given, unresolved ones included).
 // Verdict: escaped with t_escape < T (T = spec.T). Numbers are estimates.
 #pragma once
 
