@@ -69,6 +69,9 @@ add_library(qwell
   src/qwell/atlas/atlas_manifest.cpp
   src/qwell/atlas/atlas_assembly.cpp
   src/qwell/atlas/chunk_store.cpp
+  src/qwell/atlas/phase_ensemble.cpp
+  src/qwell/atlas/escape_set_lines.cpp
+  src/qwell/atlas/box_counting.cpp
   src/qwell/tables/table_layout.cpp
   src/qwell/tables/csv.cpp
   src/qwell/tables/reference_tables.cpp

@@ -94,3 +94,5 @@ add_test(NAME certified_scan_threads_identical
 # The escape atlas (issue 14): layout, manifest, folder rules, thread-count independence.
 qwell_test(test_atlas test_atlas.cpp)
 add_dependencies(test_atlas qwell_cli)
+# The atlas's statistics: phases, Wilson intervals, quantiles, lines, box counting.
+qwell_test(test_atlas_statistics test_atlas_statistics.cpp)
