@@ -60,15 +60,15 @@ TEST(AtlasGrid, ChunksComeInAFixedLayerOrderWithStableNames) {
   AtlasSpec s = small_spec();
   s.ensemble = 4;
   s.lines.Omegas = {dec("1.1"), dec("1.2")};
-  s.lines.levels = 3;
+  s.lines.levels = 3;  // levels 0..3: four chunks per line
   const auto chunks = atlas_chunks(s);
-  ASSERT_EQ(chunks.size(), 3u + 6u + 6u);
+  ASSERT_EQ(chunks.size(), 3u + 6u + 8u);
   EXPECT_EQ(chunk_name(chunks[0]), "escape-00000");
   EXPECT_EQ(chunk_name(chunks[2]), "escape-00002");
   EXPECT_EQ(chunk_name(chunks[3]), "ensemble-00000");
   EXPECT_EQ(chunk_name(chunks[8]), "ensemble-00005");
   EXPECT_EQ(chunk_name(chunks[9]), "lines-00000");
-  EXPECT_EQ(chunk_name(chunks.back()), "lines-00005");
+  EXPECT_EQ(chunk_name(chunks.back()), "lines-00007");
   EXPECT_EQ(atlas_layers(s).size(), 3u);
   EXPECT_EQ(atlas_layers(small_spec()).size(), 1u);
 }
@@ -185,9 +185,9 @@ TEST(AtlasCommand, ThreadCountDoesNotChangeAByte) {
 
 TEST(AtlasCommand, RejectsMalformedOptions) {
   const fs::path dir = fresh_folder("bad");
-  for (const std::string& bad : {"--T 300,100", "--T 100 --Omega 1.2:1.1:3", "--T 100 --ensemble -3",
-                                 "--T 100 --lines 1.1 --line-levels 0", "--T 100 --threads 0"}) {
-    const auto r = qwell::testing::run("atlas --quiet " + bad + " --out " + dir.string());
+  for (const char* bad : {"--T 300,100", "--T 100 --Omega 1.2:1.1:3", "--T 100 --ensemble -3",
+                                 "--T 100 --lines 1.1 --line-levels 99", "--T 100 --lines 1.2,1.1", "--T 100 --threads 0"}) {
+    const auto r = qwell::testing::run(std::string("atlas --quiet ") + bad + " --out " + dir.string());
     EXPECT_EQ(r.exit_code, 2) << bad << "\n" << r.output;
   }
   EXPECT_FALSE(fs::exists(dir));

@@ -70,7 +70,7 @@ atlas::AtlasSpec parse_spec(const AtlasOptions& o) {
     } else {
       std::tie(s.lines.f_lo, s.lines.f_hi) = parse_range(o.line_f, "--line-f");
     }
-    s.lines.levels = static_cast<int>(whole_number(o.line_levels, "--line-levels", 1, 24));
+    s.lines.levels = static_cast<int>(whole_number(o.line_levels, "--line-levels", 0, 20));
     s.lines.T = o.line_T.empty() ? s.largest_horizon() : parse_positive_decimal(o.line_T, "--line-T");
   }
   return s;
@@ -87,7 +87,7 @@ void setup_atlas(CLI::App& app, AtlasOptions& o) {
   app.add_option("--ensemble-T", o.ensemble_T, "horizon of the ensemble runs (default: the smallest --T)");
   app.add_option("--lines", o.lines, "Omega1[,Omega2,...]: lines of fixed Omega refined in f");
   app.add_option("--line-f", o.line_f, "C:D: the f range of the lines (default: the --f range)");
-  app.add_option("--line-levels", o.line_levels, "refinement levels of each line (default 6)");
+  app.add_option("--line-levels", o.line_levels, "finest refinement level of each line: 2^K + 1 points (default 6)");
   app.add_option("--line-T", o.line_T, "horizon of the line runs (default: the largest --T)");
   app.add_option("--out", o.out, "the atlas folder (manifest, chunks, layer CSVs)")->required();
   app.add_flag("--resume", o.resume, "continue the run in --out (its manifest must match)");
@@ -151,9 +151,9 @@ int run_atlas(const AtlasOptions& o) {
 
   const atlas::ChunkReader read = [&](const atlas::ChunkId& c) { return store->read(atlas::chunk_name(c)); };
   for (const auto& [name, content] : atlas::assemble_atlas(spec, read)) store->write_output(name, content);
-  const atlas::AtlasTally tally = atlas::tally_escape_chunks(spec, read);
+  const atlas::AtlasTally tally = atlas::tally_atlas(spec, read);
   if (!o.quiet)
-    std::cerr << fmt::format("atlas: {} points, {} unresolved; {} chunks computed now, {} resumed; {}\n", tally.points,
+    std::cerr << fmt::format("atlas: {} runs, {} unresolved; {} chunks computed now, {} resumed; {}\n", tally.runs,
                              tally.unresolved_runs, pending.size(), chunks.size() - pending.size(), o.out);
   return tally.unresolved_runs == 0 ? kExitOk : kExitCheckFailed;
 }

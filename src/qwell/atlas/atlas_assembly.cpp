@@ -7,6 +7,8 @@
 #include <stdexcept>
 
 #include "qwell/atlas/atlas_layers.hpp"
+#include "qwell/atlas/escape_set_lines.hpp"
+#include "qwell/atlas/phase_ensemble.hpp"
 
 namespace qwell::atlas {
 
@@ -80,15 +82,79 @@ std::string first_beat_csv(const std::vector<Row>& rows) {
   return out;
 }
 
-std::vector<Row> escape_rows(const AtlasSpec& s, const ChunkReader& read) {
+// The rows of every chunk of `layer`, in chunk order; `rows_of(index)` is how many each must have.
+std::vector<Row> layer_rows(const AtlasSpec& s, const ChunkReader& read, Layer layer,
+                            const std::function<std::size_t(std::size_t)>& rows_of) {
   std::vector<Row> rows;
   for (const ChunkId& c : atlas_chunks(s)) {
-    if (c.layer != Layer::escape) continue;
-    auto part = parse_chunk(read(c), chunk_fields(Layer::escape), chunk_name(c));
-    if (part.size() != s.fs.size()) throw std::runtime_error("atlas: chunk " + chunk_name(c) + " has the wrong row count");
+    if (c.layer != layer) continue;
+    auto part = parse_chunk(read(c), chunk_fields(layer), chunk_name(c));
+    if (part.size() != rows_of(c.index)) throw std::runtime_error("atlas: chunk " + chunk_name(c) + " has the wrong row count");
     rows.insert(rows.end(), part.begin(), part.end());
   }
   return rows;
+}
+
+std::vector<Row> escape_rows(const AtlasSpec& s, const ChunkReader& read) {
+  return layer_rows(s, read, Layer::escape, [&](std::size_t) { return s.fs.size(); });
+}
+
+// A run as the statistics read it back: verdict, escape time, class.
+EscapeResult run_of(const Row& r) {
+  EscapeResult e;
+  e.integrator = Integrator::reference;
+  e.escaped = r.at("escaped") == "true";
+  e.t_escape = e.escaped ? to_number(r.at("t_escape")) : 0;
+  e.t_escape_text = r.at("t_escape");
+  e.t_escape_digits = std::atol(r.at("t_escape_digits").c_str());
+  const std::string& c = r.at("class");
+  e.result_class = c == "converged" ? ResultClass::converged : c == "unresolved" ? ResultClass::unresolved : ResultClass::estimate;
+  e.digits_used = std::atol(r.at("digits_used").c_str());
+  return e;
+}
+
+std::string rows_csv(const std::vector<std::string>& fields, const std::vector<Row>& rows) {
+  std::string out = csv_line(fields);
+  for (const Row& r : rows) {
+    std::vector<std::string> cells;
+    for (const auto& k : fields) cells.push_back(r.at(k));
+    out += csv_line(cells);
+  }
+  return out;
+}
+
+// ensemble.csv: one row per grid point, from its samples.
+std::string ensemble_csv(const AtlasSpec& s, const std::vector<Row>& samples) {
+  std::vector<std::string> header{"Omega", "f", "samples"};  // ensemble_fields() starts with T
+  for (const auto& k : ensemble_fields()) header.push_back(k);
+  std::string out = csv_line(header);
+  const auto n = static_cast<std::size_t>(s.ensemble);
+  const double T = to_number(s.ensemble_T.text());
+  for (std::size_t point = 0; point * n < samples.size(); ++point) {
+    std::vector<EscapeResult> runs;
+    for (std::size_t k = 0; k < n; ++k) runs.push_back(run_of(samples[point * n + k]));
+    const Row& first = samples[point * n];
+    std::vector<std::string> cells{first.at("Omega"), first.at("f"), std::to_string(n)};
+    for (auto& v : ensemble_values(summarize_ensemble(runs, T))) cells.push_back(std::move(v));
+    out += csv_line(cells);
+  }
+  return out;
+}
+
+// lines_summary.csv: line_summary_csv per line (its rows name the line's Omega), one header.
+std::string lines_summary_csv(const AtlasSpec& s, const std::vector<Row>& points) {
+  std::string out = csv_line(line_summary_fields());
+  for (std::size_t line = 0; line < s.lines.Omegas.size(); ++line) {
+    const LineSpec spec = line_spec(s, line);
+    std::vector<std::pair<ExactDecimal, EscapeResult>> given;
+    for (const Row& r : points)
+      if (r.at("Omega") == spec.Omega.text()) given.emplace_back(*ExactDecimal::parse(r.at("f")), run_of(r));
+    std::istringstream summary(line_summary_csv(spec, given));
+    std::string row;
+    std::getline(summary, row);  // its header
+    while (std::getline(summary, row)) out += row + "\n";
+  }
+  return out;
 }
 
 }  // namespace
@@ -98,15 +164,29 @@ std::vector<std::pair<std::string, std::string>> assemble_atlas(const AtlasSpec&
   std::vector<std::pair<std::string, std::string>> files;
   files.emplace_back("escape.csv", escape_csv(s, rows));
   files.emplace_back("first_beat.csv", first_beat_csv(rows));
+  if (s.ensemble > 0) {
+    const auto samples = layer_rows(s, read, Layer::ensemble, [&](std::size_t) { return static_cast<std::size_t>(s.ensemble); });
+    files.emplace_back("ensemble.csv", ensemble_csv(s, samples));
+    files.emplace_back("ensemble_samples.csv", rows_csv(chunk_fields(Layer::ensemble), samples));
+  }
+  if (!s.lines.Omegas.empty()) {
+    const auto per_line = static_cast<std::size_t>(s.lines.levels) + 1;
+    const auto points = layer_rows(s, read, Layer::lines, [&](std::size_t i) {
+      return line_level_points(line_spec(s, i / per_line), static_cast<int>(i % per_line)).size();
+    });
+    files.emplace_back("lines.csv", rows_csv(chunk_fields(Layer::lines), points));
+    files.emplace_back("lines_summary.csv", lines_summary_csv(s, points));
+  }
   return files;
 }
 
-AtlasTally tally_escape_chunks(const AtlasSpec& s, const ChunkReader& read) {
+AtlasTally tally_atlas(const AtlasSpec& s, const ChunkReader& read) {
   AtlasTally t;
-  for (const Row& r : escape_rows(s, read)) {
-    ++t.points;
-    t.unresolved_runs += r.at("class") != "converged";
-  }
+  for (const ChunkId& c : atlas_chunks(s))
+    for (const Row& r : parse_chunk(read(c), chunk_fields(c.layer), chunk_name(c))) {
+      ++t.runs;
+      t.unresolved_runs += r.at("class") != "converged";
+    }
   return t;
 }
 

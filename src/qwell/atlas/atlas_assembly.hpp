@@ -9,7 +9,13 @@
 //   first_beat.csv  per grid point: the first-beat maximal energy of the same
 //                   run, xi_tilde(Omega, f) of Eq. (28), their ratio and its
 //                   distance from 1;
-//   ensemble.csv, lines.csv, lines_summary.csv: when those layers are present.
+//   ensemble.csv    per grid point: P(escape before the ensemble T) over the
+//                   phase samples with its Wilson 95 % interval, escape-time
+//                   quantiles, counts by class (phase_ensemble.hpp);
+//   ensemble_samples.csv  the samples themselves (phi, verdict, t_escape, class);
+//   lines.csv       every run of the lines layer (Omega, level, f, verdict);
+//   lines_summary.csv  per line and level: alternations, escape intervals and
+//                   the box-counting dimension fit (escape_set_lines.hpp).
 #pragma once
 
 #include <functional>
@@ -26,10 +32,10 @@ using ChunkReader = std::function<std::string(const ChunkId&)>;
 // (file name, content) for every output file of the spec, in a fixed order.
 std::vector<std::pair<std::string, std::string>> assemble_atlas(const AtlasSpec& spec, const ChunkReader& read);
 
-// Counts over the assembled escape rows, for the command's exit code.
+// Counts over every run of every chunk, for the command's exit code.
 struct AtlasTally {
-  long points = 0, unresolved_runs = 0;
+  long runs = 0, unresolved_runs = 0;
 };
-AtlasTally tally_escape_chunks(const AtlasSpec& spec, const ChunkReader& read);
+AtlasTally tally_atlas(const AtlasSpec& spec, const ChunkReader& read);
 
 }  // namespace qwell::atlas

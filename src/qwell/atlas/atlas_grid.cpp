@@ -16,7 +16,7 @@ std::string layer_name(Layer layer) {
 std::vector<Layer> atlas_layers(const AtlasSpec& spec) {
   std::vector<Layer> layers{Layer::escape};
   if (spec.ensemble > 0) layers.push_back(Layer::ensemble);
-  if (!spec.lines.Omegas.empty() && spec.lines.levels > 0) layers.push_back(Layer::lines);
+  if (!spec.lines.Omegas.empty()) layers.push_back(Layer::lines);
   return layers;
 }
 
@@ -25,8 +25,9 @@ std::vector<ChunkId> atlas_chunks(const AtlasSpec& spec) {
   for (std::size_t i = 0; i < spec.Omegas.size(); ++i) chunks.push_back({Layer::escape, i});
   if (spec.ensemble > 0)
     for (std::size_t i = 0; i < spec.points(); ++i) chunks.push_back({Layer::ensemble, i});
-  if (spec.lines.levels > 0)
-    for (std::size_t i = 0; i < spec.lines.Omegas.size() * static_cast<std::size_t>(spec.lines.levels); ++i)
+  const auto per_line = static_cast<std::size_t>(spec.lines.levels) + 1;  // levels 0 .. levels
+  if (!spec.lines.Omegas.empty())
+    for (std::size_t i = 0; i < spec.lines.Omegas.size() * per_line; ++i)
       chunks.push_back({Layer::lines, i});
   return chunks;
 }

@@ -9,7 +9,7 @@
 //              (it gives the verdict before every T_i, and the first-beat
 //              maximal energy: the first_beat layer shares these runs);
 //   ensemble - one chunk per grid point: its phase ensemble;
-//   lines    - one chunk per (line, level).
+//   lines    - one chunk per (line, level), levels 0 .. finest.
 // The chunk list is a function of the spec alone, in a fixed order, so every
 // MPI rank builds the same list.
 #pragma once
@@ -26,7 +26,7 @@ namespace qwell::atlas {
 struct AtlasLines {
   std::vector<ExactDecimal> Omegas;  // empty: no lines layer
   ExactDecimal f_lo = *ExactDecimal::parse("0.05"), f_hi = *ExactDecimal::parse("0.4");
-  int levels = 0;                    // levels 0 .. levels - 1 of line_level_points
+  int levels = 0;                    // the finest level: levels 0 .. levels of line_level_points
   ExactDecimal T = *ExactDecimal::parse("100");
 };
 

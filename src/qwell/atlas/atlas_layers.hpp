@@ -5,13 +5,18 @@
 // Chunk files are CSV with a header line. Escape chunks hold one reference
 // run per grid point of their Omega column, to the largest horizon; the
 // verdicts before the smaller horizons and the first-beat layer are derived
-// from these rows at assembly (atlas_assembly.hpp).
+// from these rows at assembly (atlas_assembly.hpp). Ensemble chunks hold one
+// reference run per phase sample (phase_ensemble.hpp) of one grid point, to
+// the ensemble horizon; lines chunks one reference run per point that a level
+// adds to a line (escape_set_lines.hpp), to the line horizon. All runs start
+// from rest with the forcing f cos(Omega t + phi) of Eq. (2).
 #pragma once
 
 #include <string>
 #include <vector>
 
 #include "qwell/atlas/atlas_grid.hpp"
+#include "qwell/atlas/escape_set_lines.hpp"
 
 namespace qwell::atlas {
 
@@ -28,6 +33,9 @@ struct AtlasInputs {
   AtlasSpec spec;
   std::vector<PointAnalysis> analysis;  // one per grid point, in point order
 };
+
+// Line `line` of the spec's lines layer (finest level spec.lines.levels).
+LineSpec line_spec(const AtlasSpec& spec, std::size_t line);
 
 // The CSV header of a layer's chunk files.
 std::vector<std::string> chunk_fields(Layer layer);

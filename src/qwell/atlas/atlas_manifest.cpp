@@ -1,4 +1,5 @@
 #include "qwell/atlas/atlas_manifest.hpp"
+#include "qwell/atlas/phase_ensemble.hpp"
 
 #include <map>
 #include <nlohmann/json.hpp>
@@ -23,12 +24,12 @@ std::string atlas_manifest(const AtlasSpec& s, const std::string& qwell_version)
   j["reference"] = {{"tolerance", s.tolerance_text}, {"max_digits", s.max_digits}, {"start", "rest, phase cos, phi 0"}};
   if (s.ensemble > 0)
     j["ensemble"] = {{"samples", s.ensemble}, {"seed", std::to_string(s.seed)}, {"T", s.ensemble_T.text()},
-                     {"phases", "uniform on [0, 2 pi), from (seed, point index, sample index)"}};
+                     {"phases", kPhaseScheme}};
   else
     j["ensemble"] = nullptr;
-  if (!s.lines.Omegas.empty() && s.lines.levels > 0)
+  if (!s.lines.Omegas.empty())
     j["lines"] = {{"Omega", texts(s.lines.Omegas)}, {"f_lo", s.lines.f_lo.text()}, {"f_hi", s.lines.f_hi.text()},
-                  {"levels", s.lines.levels}, {"T", s.lines.T.text()}};
+                  {"finest_level", s.lines.levels}, {"T", s.lines.T.text()}};
   else
     j["lines"] = nullptr;
   auto layers = nlohmann::ordered_json::array();
