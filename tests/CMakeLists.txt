@@ -91,6 +91,12 @@ add_test(NAME certified_fig14_regenerates_identically
 add_test(NAME certified_scan_threads_identical
   COMMAND bash -c "a=$($<TARGET_FILE:qwell_cli> escape-scan --Omega 1.1:1.184:2 --f 0.22:0.225:2 --T 60 --certify --threads 1 --quiet) && b=$($<TARGET_FILE:qwell_cli> escape-scan --Omega 1.1:1.184:2 --f 0.22:0.225:2 --T 60 --certify --threads 2 --quiet) && [ \"$a\" = \"$b\" ] && echo \"$a\" | grep -q ',true,escape,'")
 
+# The escape atlas (issue 14): layout, manifest, folder rules, thread-count independence.
+qwell_test(test_atlas test_atlas.cpp)
+add_dependencies(test_atlas qwell_cli)
+# The atlas's statistics: phases, Wilson intervals, quantiles, lines, box counting.
+qwell_test(test_atlas_statistics test_atlas_statistics.cpp)
+
 # The MPI backend of the chunk queue (-DQWELL_MPI=ON only; label `mpi`, run by scripts/test-mpi.sh).
 if(QWELL_MPI)
   add_executable(mpi_distribution_probe mpi_distribution_probe.cpp)
