@@ -59,3 +59,13 @@ if sys.argv[5]:
           f"worker round trip {100 * round_trip / median:.4f} % per chunk (a chunk holds one or more points)")
 PY
 rm -f "${TMPDIR:-/tmp}/atlas_scaling.$$"
+
+# 3. qwell atlas itself, 1 rank x 1 thread against mpirun -n 2 x 1 thread
+# (ATLAS_GRID to change the grid; one chunk per Omega column), and the bytes compared.
+read -r -a atlas_grid <<< "${ATLAS_GRID:---Omega 1.1:1.18:6 --f 0.2:0.26:4 --T 100}"
+scratch=$(mktemp -d)
+t0=$(now); "$qwell" atlas "${atlas_grid[@]}" --threads 1 --quiet --out "$scratch/one" || [ $? -eq 1 ]; t1=$(now)
+mpirun -n 2 --bind-to none "$qwell" atlas "${atlas_grid[@]}" --threads 1 --quiet --out "$scratch/two" || [ $? -eq 1 ]; t2=$(now)
+same=$(diff -r "$scratch/one" "$scratch/two" > /dev/null && echo "byte-identical" || echo "DIFFERENT")
+python3 -c "one=$t1-$t0; two=$t2-$t1; print(f'atlas (${atlas_grid[*]}): 1 x 1 thread {one:.2f} s, mpirun -n 2 x 1 thread {two:.2f} s: speed-up {one/two:.2f}, efficiency {one/(2*two):.2f}; outputs $same')"
+rm -rf "$scratch"
