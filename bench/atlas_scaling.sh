@@ -31,9 +31,10 @@ for class in $classes; do
 done
 
 # 2. Scaling 1 -> 2 ranks: the probe's chunks of uneven cost (one in 25 is 1000x
-# the lightest; ITERATIONS=3000000 makes a light chunk 5-40 ms, a heavy one ~5 s
-# here), one compute thread per rank; rank 0 also runs the manager thread.
-iterations=${ITERATIONS:-3000000} chunks=${CHUNKS:-100}
+# the lightest: 10 heavy chunks in 200, so the heaviest do not bound the speed-up;
+# ITERATIONS=300000 makes a light chunk ~3-25 ms and a heavy one ~3 s here), one
+# compute thread per rank; rank 0 also runs the manager thread.
+iterations=${ITERATIONS:-300000} chunks=${CHUNKS:-200}
 t0=$(now); "$probe" --threads 1 --chunks "$chunks" --iterations "$iterations" --out /dev/null 2> /dev/null; t1=$(now)
 mpirun -n 2 --bind-to none "$probe" --threads 1 --chunks "$chunks" --iterations "$iterations" --report --out /dev/null \
   2> "${TMPDIR:-/tmp}/atlas_scaling.$$"
@@ -48,15 +49,17 @@ one, two = t1 - t0, t2 - t1
 print(f"probe 1 rank x 1 thread: {one:.3f} s; mpirun -n 2 x 1 thread: {two:.3f} s (whole processes); "
       f"speed-up {one / two:.2f}, efficiency {one / (2 * two):.2f}; inside distribute_chunks {manager['wall_seconds']:.3f} s")
 chunks = manager["chunks"]
-per_chunk = manager["manager_overhead_seconds"] / chunks
+per_message = manager["manager_message_seconds"] / max(manager["manager_messages"], 1)
+idle = manager["manager_overhead_seconds"] - manager["manager_message_seconds"]
 round_trip = worker["wait_seconds"] / max(worker["chunks"], 1)
-print(f"manager thread CPU {manager['manager_overhead_seconds'] * 1e3:.2f} ms for {chunks} chunks "
-      f"({per_chunk * 1e6:.1f} us/chunk); worker round trip per chunk {round_trip * 1e6:.1f} us "
-      f"({worker['chunks']} chunks on rank 1)")
+print(f"manager thread CPU {manager['manager_overhead_seconds'] * 1e3:.1f} ms in all for {chunks} chunks: "
+      f"{per_message * 1e6:.1f} us per message ({manager['manager_messages']} messages), idle polls "
+      f"{idle * 1e3:.1f} ms = {100 * idle / manager['wall_seconds']:.2f} % of one core")
+print(f"worker round trip per chunk {round_trip * 1e6:.1f} us wall ({worker['chunks']} chunks on rank 1)")
 if sys.argv[5]:
     median = float(sys.argv[5])
-    print(f"against the first class's point ({median:.3f} s): manager {100 * per_chunk / median:.4f} %, "
-          f"worker round trip {100 * round_trip / median:.4f} % per chunk (a chunk holds one or more points)")
+    print(f"against the first class's point ({median:.3f} s): manager {100 * per_message / median:.4f} % per chunk, "
+          f"worker round trip {100 * round_trip / median:.4f} % per chunk (an atlas chunk holds a column of points)")
 PY
 rm -f "${TMPDIR:-/tmp}/atlas_scaling.$$"
 

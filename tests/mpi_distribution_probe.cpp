@@ -79,7 +79,8 @@ int main(int argc, char** argv) {
     std::vector<std::string> slots;
     std::size_t commits = 0;
     std::string assembled;
-    double manager_overhead = 0;
+    double manager_overhead = 0, message_seconds = 0;
+    std::size_t messages = 0;
     const auto start = std::chrono::steady_clock::now();
     qwell::atlas::DistributionReport last;
     for (int round = 0; round < rounds; ++round) {
@@ -102,6 +103,8 @@ int main(int argc, char** argv) {
       };
       last = qwell::atlas::distribute_chunks(pending, compute, commit, {threads});
       manager_overhead += last.manager_overhead_seconds;
+      message_seconds += last.manager_message_seconds;
+      messages += last.manager_messages;
       if (manager) {
         for (std::size_t i = 0; i < chunks; ++i)
           if (seen[i] != 1) {
@@ -120,9 +123,10 @@ int main(int argc, char** argv) {
     if (manager || report_workers)
       std::cerr << fmt::format(
           "{{\"backend\":\"{}\",\"manager\":{},\"ranks\":{},\"threads\":{},\"chunks\":{},\"wall_seconds\":{:.6f},"
-          "\"manager_overhead_seconds\":{:.6f},\"wait_seconds\":{:.6f}}}\n",
+          "\"manager_overhead_seconds\":{:.6f},\"manager_message_seconds\":{:.6f},\"manager_messages\":{},"
+          "\"wait_seconds\":{:.6f}}}\n",
           qwell::atlas::distribution_backend(), manager, last.ranks, last.threads, last.chunks_computed, wall,
-          manager_overhead, last.wait_seconds);
+          manager_overhead, message_seconds, messages, last.wait_seconds);
     return 0;
   } catch (const std::exception& e) {
     std::cerr << "probe: error: " << e.what() << "\n";

@@ -34,6 +34,10 @@ struct DistributionReport {
   std::size_t chunks_computed = 0;   // by the whole job
   double manager_overhead_seconds = 0;  // the manager's time spent dispatching, not computing or committing
                                         // (MPI: the manager thread's CPU seconds, idle polls included)
+  // MPI manager only: the part of manager_overhead_seconds spent on messages (CPU
+  // seconds; the rest is idle polling), and how many it handled.
+  double manager_message_seconds = 0;
+  std::size_t manager_messages = 0;
   // MPI workers only: this process's compute threads' wall time between handing in
   // a chunk and receiving the next (round trips to the manager; the first request,
   // which also waits for the manager to start, not counted), summed over threads.

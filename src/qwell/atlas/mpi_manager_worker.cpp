@@ -120,6 +120,7 @@ DistributionReport run_manager(const std::vector<std::size_t>& pending, const Ch
       };
       long delay = 2;
       for (;;) {
+        const double poll_started = thread_cpu_seconds();
         if (auto arrived = mpi::try_receive(tag)) {
           const auto [source, message] = std::move(*arrived);
           const auto s = static_cast<std::size_t>(source);
@@ -142,6 +143,8 @@ DistributionReport run_manager(const std::vector<std::size_t>& pending, const Ch
             ++finished[s];
             mpi::send(source, tag, mpi::Message{mpi::Kind::no_more, 0, 0, {}});
           }
+          report.manager_message_seconds += thread_cpu_seconds() - poll_started;
+          ++report.manager_messages;
           delay = 2;
           continue;
         }
@@ -161,6 +164,7 @@ DistributionReport run_manager(const std::vector<std::size_t>& pending, const Ch
       }
       // Everything the manager thread did but commit: messages, the queue, idle polls.
       report.manager_overhead_seconds = thread_cpu_seconds() - cpu_at_start - committing;
+      report.manager_message_seconds -= committing;
     }
   }
   report.chunks_computed = committed.load();
