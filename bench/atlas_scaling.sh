@@ -12,6 +12,8 @@ classes=${2:-early no-escape-300}
 qwell=$build/qwell probe=$build/tests/mpi_distribution_probe
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_btl_vader_single_copy_mechanism=none
 now() { date +%s.%N; }
+repeats=${REPEATS:-3}  # 1 -> 2 rank comparisons: best of this many, alternating (the load varies)
+best() { python3 -c "import sys; print(min(map(float, sys.argv[1:])))" "$@"; }
 echo "load: $(cut -d' ' -f1-3 /proc/loadavg), $(nproc) cores"
 
 # 1. Points per second per core, per class (one point, one thread, whole process).
@@ -35,18 +37,23 @@ done
 # ITERATIONS=300000 makes a light chunk ~3-25 ms and a heavy one ~3 s here), one
 # compute thread per rank; rank 0 also runs the manager thread.
 iterations=${ITERATIONS:-300000} chunks=${CHUNKS:-200}
-t0=$(now); "$probe" --threads 1 --chunks "$chunks" --iterations "$iterations" --out /dev/null 2> /dev/null; t1=$(now)
-mpirun -n 2 --bind-to none "$probe" --threads 1 --chunks "$chunks" --iterations "$iterations" --report --out /dev/null \
-  2> "${TMPDIR:-/tmp}/atlas_scaling.$$"
-t2=$(now)
-python3 - "$t0" "$t1" "$t2" "${TMPDIR:-/tmp}/atlas_scaling.$$" "$median_point" <<'PY'
+ones=() twos=()
+for _ in $(seq "$repeats"); do
+  t0=$(now); "$probe" --threads 1 --chunks "$chunks" --iterations "$iterations" --out /dev/null 2> /dev/null; t1=$(now)
+  mpirun -n 2 --bind-to none "$probe" --threads 1 --chunks "$chunks" --iterations "$iterations" --report --out /dev/null \
+    2> "${TMPDIR:-/tmp}/atlas_scaling.$$"
+  t2=$(now)
+  ones+=("$(python3 -c "print($t1-$t0)")") twos+=("$(python3 -c "print($t2-$t1)")")
+done
+python3 - 0 "$(best "${ones[@]}")" "$(python3 -c "print($(best "${ones[@]}")+$(best "${twos[@]}"))")" \
+  "${TMPDIR:-/tmp}/atlas_scaling.$$" "$median_point" <<'PY'
 import json, sys
 t0, t1, t2 = map(float, sys.argv[1:4])
 reports = [json.loads(l) for l in open(sys.argv[4]) if l.startswith("{")]
 manager = next(r for r in reports if r["manager"])
 worker = next(r for r in reports if not r["manager"])
 one, two = t1 - t0, t2 - t1
-print(f"probe 1 rank x 1 thread: {one:.3f} s; mpirun -n 2 x 1 thread: {two:.3f} s (whole processes); "
+print(f"probe, best of repeats: 1 rank x 1 thread: {one:.3f} s; mpirun -n 2 x 1 thread: {two:.3f} s (whole processes); "
       f"speed-up {one / two:.2f}, efficiency {one / (2 * two):.2f}; inside distribute_chunks {manager['wall_seconds']:.3f} s")
 chunks = manager["chunks"]
 per_message = manager["manager_message_seconds"] / max(manager["manager_messages"], 1)
@@ -65,10 +72,15 @@ rm -f "${TMPDIR:-/tmp}/atlas_scaling.$$"
 
 # 3. qwell atlas itself, 1 rank x 1 thread against mpirun -n 2 x 1 thread
 # (ATLAS_GRID to change the grid; one chunk per Omega column), and the bytes compared.
-read -r -a atlas_grid <<< "${ATLAS_GRID:---Omega 1.1:1.18:6 --f 0.2:0.26:4 --T 100}"
+read -r -a atlas_grid <<< "${ATLAS_GRID:---Omega 1.1:1.17:8 --f 0.18:0.26:5 --T 300}"
 scratch=$(mktemp -d)
-t0=$(now); "$qwell" atlas "${atlas_grid[@]}" --threads 1 --quiet --out "$scratch/one" || [ $? -eq 1 ]; t1=$(now)
-mpirun -n 2 --bind-to none "$qwell" atlas "${atlas_grid[@]}" --threads 1 --quiet --out "$scratch/two" || [ $? -eq 1 ]; t2=$(now)
+ones=() twos=()
+for _ in $(seq "$repeats"); do
+  rm -rf "$scratch/one" "$scratch/two"
+  t0=$(now); "$qwell" atlas "${atlas_grid[@]}" --threads 1 --quiet --out "$scratch/one" || [ $? -eq 1 ]; t1=$(now)
+  mpirun -n 2 --bind-to none "$qwell" atlas "${atlas_grid[@]}" --threads 1 --quiet --out "$scratch/two" || [ $? -eq 1 ]; t2=$(now)
+  ones+=("$(python3 -c "print($t1-$t0)")") twos+=("$(python3 -c "print($t2-$t1)")")
+done
 same=$(diff -r "$scratch/one" "$scratch/two" > /dev/null && echo "byte-identical" || echo "DIFFERENT")
-python3 -c "one=$t1-$t0; two=$t2-$t1; print(f'atlas (${atlas_grid[*]}): 1 x 1 thread {one:.2f} s, mpirun -n 2 x 1 thread {two:.2f} s: speed-up {one/two:.2f}, efficiency {one/(2*two):.2f}; outputs $same')"
+python3 -c "one=$(best "${ones[@]}"); two=$(best "${twos[@]}"); print(f'atlas, best of $repeats (${atlas_grid[*]}): 1 x 1 thread {one:.2f} s, mpirun -n 2 x 1 thread {two:.2f} s: speed-up {one/two:.2f}, efficiency {one/(2*two):.2f}; outputs $same')"
 rm -rf "$scratch"
