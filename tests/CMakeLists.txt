@@ -96,3 +96,8 @@ qwell_test(test_atlas test_atlas.cpp)
 add_dependencies(test_atlas qwell_cli)
 # The atlas's statistics: phases, Wilson intervals, quantiles, lines, box counting.
 qwell_test(test_atlas_statistics test_atlas_statistics.cpp)
+# Kill -9 after some chunks, --resume: byte-identical to an uninterrupted run, finished chunks kept.
+add_test(NAME atlas_kill_and_resume COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/atlas_resume.sh $<TARGET_FILE:qwell_cli>)
+# A few committed atlas chunks, deleted from a copy and recomputed by scripts/atlas-tables.sh: same bytes.
+add_test(NAME atlas_tables_subset
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/atlas_tables_subset.sh $<TARGET_FILE:qwell_cli> ${PROJECT_SOURCE_DIR})
