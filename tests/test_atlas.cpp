@@ -155,6 +155,43 @@ TEST(AtlasAssembly, HorizonVerdictsFollowFromOneRunAndNeverGuess) {
   EXPECT_NE(files[1].second.find("1.1,0.2,20,0.5,0.5,1,0,"), std::string::npos) << files[1].second;
 }
 
+// Chunks committed in opposite orders (as threads or ranks may finish them) assemble to the same bytes.
+TEST(AtlasAssembly, CommitOrderDoesNotChangeAByte) {
+  AtlasInputs in;
+  in.spec = small_spec();
+  in.spec.Omegas = {dec("1.1"), dec("1.2")};
+  in.spec.fs = {dec("0.25")};
+  in.spec.horizons = {dec("15"), dec("20")};
+  in.spec.ensemble = 2;
+  in.spec.ensemble_T = dec("15");
+  in.spec.lines.Omegas = {dec("1.1")};
+  in.spec.lines.f_lo = dec("0.24");
+  in.spec.lines.f_hi = dec("0.26");
+  in.spec.lines.levels = 1;
+  in.spec.lines.T = dec("15");
+  in.analysis.assign(in.spec.points(), PointAnalysis{"0.5", "0.2", "MMpi", -1});
+  const auto chunks = atlas_chunks(in.spec);
+  std::vector<std::string> bytes;
+  for (const auto& c : chunks) bytes.push_back(compute_chunk(in, c));
+  const fs::path forward = fresh_folder("forward"), backward = fresh_folder("backward");
+  const std::string manifest = atlas_manifest(in.spec, "0.1.0");
+  ChunkStore a(forward, manifest, false), b(backward, manifest, false);
+  for (std::size_t i = 0; i < chunks.size(); ++i) {
+    a.commit(chunk_name(chunks[i]), bytes[i]);
+    b.commit(chunk_name(chunks[chunks.size() - 1 - i]), bytes[chunks.size() - 1 - i]);
+  }
+  const auto files_a = assemble_atlas(in.spec, [&](const ChunkId& c) { return a.read(chunk_name(c)); });
+  const auto files_b = assemble_atlas(in.spec, [&](const ChunkId& c) { return b.read(chunk_name(c)); });
+  EXPECT_EQ(files_a, files_b);
+  ASSERT_EQ(files_a.size(), 6u);  // escape, first_beat, ensemble, ensemble_samples, lines, lines_summary
+  EXPECT_EQ(files_a[2].first, "ensemble.csv");
+  EXPECT_EQ(files_a[5].first, "lines_summary.csv");
+  // Recomputing a chunk gives its bytes again (compute is pure).
+  EXPECT_EQ(compute_chunk(in, chunks[1]), bytes[1]);
+  fs::remove_all(forward);
+  fs::remove_all(backward);
+}
+
 // The command: the same folder bytes with 1 and 2 threads, and usable-input rules.
 TEST(AtlasCommand, ThreadCountDoesNotChangeAByte) {
   const fs::path one = fresh_folder("one"), two = fresh_folder("two");
