@@ -13,7 +13,7 @@ trap 'rm -rf "$work"' EXIT
 cp -r "$source_dir/tables/atlas" "$work/atlas"
 rm -f "$work/atlas/README.md"
 # Cheap chunks: an Omega column with early escapes, one point's phase ensemble, two line levels.
-chunks=(escape-00010 ensemble-00170 lines-00000 lines-00008)
+chunks=(escape-00010 ensemble-00170 lines-00000 lines-00001)
 for c in "${chunks[@]}"; do
   [ -f "$work/atlas/chunks/$c.csv" ] || { echo "FAIL: tables/atlas/chunks/$c.csv is not committed"; exit 1; }
   rm "$work/atlas/chunks/$c.csv"
