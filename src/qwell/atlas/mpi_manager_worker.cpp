@@ -36,8 +36,9 @@ double thread_cpu_seconds() {
 // has no blocking receive that does not spin a core.) Workers do not ask ahead:
 // with costs 1000x apart, a thread holding a second heavy chunk while the others
 // go idle at the end costs a heavy chunk's time, far more than the round trips it
-// hides (tried: with one chunk of look-ahead, the probe's two heavy chunks 72 and
-// 75 went to one rank, and 2 ranks took longer than 1).
+// hides (tried once, under load: with one chunk of look-ahead, 2 ranks took longer
+// than 1 on the probe's 100 chunks, two of whose three heavy ones, 72 and 75, are
+// near neighbours).
 constexpr long kMaxIdleMicroseconds = 2000;
 
 unsigned compute_threads(const DistributionOptions& options) {
