@@ -98,3 +98,33 @@ add_test(NAME certified_fig15_rows_regenerate_identically
   COMMAND bash -c "table=${PROJECT_SOURCE_DIR}/tables/certified/fig15_T300.csv && diff <($<TARGET_FILE:qwell_cli> escape-scan --quiet --Omega 1.13:1.13:1 --f 0.215:0.22:2 --T 300 --certify --threads 2) <(head -1 $table && grep -E '^1[.]13,0[.](215|22),' $table)")
 qwell_test(test_check_first_pass test_check_first_pass.cpp)
 add_dependencies(test_check_first_pass qwell_cli)
+
+# The escape atlas (issue 14): layout, manifest, folder rules, thread-count independence.
+qwell_test(test_atlas test_atlas.cpp)
+add_dependencies(test_atlas qwell_cli)
+# The atlas's statistics: phases, Wilson intervals, quantiles, lines, box counting.
+qwell_test(test_atlas_statistics test_atlas_statistics.cpp)
+# Kill -9 after some chunks, --resume: byte-identical to an uninterrupted run, finished chunks kept.
+add_test(NAME atlas_kill_and_resume COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/atlas_resume.sh $<TARGET_FILE:qwell_cli>)
+# A few committed atlas chunks, deleted from a copy and recomputed by scripts/atlas-tables.sh: same bytes.
+add_test(NAME atlas_tables_subset
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/atlas_tables_subset.sh $<TARGET_FILE:qwell_cli> ${PROJECT_SOURCE_DIR})
+
+# The MPI backend of the chunk queue (-DQWELL_MPI=ON only; label `mpi`, run by scripts/test-mpi.sh).
+if(QWELL_MPI)
+  add_executable(mpi_distribution_probe mpi_distribution_probe.cpp)
+  target_link_libraries(mpi_distribution_probe PRIVATE qwell::qwell CLI11::CLI11 fmt::fmt)
+  target_compile_options(mpi_distribution_probe PRIVATE ${QWELL_WARNINGS})
+  foreach(scenario bytes_identical worker_throws manager_throws manager_exits_early rank_killed)
+    add_test(NAME mpi_probe_${scenario}
+      COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpi_distribution.sh ${scenario} $<TARGET_FILE:mpi_distribution_probe>)
+    set_tests_properties(mpi_probe_${scenario} PROPERTIES LABELS mpi TIMEOUT 120)
+  endforeach()
+endif()
+if(QWELL_MPI)
+  foreach(scenario bytes_identical rank_killed refused)
+    add_test(NAME mpi_atlas_${scenario}
+      COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpi_atlas.sh ${scenario} $<TARGET_FILE:qwell_cli>)
+    set_tests_properties(mpi_atlas_${scenario} PROPERTIES LABELS mpi TIMEOUT 300)
+  endforeach()
+endif()
