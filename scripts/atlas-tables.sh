@@ -12,6 +12,6 @@ out=${2:-$here/tables/atlas}
 # Around (Omega*, f*) = (1.1362, 0.2217): the grid, a phase ensemble per point,
 # and two lines of fixed Omega through the SM region.
 args=(--Omega 1.05:1.25:11 --f 0.15:0.3:16 --T 100,300
-      --ensemble 8 --seed 14 --ensemble-T 100
-      --lines 1.13,1.15 --line-f 0.18:0.26 --line-levels 5 --line-T 300)
+      --ensemble 16 --seed 14 --ensemble-T 100
+      --lines 1.13,1.15 --line-f 0.18:0.26 --line-levels 7 --line-T 300)
 "$qwell" atlas "${args[@]}" --out "$out" --resume ${QWELL_ATLAS_THREADS:+--threads $QWELL_ATLAS_THREADS} "${@:3}"
