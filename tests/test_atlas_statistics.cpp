@@ -321,6 +321,9 @@ TEST(BoxCounting, SingleThresholdHasDimensionZero) {
   EXPECT_EQ(column(rows, 11, "dimension"), "0.000000");
   EXPECT_EQ(column(rows, 11, "dimension_error"), "0.000000");
   EXPECT_EQ(column(rows, 11, "fit_levels"), "11");
+  EXPECT_EQ(column(rows, 11, "local_dimension"), "0.000000");
+  EXPECT_EQ(column(rows, 1, "local_dimension"), "");        // level 0 alone: no slope
+  EXPECT_EQ(column(rows, 2, "local_dimension_error"), "");  // levels 0, 1: no error
   // levels 7..10 missing: shown (their boxes cover the unlocated change widely), not fitted
   const auto partial = parse_csv(synthetic_line(10, [](long long j) { return j > 377; }, 6));
   EXPECT_EQ(column(partial, 11, "boxes"), "16");  // the change in (368, 384) (finest units): 16 boxes of level 10
@@ -333,6 +336,7 @@ TEST(BoxCounting, AlternationFillingTheLineHasDimensionOne) {
   const auto rows = parse_csv(synthetic_line(10, [](long long j) { return j % 2 == 1; }));
   EXPECT_EQ(column(rows, 11, "boxes"), "1024");
   EXPECT_NEAR(std::stod(column(rows, 11, "dimension")), 1.0, 1e-6);
+  EXPECT_NEAR(std::stod(column(rows, 11, "local_dimension")), 1.0, 1e-6);
 }
 
 TEST(BoxCounting, CantorSetHasItsDimension) {

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstddef>
+#include <iterator>
 #include <stdexcept>
 
 #include <boost/multiprecision/cpp_int.hpp>
@@ -138,6 +140,7 @@ std::vector<std::string> line_summary_fields() {
           "median_interval",  "max_interval",
           "boxes",        "dimension",
           "dimension_error",  "fit_levels",
+          "local_dimension",  "local_dimension_error",
           "note"};
 }
 
@@ -219,13 +222,18 @@ std::string line_summary_csv(const LineSpec& spec,
     const bool complete = present == expected;
     if (complete) counts.push_back({k, boxes});
     const DimensionFit fit = fit_box_dimension(counts);
+    // The slope over the finest three complete levels: a scaling regime shows
+    // as a local slope that settles; the all-level fit carries the coarse levels.
+    const DimensionFit local = fit_box_dimension(
+        std::vector<BoxCount>(counts.end() - std::min<std::ptrdiff_t>(3, std::ssize(counts)), counts.end()));
     std::string note = fit.note;
     if (!complete) note += std::string(note.empty() ? "" : "; ") + "incomplete (not fitted)";
     csv += csv_line({spec.Omega.text(), spec.T.text(), spec.f_lo.text(), spec.f_hi.text(), std::to_string(k),
                      line.span(1, k), std::to_string(present), std::to_string(expected), std::to_string(escape),
                      std::to_string(no_escape), std::to_string(unresolved), std::to_string(alternations),
                      std::to_string(lengths.size()), min_length, median_length, max_length, std::to_string(boxes),
-                     fixed6(fit.slope), fixed6(fit.slope_error), std::to_string(fit.levels_used), note});
+                     fixed6(fit.slope), fixed6(fit.slope_error), std::to_string(fit.levels_used),
+                     fixed6(local.slope), fixed6(local.slope_error), note});
   }
   return csv;
 }

@@ -22,6 +22,9 @@
 //     (box_counting.hpp) of the boxes of the complete levels among 0..k, i.e.
 //     of this row and the rows above it; the last row is the estimate from
 //     every level;
+//   local_dimension, local_dimension_error: the same fit over the finest
+//     three complete levels <= k only (empty below three, or with a level
+//     without change among them), which settles where the set scales;
 //   note: "fewer than 3 levels" and the like; "incomplete (not fitted)" when
 //     points of level <= k are missing (a level is complete when all its
 //     2^k + 1 points are given, unresolved ones included).
