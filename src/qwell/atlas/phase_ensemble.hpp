@@ -17,6 +17,8 @@
 // the same on every platform, thread and rank, and a prefix of a longer
 // ensemble is the shorter one. With D = 15 two of 10^4 draws coincide with
 // probability about 10^-8.
+// Ensembles over perturbed initial states (q0 = eps u) are not offered:
+// EscapeProblem starts from rest and has no start state to perturb.
 #pragma once
 
 #include <cstddef>
