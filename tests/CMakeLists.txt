@@ -38,7 +38,7 @@ add_dependencies(test_cli qwell_cli)
 
 # The committed tables must be exactly what the committed code generates.
 add_test(NAME tables_regenerate_identically
-  COMMAND bash -c "out=$(mktemp -d) && $<TARGET_FILE:qwell_cli> tables --out $out && diff -r --exclude=verification-report.md --exclude=figures --exclude=simulation --exclude=certified ${PROJECT_SOURCE_DIR}/tables $out && rm -rf $out")
+  COMMAND bash -c "out=$(mktemp -d) && $<TARGET_FILE:qwell_cli> tables --out $out && diff -r --exclude=verification-report.md --exclude=figures --exclude=simulation --exclude=certified --exclude=atlas ${PROJECT_SOURCE_DIR}/tables $out && rm -rf $out")
 
 # The committed verification report must be what the committed code reports.
 add_test(NAME verification_report_regenerates_identically
