@@ -7,11 +7,7 @@
 #   mpi_atlas.sh refused QWELL           a folder the manager refuses (exit 2): the waiting workers are released
 set -uo pipefail
 scenario=$1 qwell=$2
-export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_btl_vader_single_copy_mechanism=none
-export OMPI_MCA_hwloc_base_binding_policy=none OMPI_MCA_rmaps_base_oversubscribe=1
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-fail() { echo "FAIL ($scenario): $*"; for f in "$work"/*.err; do [ -f "$f" ] && { echo "--- $f"; cat "$f"; }; done; exit 1; }
+. "$(dirname "${BASH_SOURCE[0]}")/mpi_test_env.sh"
 
 case $scenario in
   bytes_identical)

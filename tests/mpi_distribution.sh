@@ -5,14 +5,7 @@
 # Every mpirun is bounded by `timeout`: a hang fails the test (exit 124).
 set -uo pipefail
 scenario=$1 probe=$2
-# OpenMPI refuses root without these (CI runs as root); vader's single-copy (CMA)
-# needs ptrace rights that containers often lack.
-export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_btl_vader_single_copy_mechanism=none
-# The tests run beside others: no binding, so ranks may share cores.
-export OMPI_MCA_hwloc_base_binding_policy=none OMPI_MCA_rmaps_base_oversubscribe=1
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-fail() { echo "FAIL ($scenario): $*"; for f in "$work"/*.err; do [ -f "$f" ] && { echo "--- $f"; cat "$f"; }; done; exit 1; }
+. "$(dirname "${BASH_SOURCE[0]}")/mpi_test_env.sh"
 ranks() { local n=$1; shift; timeout 90 mpirun -n "$n" --oversubscribe "$probe" "$@"; }
 
 case $scenario in

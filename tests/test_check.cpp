@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "run_command.hpp"
+#include "scratch_folder.hpp"
 
 using qwell::testing::CommandResult;
 using qwell::testing::run;
@@ -72,20 +73,11 @@ std::string join(const std::vector<std::string>& lines) {
 
 class CheckFiles : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = std::filesystem::temp_directory_path() / ("qwell-check-" + std::to_string(::getpid()));
-    std::filesystem::create_directories(dir_);
-  }
-  void TearDown() override { std::filesystem::remove_all(dir_); }
-  std::string write(const std::string& name, const std::string& content) {
-    const auto p = dir_ / name;
-    std::ofstream(p) << content;
-    return p.string();
-  }
+  std::string write(const std::string& name, const std::string& content) { return dir_.write(name, content); }
   static std::string table(const std::string& name) {
     return read(std::filesystem::path(QWELL_SOURCE_DIR) / "tables" / (name + ".csv"));
   }
-  std::filesystem::path dir_;
+  qwell::testing::ScratchFolder dir_{"qwell-check"};
 };
 
 }  // namespace

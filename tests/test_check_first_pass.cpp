@@ -22,6 +22,7 @@
 #include "qwell/precision/working_precision.hpp"
 #include "random_precision.hpp"
 #include "run_command.hpp"
+#include "scratch_folder.hpp"
 
 namespace {
 
@@ -80,16 +81,7 @@ long leading_exponent(const std::string& value) { return qwell::ExactDecimal::pa
 
 class FirstPass : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = std::filesystem::temp_directory_path() / ("qwell-first-pass-" + std::to_string(::getpid()));
-    std::filesystem::create_directories(dir_);
-  }
-  void TearDown() override { std::filesystem::remove_all(dir_); }
-  std::string write(const std::string& name, const std::string& content) {
-    const auto p = dir_ / name;
-    std::ofstream(p) << content;
-    return p.string();
-  }
+  std::string write(const std::string& name, const std::string& content) { return dir_.write(name, content); }
   // Every format, with and without the first pass: identical bytes and exit codes.
   void expect_identical(const std::string& file, const std::string& tolerance) {
     for (const char* format : {"text", "json", "junit"}) {
@@ -101,7 +93,7 @@ class FirstPass : public ::testing::Test {
       EXPECT_FALSE(on.output.empty()) << args;
     }
   }
-  std::filesystem::path dir_;
+  qwell::testing::ScratchFolder dir_{"qwell-first-pass"};
 };
 
 // Rows of xi_tilde from the committed frequency response: right to 15 digits,

@@ -101,12 +101,6 @@ EscapeResult escape_point(const EscapeProblem& problem, const DynamicsSettings& 
   return {};
 }
 
-std::string number_text(double x) {
-  char buffer[40];
-  std::snprintf(buffer, sizeof buffer, "%.11g", x);
-  return buffer;
-}
-
 std::vector<std::string> escape_fields() {
   return {"Omega",    "f",       "T",           "phase",      "escaped",      "t_escape",          "t_escape_digits",
           "max_abs_q", "max_energy", "first_beat_max_energy", "class", "digits_used", "variational_growth",

@@ -13,6 +13,7 @@
 #include "qwell/dynamics/escape_run.hpp"
 #include "qwell/dynamics/reference_run.hpp"
 #include "qwell/model/well_parameters.hpp"
+#include "qwell/tables/csv.hpp"
 
 namespace qwell::cli {
 
@@ -48,8 +49,6 @@ EscapeResult escape_point(const EscapeProblem& problem, const DynamicsSettings& 
 // The JSON fields of `escape`, in order, and one point's values as text.
 std::vector<std::string> escape_fields();
 std::vector<std::string> escape_values(const EscapeProblem& problem, const EscapeResult& r, const AnalysisColumns& a);
-// 11 significant digits, as a plain decimal; byte-identical on every machine.
-std::string number_text(double x);
 
 // --certify: the names of the certified columns, in order (a fixed list: a
 // header never depends on the data).

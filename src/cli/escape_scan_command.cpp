@@ -14,6 +14,7 @@
 
 #include "common.hpp"
 #include "qwell/precision/working_precision.hpp"
+#include "qwell/tables/csv.hpp"
 
 namespace qwell::cli {
 
@@ -79,21 +80,6 @@ Shard parse_shard(const std::string& text) {
   if (s.index < 1 || s.count < 1 || s.index > s.count)
     throw UsageError("--shard: expected K/N with 1 <= K <= N, got '" + text + "'");
   return s;
-}
-
-// RFC 4180: a cell holding a comma or a quote is quoted (the certified
-// enclosures "[a, b]"); no other cell is, so the uncertified tables are plain.
-std::string csv_cell(const std::string& cell) {
-  if (cell.find_first_of(",\"") == std::string::npos) return cell;
-  std::string quoted = "\"";
-  for (char c : cell) quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return quoted + "\"";
-}
-
-std::string csv_line(const std::vector<std::string>& cells) {
-  std::string line;
-  for (std::size_t i = 0; i < cells.size(); ++i) line += (i ? "," : "") + csv_cell(cells[i]);
-  return line + "\n";
 }
 
 // --certify: the certified verdict of a point ("escape", "no-escape", "undecided").

@@ -9,12 +9,6 @@
 
 namespace qwell::atlas {
 
-std::string csv_line(const std::vector<std::string>& cells) {
-  std::string line;
-  for (std::size_t i = 0; i < cells.size(); ++i) line += (i ? "," : "") + cells[i];
-  return line + "\n";
-}
-
 std::vector<std::string> split_csv_line(const std::string& line) {
   std::vector<std::string> cells;
   std::size_t start = 0;
@@ -24,12 +18,6 @@ std::vector<std::string> split_csv_line(const std::string& line) {
     if (comma == std::string::npos) return cells;
     start = comma + 1;
   }
-}
-
-std::string number_text(double x) {
-  char buffer[40];
-  std::snprintf(buffer, sizeof buffer, "%.11g", x);
-  return buffer;
 }
 
 namespace {

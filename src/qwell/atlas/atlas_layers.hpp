@@ -17,6 +17,7 @@
 
 #include "qwell/atlas/atlas_grid.hpp"
 #include "qwell/atlas/escape_set_lines.hpp"
+#include "qwell/tables/csv.hpp"
 
 namespace qwell::atlas {
 
@@ -43,10 +44,7 @@ std::vector<std::string> chunk_fields(Layer layer);
 // One chunk's file content. Thread-safe (each run sets its own precision).
 std::string compute_chunk(const AtlasInputs& inputs, const ChunkId& chunk);
 
-// Plain CSV helpers shared by the atlas files (our cells never hold commas).
-std::string csv_line(const std::vector<std::string>& cells);
+// Splits a line of an atlas file (written with csv_line; no atlas cell holds a comma).
 std::vector<std::string> split_csv_line(const std::string& line);
-// 11 significant digits (%.11g): byte-identical on every machine (glibc rounds correctly).
-std::string number_text(double x);
 
 }  // namespace qwell::atlas

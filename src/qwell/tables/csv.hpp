@@ -10,5 +10,8 @@ namespace qwell {
 std::string csv_field(const std::string& s);
 // A record: the fields quoted as needed, comma-separated, newline-terminated.
 std::string csv_line(const std::vector<std::string>& cells);
+// A double result as a cell: 11 significant digits (%.11g), byte-identical on
+// every machine (glibc prints correctly rounded decimals).
+std::string number_text(double x);
 
 }  // namespace qwell
