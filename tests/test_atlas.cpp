@@ -223,11 +223,19 @@ TEST(AtlasCommand, ThreadCountDoesNotChangeAByte) {
 TEST(AtlasCommand, RejectsMalformedOptions) {
   const fs::path dir = fresh_folder("bad");
   for (const char* bad : {"--T 300,100", "--T 100 --Omega 1.2:1.1:3", "--T 100 --ensemble -3",
-                                 "--T 100 --lines 1.1 --line-levels 99", "--T 100 --lines 1.2,1.1", "--T 100 --threads 0"}) {
+                                 "--T 100 --lines 1.1 --line-levels 99", "--T 100 --lines 1.2,1.1", "--T 100 --threads 0",
+                                 "--T 100,1e9", "--T 100 --ensemble 2 --ensemble-T 100001"}) {
     const auto r = qwell::testing::run(std::string("atlas --quiet ") + bad + " --out " + dir.string());
     EXPECT_EQ(r.exit_code, 2) << bad << "\n" << r.output;
   }
   EXPECT_FALSE(fs::exists(dir));
+}
+
+// An --out that cannot be created is the user's input (exit 2, naming it), not an internal error.
+TEST(AtlasCommand, RefusesAnOutFolderItCannotCreate) {
+  const auto r = qwell::testing::run("atlas --quiet --T 10 --Omega 1.1:1.1:1 --f 0.2:0.2:1 --out /proc/qwell-atlas/out");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("--out: cannot create the folder /proc/qwell-atlas/out"), std::string::npos) << r.output;
 }
 
 }  // namespace qwell::atlas

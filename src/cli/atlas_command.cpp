@@ -55,10 +55,11 @@ atlas::AtlasSpec parse_spec(const AtlasOptions& o) {
   std::string error;
   s.horizons = atlas::parse_horizons(o.T, error);
   if (s.horizons.empty()) throw UsageError("--T: " + error);
+  for (const ExactDecimal& T : s.horizons) parse_horizon(T.text(), "--T");
   s.max_digits = parse_digits(o.max_digits, "--max-digits");
   s.ensemble = whole_number(o.ensemble, "--ensemble", 0, 1000000);
   s.seed = static_cast<std::uint64_t>(whole_number(o.seed, "--seed", 0, 999999999999999999L));
-  s.ensemble_T = o.ensemble_T.empty() ? s.horizons.front() : parse_positive_decimal(o.ensemble_T, "--ensemble-T");
+  s.ensemble_T = o.ensemble_T.empty() ? s.horizons.front() : parse_horizon(o.ensemble_T, "--ensemble-T");
   if (!o.lines.empty()) {
     std::string lines_error;
     s.lines.Omegas = atlas::parse_horizons(o.lines, lines_error);
@@ -71,7 +72,7 @@ atlas::AtlasSpec parse_spec(const AtlasOptions& o) {
       std::tie(s.lines.f_lo, s.lines.f_hi) = parse_range(o.line_f, "--line-f");
     }
     s.lines.levels = static_cast<int>(whole_number(o.line_levels, "--line-levels", 0, 20));
-    s.lines.T = o.line_T.empty() ? s.largest_horizon() : parse_positive_decimal(o.line_T, "--line-T");
+    s.lines.T = o.line_T.empty() ? s.largest_horizon() : parse_horizon(o.line_T, "--line-T");
   }
   return s;
 }

@@ -41,9 +41,16 @@ ExactDecimal parse_positive_decimal(const std::string& text, const std::string& 
   return *d;
 }
 
+ExactDecimal parse_horizon(const std::string& text, const std::string& option) {
+  const ExactDecimal T = parse_positive_decimal(text, option);
+  if (T.compare_exact(*ExactDecimal::parse(std::to_string(kMaxHorizon))) > 0)
+    throw UsageError(option + ": expected a horizon of at most " + std::to_string(kMaxHorizon) + ", got '" + text + "'");
+  return T;
+}
+
 DynamicsSettings parse_dynamics_settings(const DynamicsOptions& o) {
   DynamicsSettings s;
-  s.base.T = parse_positive_decimal(o.T, "--T");
+  s.base.T = parse_horizon(o.T, "--T");
   auto phi = ExactDecimal::parse(o.phi);
   if (!phi) throw UsageError("--phi: expected a decimal such as 0.5, got '" + o.phi + "'");
   s.base.phi = *phi;

@@ -33,6 +33,11 @@ DynamicsSettings parse_dynamics_settings(const DynamicsOptions& options);  // th
 
 // A positive exact decimal, or UsageError naming the option.
 ExactDecimal parse_positive_decimal(const std::string& text, const std::string& option);
+// A horizon T: a positive decimal up to kMaxHorizon (past about T = 18000 the
+// first variation's growth exceeds the reference mode's 400-digit budget, so
+// such runs would only come back unresolved after hours).
+constexpr long kMaxHorizon = 100000;
+ExactDecimal parse_horizon(const std::string& text, const std::string& option);
 
 // The analysis at one point (certified, printed to 10 digits), and the
 // first-beat duration of the LPT for first_beat_max_energy. Uses the

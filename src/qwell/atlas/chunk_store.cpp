@@ -72,7 +72,9 @@ ChunkStore::ChunkStore(fs::path dir, const std::string& manifest, bool resume) :
     if (!difference.empty())
       throw StoreRefused("--resume: " + manifest_path.string() + " is another atlas: " + difference);
   }
-  fs::create_directories(dir_);
+  // An --out that cannot be created (no permission, a read-only or virtual file system) is the user's input.
+  if (!fs::create_directories(dir_, ec) && ec)
+    throw StoreRefused("--out: cannot create the folder " + dir_.string() + ": " + ec.message());
   remove_partial_files(dir_);
   if (empty) write_atomically(manifest_path, manifest);  // first: a folder with chunks always has its manifest
   fs::create_directories(dir_ / "chunks");
