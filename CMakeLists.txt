@@ -90,6 +90,7 @@ add_library(qwell
   src/qwell/figures/escape_envelope_figure.cpp
   src/qwell/figures/frequency_response_figure.cpp
   src/qwell/figures/simulation_figures.cpp
+  src/qwell/figures/atlas_figure.cpp
 )
 add_library(qwell::qwell ALIAS qwell)
 target_include_directories(qwell PUBLIC

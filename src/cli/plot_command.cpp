@@ -11,6 +11,7 @@
 #include <fstream>
 #include <iostream>
 #include <iterator>
+#include <map>
 #include <set>
 
 #include "catalogue.hpp"
@@ -79,6 +80,19 @@ void run_gnuplot(const fs::path& folder, const std::string& script, const std::s
     throw std::runtime_error("gnuplot failed on " + script + " (format " + format + ")");
 }
 
+// The .csv files of `folder` by name; none if it is missing.
+std::map<std::string, std::string> csv_files(const std::string& folder) {
+  std::map<std::string, std::string> files;
+  std::error_code missing;
+  for (const auto& entry : fs::directory_iterator(folder, missing)) {
+    if (entry.path().extension() != ".csv") continue;
+    std::ifstream in(entry.path(), std::ios::binary);
+    files[entry.path().filename().string()] =
+        std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
+  return files;
+}
+
 }  // namespace
 
 void setup_plot(CLI::App& app, PlotOptions& options) {
@@ -88,6 +102,8 @@ void setup_plot(CLI::App& app, PlotOptions& options) {
   app.add_option("--out", options.out, "folder to write into (default tables/figures)");
   app.add_option("--simulation", options.simulation,
                  "folder of the reference runs Figs. 13-15 are drawn from (default tables/simulation)");
+  app.add_option("--atlas", options.atlas,
+                 "folder of the escape atlas the atlas figure is drawn from (default tables/atlas)");
   app.add_option("--format", options.formats, "svg, png or both, comma-separated (default svg,png)")->delimiter(',');
   app.add_flag("--script-only", options.script_only, "write the data files and gnuplot scripts, do not run gnuplot");
 }
@@ -110,16 +126,16 @@ int run_plot(const PlotOptions& options) {
   inputs.parameter_sets = verify::figure_parameter_sets();
   inputs.tables = reference_tables(kTableDigits, inputs.parameter_sets);
   inputs.digits = kTableDigits;
-  std::error_code missing;
-  for (const auto& entry : fs::directory_iterator(options.simulation, missing)) {
-    if (entry.path().extension() != ".csv") continue;
-    std::ifstream in(entry.path(), std::ios::binary);
-    inputs.simulation[entry.path().filename().string()] =
-        std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-  }
+  inputs.simulation = csv_files(options.simulation);
+  inputs.atlas = csv_files(options.atlas);
   std::vector<Figure> drawn;
   for (const auto* e : entries) {
     if (e->needs_simulation && !figures::simulation_figure_available(inputs, e->number)) {
+      if (!options.figures.empty()) throw UsageError("FIGURE: " + e->id + " cannot be drawn: " + e->unavailable);
+      std::cerr << "qwell plot: " << e->id << " skipped: " << e->unavailable << "\n";
+      continue;
+    }
+    if (e->needs_atlas && !figures::atlas_figure_available(inputs)) {
       if (!options.figures.empty()) throw UsageError("FIGURE: " + e->id + " cannot be drawn: " + e->unavailable);
       std::cerr << "qwell plot: " << e->id << " skipped: " << e->unavailable << "\n";
       continue;

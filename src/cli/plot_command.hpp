@@ -14,6 +14,7 @@ struct PlotOptions {
   std::vector<std::string> figures;  // empty: every figure that can be drawn
   std::string out = "tables/figures";
   std::string simulation = "tables/simulation";  // the committed reference runs (Figs. 13-15)
+  std::string atlas = "tables/atlas";            // the committed escape atlas (the atlas figure)
   std::vector<std::string> formats{"svg", "png"};
   bool script_only = false;
 };

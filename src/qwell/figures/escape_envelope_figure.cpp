@@ -5,6 +5,7 @@
 // from the envelope (the saddle has left the well there, Eq. (21)).
 #include <map>
 #include <string>
+#include <vector>
 
 #include "qwell/figures/figure_sampling.hpp"
 #include "qwell/figures/figures.hpp"
@@ -16,15 +17,11 @@ namespace qwell::figures {
 
 namespace {
 
-struct EnvelopeRow {
-  std::string Omega, f_m0, f_s, f_mpi, f_esc, mechanism;
-};
-
 bool positive(const std::string& decimal) { return decimal != "0" && decimal.front() != '-'; }
 
 }  // namespace
 
-Figure escape_envelope_figure(const FigureInputs& in) {
+std::vector<EnvelopeRow> envelope_rows(const FigureInputs& in) {
   // The envelope table and its two refinements, merged in order of Omega
   // (each key an exact decimal; the refinements win where keys coincide).
   std::map<double, EnvelopeRow> merged;
@@ -34,6 +31,13 @@ Figure escape_envelope_figure(const FigureInputs& in) {
                       esc = column(t, "f_esc"), mech = column(t, "mechanism");
     for (const auto& row : t.rows) merged[std::stod(row[w])] = {row[w], row[m0], row[s], row[pi], row[esc], row[mech]};
   }
+  std::vector<EnvelopeRow> rows;
+  for (auto& [key, r] : merged) rows.push_back(std::move(r));
+  return rows;
+}
+
+Figure escape_envelope_figure(const FigureInputs& in) {
+  const std::vector<EnvelopeRow> merged = envelope_rows(in);
   const Table& points = table(in, "special_points");
   auto point = [&](const char* name) { return cell(points, name, "value"); };
   const std::vector<std::string> star{point("Omega_star"), point("f_star")}, hat{point("Omega_hat"), point("f_hat")},
@@ -46,7 +50,7 @@ Figure escape_envelope_figure(const FigureInputs& in) {
       mmpi{"MMpi governs: f_mpi (Eq. (30)) for Omega > Omega_hat", {hat}},
       mmpi_over{"MMpi overruled: f_mpi from its zero at 1/beta to Omega_hat", {m0_zero}},
       paper{"the paper's max{f_m0, f_s, f_mpi} (Sec. 5.3) where it differs from the envelope", {hat}};
-  for (const auto& [key, r] : merged) {
+  for (const auto& r : merged) {
     if (r.mechanism == "MM0") {
       mm0.rows.push_back({r.Omega, r.f_m0});
       sm_over.rows.push_back({r.Omega, r.f_s});
@@ -68,7 +72,7 @@ Figure escape_envelope_figure(const FigureInputs& in) {
   with_rising_precision(in.digits, [&] {
     paper.rows.resize(1);
     const WellParameters w = well_parameters();
-    for (const auto& [key, r] : merged) {
+    for (const auto& r : merged) {
       const Interval Omega = exact(r.Omega);
       const Interval literal_max = escape_amplitude_paper_max(Omega, w);
       if (!overlaps(literal_max, escape_amplitude(Omega, w).f)) paper.rows.push_back({r.Omega, rounded(literal_max, in.digits)});

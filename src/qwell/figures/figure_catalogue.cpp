@@ -22,6 +22,15 @@ FigureEntry simulated(int number, const char* what) {
   return e;
 }
 
+FigureEntry atlas() {
+  FigureEntry e{"atlas", 0, "escape atlas: P(escape) over (Omega, f) with the envelope and the lowest escaping f",
+                atlas_figure,
+                "it is drawn from the committed escape atlas in tables/atlas/ (scripts/atlas-tables.sh), "
+                "which is not in the --atlas folder"};
+  e.needs_atlas = true;
+  return e;
+}
+
 }  // namespace
 
 const std::vector<FigureEntry>& figure_catalogue() {
@@ -40,11 +49,14 @@ const std::vector<FigureEntry>& figure_catalogue() {
       simulated(13, "time histories: escape through MM0"),
       simulated(14, "time histories: escape through the saddle mechanism"),
       simulated(15, "analytic envelope and response against the reference simulations"),
+      atlas(),
   };
   return all;
 }
 
 const FigureEntry* find_figure(const std::string& name) {
+  for (const auto& e : figure_catalogue())
+    if (e.number == 0 && e.id == name) return &e;
   std::string digits;
   for (char c : name)
     if (std::isdigit(static_cast<unsigned char>(c))) digits += c;
@@ -54,7 +66,7 @@ const FigureEntry* find_figure(const std::string& name) {
   if (digits.empty() || digits.size() > 3 || !(rest.empty() || rest == "fig")) return nullptr;
   const int number = std::stoi(digits);
   for (const auto& e : figure_catalogue())
-    if (e.number == number) return &e;
+    if (e.number != 0 && e.number == number) return &e;
   return nullptr;
 }
 

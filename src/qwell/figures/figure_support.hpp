@@ -21,6 +21,9 @@ struct FigureInputs {
   // The committed reference runs of Sec. 7 (tables/simulation/*.csv), by file
   // name, for Figs. 13-15; empty where they are not at hand.
   std::map<std::string, std::string> simulation;
+  // The committed escape atlas (tables/atlas/*.csv), by file name, for the
+  // atlas figure; empty where it is not at hand.
+  std::map<std::string, std::string> atlas;
 };
 
 // The table named `name`; throws std::logic_error if there is none.

@@ -22,6 +22,12 @@ Figure phase_portrait_figure(const FigureInputs& in, int figure_number);
 Figure maximal_energy_map_figure(const FigureInputs& in);  // Fig. 8
 // escape_envelope_figure.cpp
 Figure escape_envelope_figure(const FigureInputs& in);  // Fig. 11
+// The certified envelope rows Fig. 11 draws: tables/envelope.csv and its two
+// refinements near Omega_star and Omega_hat, merged in order of Omega.
+struct EnvelopeRow {
+  std::string Omega, f_m0, f_s, f_mpi, f_esc, mechanism;
+};
+std::vector<EnvelopeRow> envelope_rows(const FigureInputs& in);
 // frequency_response_figure.cpp
 Figure frequency_response_figure(const FigureInputs& in);  // Fig. 12
 // simulation_figures.cpp: from FigureInputs::simulation (tables/simulation/)
@@ -29,6 +35,10 @@ Figure time_history_figure(const FigureInputs& in, int figure_number);  // Figs.
 Figure simulation_envelope_figure(const FigureInputs& in);               // Fig. 15
 // Whether the simulation tables Fig. 13, 14 or 15 is drawn from are at hand.
 bool simulation_figure_available(const FigureInputs& in, int figure_number);
+// atlas_figure.cpp: from FigureInputs::atlas (tables/atlas/): the ensemble's
+// P(escape) map with the envelope and the lowest escaping f from rest.
+Figure atlas_figure(const FigureInputs& in);
+bool atlas_figure_available(const FigureInputs& in);
 
 struct FigureEntry {
   std::string id;  // "fig11"
@@ -38,13 +48,15 @@ struct FigureEntry {
   std::function<Figure(const FigureInputs&)> build;
   std::string unavailable;
   bool needs_simulation = false;  // drawn from FigureInputs::simulation
+  bool needs_atlas = false;       // drawn from FigureInputs::atlas
 };
 
-// Figs. 2-15 in order. Figs. 13-15 are drawn from the committed reference
-// simulations (needs_simulation).
+// Figs. 2-15 in order, then the atlas figure (number 0, id "atlas"). Figs.
+// 13-15 are drawn from the committed reference simulations (needs_simulation),
+// the atlas figure from the committed escape atlas (needs_atlas).
 const std::vector<FigureEntry>& figure_catalogue();
 
-// "fig11", "fig011", "11" or "Fig. 11" -> the entry; nullptr if none.
+// "fig11", "fig011", "11", "Fig. 11" or "atlas" -> the entry; nullptr if none.
 const FigureEntry* find_figure(const std::string& name);
 
 }  // namespace qwell::figures
