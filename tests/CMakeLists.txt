@@ -76,9 +76,9 @@ endif()
 # names the gnuplot version, Debian 12's 5.4.4, as the committed files do).
 # The PNGs (for the README) are checked for being PNGs, not byte-compared.
 add_test(NAME figures_regenerate_identically
-  COMMAND bash -c "out=$(mktemp -d) && $<TARGET_FILE:qwell_cli> plot --out $out/figures --format svg --simulation ${PROJECT_SOURCE_DIR}/tables/simulation && diff -r --exclude='*.png' ${PROJECT_SOURCE_DIR}/tables/figures $out/figures && rm -rf $out")
+  COMMAND bash -c "out=$(mktemp -d) && $<TARGET_FILE:qwell_cli> plot --out $out/figures --format svg --simulation ${PROJECT_SOURCE_DIR}/tables/simulation --atlas ${PROJECT_SOURCE_DIR}/tables/atlas && diff -r --exclude='*.png' ${PROJECT_SOURCE_DIR}/tables/figures $out/figures && rm -rf $out")
 add_test(NAME figures_svg_and_png_are_well_formed
-  COMMAND python3 -c "import glob, sys, xml.etree.ElementTree as E; d = sys.argv[1]; svgs = sorted(glob.glob(d + '/*.svg')); pngs = sorted(glob.glob(d + '/*.png')); ok = len(svgs) == len(pngs) == 14 and all(E.parse(s).getroot().tag.endswith('svg') and len(list(E.parse(s).getroot().iter())) > 50 for s in svgs) and all(open(p, 'rb').read(8) == bytes([137, 80, 78, 71, 13, 10, 26, 10]) for p in pngs); sys.exit(0 if ok else 1)" ${PROJECT_SOURCE_DIR}/tables/figures)
+  COMMAND python3 -c "import glob, sys, xml.etree.ElementTree as E; d = sys.argv[1]; svgs = sorted(glob.glob(d + '/*.svg')); pngs = sorted(glob.glob(d + '/*.png')); ok = len(svgs) == len(pngs) == 15 and all(E.parse(s).getroot().tag.endswith('svg') and len(list(E.parse(s).getroot().iter())) > 50 for s in svgs) and all(open(p, 'rb').read(8) == bytes([137, 80, 78, 71, 13, 10, 26, 10]) for p in pngs); sys.exit(0 if ok else 1)" ${PROJECT_SOURCE_DIR}/tables/figures)
 
 qwell_test(test_figures test_figures.cpp)
 add_dependencies(test_figures qwell_cli)

@@ -137,7 +137,8 @@ bool comment_mentions(const DataFileContents& d, const std::string& text) {
 }  // namespace
 
 TEST(Figures, EveryFigureOfFigs2To12IsCommittedWithItsScriptAndData) {
-  for (const char* id : {"fig02", "fig03", "fig04", "fig05", "fig06", "fig07", "fig08", "fig09", "fig10", "fig11", "fig12"}) {
+  for (const char* id : {"fig02", "fig03", "fig04", "fig05", "fig06", "fig07", "fig08", "fig09", "fig10", "fig11", "fig12",
+                         "atlas"}) {
     for (const char* ext : {".gp", ".svg", ".png"}) EXPECT_TRUE(fs::exists(kFigures / (std::string(id) + ext))) << id << ext;
     // The script reads its numbers from the data files it names, and each
     // named data file exists.
@@ -372,6 +373,10 @@ TEST(FiguresCli, FiguresWithoutDataAndUnknownNamesAreRejectedWithExitTwo) {
     EXPECT_EQ(r.exit_code, 2) << r.output;
     EXPECT_NE(r.output.find("simulations"), std::string::npos) << r.output;
   }
+  auto atlas = testing::run("plot atlas --script-only --atlas /nonexistent-qwell-atlas --out /nonexistent-qwell-dir");
+  EXPECT_EQ(atlas.exit_code, 2) << atlas.output;
+  EXPECT_NE(atlas.output.find("--atlas"), std::string::npos) << atlas.output;
+  EXPECT_FALSE(fs::exists("/nonexistent-qwell-dir"));
   auto unknown = testing::run("plot fig99 --script-only");
   EXPECT_EQ(unknown.exit_code, 2);
   EXPECT_NE(unknown.output.find("fig11"), std::string::npos) << "should list the known figures: " << unknown.output;
@@ -420,8 +425,9 @@ TEST(FiguresCli, MissingGnuplotNamesThePackageAndLeavesNothingBehind) {
 
 // Figs. 13-15 against the committed reference runs they are drawn from.
 namespace {
-Rows simulation_csv(const std::string& name) {
-  std::istringstream in(slurp(kTables / "simulation" / name));
+// A committed CSV layer under tables/ ('#' comments, no quoted fields).
+Rows layer_csv(const fs::path& path) {
+  std::istringstream in(slurp(kTables / path));
   Rows rows;
   for (std::string line; std::getline(in, line);) {
     if (line.empty() || line[0] == '#') continue;
@@ -434,6 +440,7 @@ Rows simulation_csv(const std::string& name) {
   }
   return rows;
 }
+Rows simulation_csv(const std::string& name) { return layer_csv(fs::path("simulation") / name); }
 std::size_t index_of(const Rows& t, const std::string& column) {
   const auto it = std::find(t[0].begin(), t[0].end(), column);
   EXPECT_NE(it, t[0].end()) << column;
@@ -492,6 +499,74 @@ TEST(Figures, Figure15GridIsTheReferenceGridByVerdict) {
     EXPECT_EQ(r.value.value, row[1]) << row[0];
   }
   EXPECT_EQ(corners, 1);
+}
+
+// The atlas figure against the committed atlas layers and the model.
+TEST(Figures, AtlasMapIsTheEnsembleLayerWithThresholdsFromRestAndTheCertifiedEnvelope) {
+  const Rows ensemble = layer_csv("atlas/ensemble.csv");
+  const DataFileContents map = read_data("atlas_map.dat");
+  ASSERT_EQ(map.blocks.size(), 1u);
+  ASSERT_EQ(map.blocks[0].size(), ensemble.size() - 1);
+  EXPECT_TRUE(comment_mentions(map, "estimate"));
+  const std::size_t n_Omega = index_of(ensemble, "Omega"), n_f = index_of(ensemble, "f"),
+                    n_p = index_of(ensemble, "p_escape"), n_T = index_of(ensemble, "T");
+  for (std::size_t i = 0; i < map.blocks[0].size(); ++i) {
+    EXPECT_EQ(map.blocks[0][i][0], ensemble[i + 1][n_Omega]);
+    EXPECT_EQ(map.blocks[0][i][1], ensemble[i + 1][n_f]);
+    EXPECT_EQ(map.blocks[0][i][2], ensemble[i + 1][n_p]);
+  }
+  // The title states the ensemble's horizon and size.
+  const double T = num(ensemble[1][n_T]);
+  const std::string script = slurp(kFigures / "atlas.gp");
+  EXPECT_NE(script.find("before T = " + std::to_string(static_cast<int>(T)) + ") over " +
+                        ensemble[1][index_of(ensemble, "samples")] + " forcing phases"),
+            std::string::npos);
+
+  // The markers: per Omega, the least f of a converged escape before T from rest.
+  const Rows escape = layer_csv("atlas/escape.csv");
+  std::map<std::string, double> least;
+  for (std::size_t i = 1; i < escape.size(); ++i) {
+    const auto& r = escape[i];
+    if (num(r[index_of(escape, "T")]) != T) continue;
+    const std::string& Omega = r[index_of(escape, "Omega")];
+    if (!least.count(Omega)) least[Omega] = HUGE_VAL;
+    if (r[index_of(escape, "escaped")] == "true" && r[index_of(escape, "class")] == "converged")
+      least[Omega] = std::min(least[Omega], num(r[index_of(escape, "f")]));
+  }
+  const Rows markers = rows_of("atlas_lowest_escape.dat");
+  ASSERT_EQ(markers.size(), least.size());
+  std::size_t escaping_columns = 0;
+  for (const auto& m : markers) {
+    ASSERT_TRUE(least.count(m[0])) << m[0];
+    if (least[m[0]] == HUGE_VAL) {
+      EXPECT_EQ(m[1], "NaN") << m[0];
+    } else {
+      EXPECT_EQ(num(m[1]), least[m[0]]) << m[0];
+      ++escaping_columns;
+    }
+  }
+  EXPECT_GT(escaping_columns, 0u);
+
+  // The envelope: f_esc evaluated anew at the tables' 25 digits, spanning the
+  // atlas' Omega, with the corner (Omega*, f*) once where the span holds it.
+  const DataFileContents envelope = read_data("atlas_envelope.dat");
+  EXPECT_TRUE(comment_mentions(envelope, "certified"));
+  const Rows& e = envelope.blocks.at(0);
+  ASSERT_GE(e.size(), 3u);
+  EXPECT_EQ(num(e.front()[0]), num(map.blocks[0].front()[0]));
+  EXPECT_EQ(num(e.back()[0]), num(map.blocks[0].back()[0]));
+  const std::string Omega_star = evaluate_call(parse_call("Omega_star"), 25).value.value;
+  int corners = 0;
+  for (std::size_t i = 0; i < e.size(); ++i) {
+    if (i > 0) {
+      EXPECT_LT(num(e[i - 1][0]), num(e[i][0]));
+    }
+    const bool corner = e[i][0] == Omega_star;
+    corners += corner ? 1 : 0;
+    const CallResult r = evaluate_call(parse_call(corner ? "f_star" : "f_esc(" + e[i][0] + ")"), 25);
+    EXPECT_EQ(r.value.value, e[i][1]) << e[i][0];
+  }
+  EXPECT_EQ(corners, num(Omega_star) > num(e.front()[0]) && num(Omega_star) < num(e.back()[0]) ? 1 : 0);
 }
 
 }  // namespace qwell
