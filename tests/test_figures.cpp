@@ -377,6 +377,17 @@ TEST(FiguresCli, FiguresWithoutDataAndUnknownNamesAreRejectedWithExitTwo) {
   EXPECT_EQ(atlas.exit_code, 2) << atlas.output;
   EXPECT_NE(atlas.output.find("--atlas"), std::string::npos) << atlas.output;
   EXPECT_FALSE(fs::exists("/nonexistent-qwell-dir"));
+  // A malformed atlas layer (an ensemble without its probabilities) is bad input too.
+  const fs::path bad = fs::temp_directory_path() / ("qwell-plot-bad-atlas-" + std::to_string(::getpid()));
+  fs::remove_all(bad);
+  fs::create_directories(bad);
+  fs::copy_file(kTables / "atlas" / "escape.csv", bad / "escape.csv");
+  std::ofstream(bad / "ensemble.csv") << "Omega,f,samples,T\n1.05,0.15,16,100.000000\n";
+  auto malformed = testing::run("plot atlas --script-only --atlas " + bad.string() + " --out " + (bad / "out").string());
+  EXPECT_EQ(malformed.exit_code, 2) << malformed.output;
+  EXPECT_NE(malformed.output.find("p_escape"), std::string::npos) << malformed.output;
+  EXPECT_FALSE(fs::exists(bad / "out"));
+  fs::remove_all(bad);
   auto unknown = testing::run("plot fig99 --script-only");
   EXPECT_EQ(unknown.exit_code, 2);
   EXPECT_NE(unknown.output.find("fig11"), std::string::npos) << "should list the known figures: " << unknown.output;

@@ -13,6 +13,7 @@
 #include <iterator>
 #include <map>
 #include <set>
+#include <stdexcept>
 
 #include "catalogue.hpp"
 #include "common.hpp"
@@ -140,7 +141,18 @@ int run_plot(const PlotOptions& options) {
       std::cerr << "qwell plot: " << e->id << " skipped: " << e->unavailable << "\n";
       continue;
     }
-    drawn.push_back(e->build(inputs));
+    if (!e->needs_atlas) {
+      drawn.push_back(e->build(inputs));
+      continue;
+    }
+    // The atlas folder is the user's input: a malformed layer is bad input.
+    try {
+      drawn.push_back(e->build(inputs));
+    } catch (const std::runtime_error& error) {
+      throw UsageError("--atlas: expected the layers of `qwell atlas` with an ensemble: " + std::string(error.what()));
+    } catch (const std::invalid_argument& error) {
+      throw UsageError("--atlas: expected the layers of `qwell atlas`, a number did not parse: " + std::string(error.what()));
+    }
   }
 
   // Drawn beside the target and swapped in at once, with the target's other
