@@ -60,11 +60,50 @@ long relative_width_exponent(const Interval& x) {
   return static_cast<long>(mpfr_get_exp(w.backend().data()));
 }
 
+// Binary exponent of the width of x relative to its magnitude.
+long relative_exponent(const Interval& x) {
+  const long w = relative_width_exponent(x);
+  const mpfr_t& big = mpfr_cmpabs(lo_of(x), hi_of(x)) > 0 ? lo_of(x) : hi_of(x);
+  if (mpfr_zero_p(big)) return w;
+  return w - static_cast<long>(mpfr_get_exp(big));
+}
+
 struct Search {
   const BitsFunction& g;
   const BitsFunction& dg;
   const char* what;
   long bits;
+  // Slope and quotient at the precision the step needs: N(Y) = m - g(m)/g'(Y)
+  // with |g(m)/g'(Y)| ~ width(Y), so the quotient needs only
+  // bits - log2(|m|/width(Y)) bits of its own for the step to be as tight as
+  // at full precision (the residual g(m) is still evaluated at `bits`).
+  // Outward rounding at any precision keeps N(Y) an enclosure.
+  bool cheap_slope = false;
+
+  long slope_bits(const Interval& y) const {
+    return cheap_slope ? std::clamp(bits + relative_exponent(y) + 64, 128L, bits) : bits;
+  }
+
+  // An enclosure of g' over y, at slope_bits(y).
+  Interval slope_of(const Interval& y) const {
+    const long low = slope_bits(y);
+    if (low == bits) return dg(y, bits);
+    PrecisionScope scope(low);
+    return dg(at_precision(y, low), low);
+  }
+
+  // N(Y) = m - g(m) / slope, the quotient at the slope's precision.
+  Interval newton(const Real& m, const Interval& slope) const {
+    const Interval residual = g(point(m), bits);
+    const auto low = static_cast<long>(mpfi_get_prec(slope.backend().data()));
+    if (low >= bits) return point(m) - residual / slope;
+    Interval quotient;
+    {
+      PrecisionScope scope(low);
+      quotient = at_precision(residual, low) / slope;
+    }
+    return point(m) - quotient;
+  }
 
   int sign_at(const Real& x) const { return strict_sign(g(point(x), bits)); }
 
@@ -94,10 +133,10 @@ struct Search {
     for (int iteration = 0; iteration < 20000; ++iteration) {
       const long before = relative_width_exponent(x);
       if (before < 8 - bits) return x;  // at the working precision
-      const Interval slope = dg(x, bits);
+      const Interval slope = slope_of(x);
       if (strict_sign(slope) != 0) {
         const Real m = midpoint(x);
-        Interval n = point(m) - g(point(m), bits) / slope;
+        Interval n = newton(m, slope);
         Interval next;
         mpfi_intersect(next.backend().data(), n.backend().data(), x.backend().data());
         if (mpfi_is_empty(next.backend().data()))
@@ -125,10 +164,10 @@ struct Search {
       Real inflate = w > magnitude ? w : magnitude;
       mpfr_mul_2si(inflate.backend().data(), inflate.backend().data(), 4 * k, MPFR_RNDU);
       Interval y = ball(midpoint(x), Real(inflate + w));
-      const Interval slope = dg(y, bits);
+      const Interval slope = slope_of(y);
       if (strict_sign(slope) == 0) continue;
       const Real m = midpoint(y);
-      Interval n = point(m) - g(point(m), bits) / slope;
+      Interval n = newton(m, slope);
       if (strictly_inside(n, y)) return n;
     }
     throw PrecisionTooLow(std::string("cannot yet prove a unique root of ") + what);
@@ -158,7 +197,13 @@ Interval certified_root(const BitsFunction& g, const BitsFunction& dg, const Int
   }
   for (const long bits : ladder) {
     PrecisionScope scope(bits);
-    const Search search{g, dg, what, bits};
+    // From 10^4 digits up (the halving ladder) slopes and quotients run at
+    // the precision each step needs, and the last level proves straight from
+    // the previous level's enclosure (one full-precision residual instead of
+    // narrowing first). Below, the committed tables record the full-precision
+    // steps' enclosures.
+    const bool halving = target >= kHalvingLadderBits;
+    const Search search{g, dg, what, bits, halving};
     Interval level = at_precision(x, bits);
     if (sign_lo == 0) {
       const int at_lo = search.sign_at(endpoint(lo_of(level)));
@@ -173,6 +218,15 @@ Interval certified_root(const BitsFunction& g, const BitsFunction& dg, const Int
       sign_lo = at_lo;
     }
     // Every step of narrow keeps the root, so the next level starts from x.
+    if (halving && bits == target && &bits != &ladder.front() && relative_exponent(level) < 64 - bits / 2) {
+      try {
+        Interval proved = search.prove(level);
+        if (relative_exponent(proved) < 32 - bits) return proved;
+      } catch (const PrecisionTooLow&) {
+      }
+      // Not proved, or proved too wide to pin the root to the working
+      // precision: narrow at full precision first, as below 10^4 digits.
+    }
     x = search.narrow(level, sign_lo);
     if (bits == target) return search.prove(x);
   }
