@@ -175,6 +175,19 @@ TEST(CertifiedRoots, IntervalNewtonProvesUniqueness) {
   EXPECT_THROW(certified_root(g, dg, hull(Interval(2), Interval(3)), "no root"), PrecisionTooLow);
 }
 
+TEST(CertifiedRoots, HalvingLadderWithLowPrecisionSlopesStaysTight) {
+  // From 10^4 digits the slope and quotient run below the working precision
+  // and the last level proves from the previous one: the enclosure must
+  // still hold cbrt(3) (computed by MPFR, not by Newton) to the working precision.
+  constexpr long digits = 20000;
+  PrecisionScope scope(bits_for_digits(digits));
+  auto g = [](const Interval& s, long) -> Interval { return s * s * s - 3; };
+  auto dg = [](const Interval& s, long) -> Interval { return 3 * s * s; };
+  const Interval root = certified_root(g, dg, hull(Interval(1), Interval(2)), "cbrt 3");
+  EXPECT_TRUE(overlaps(root, cbrt(Interval(3))));
+  EXPECT_GE(accurate_digits(root, digits + 100), digits);
+}
+
 TEST(CertifyLoop, HugeCosineArgumentIsRefusedWithinBudget) {
   // cos(1e10000) needs ~33k bits: past the budget, NOT CERTIFIED with a
   // reason, and quickly (no argument reduction is attempted).
