@@ -6,6 +6,10 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
+#ifdef __GLIBC__
+#include <malloc.h>
+#endif
+
 #include "common.hpp"
 #include "qwell/model/constants.hpp"
 #include "qwell/model/function_catalogue.hpp"
@@ -54,10 +58,26 @@ nlohmann::ordered_json route_json(const RouteReport& r) {
   return j;
 }
 
+// At 10^4 digits and up GMP's temporaries (FFT products, 100 KiB to MiBs)
+// exceed glibc's mmap threshold: every product would map fresh pages and
+// fault them in (13% of the time at 10^5 digits on the project machine).
+// Freed memory stays in the heap instead; the peak is the same.
+void keep_large_blocks_in_heap(long digits) {
+#ifdef __GLIBC__
+  if (digits < 10000) return;
+  mallopt(M_MMAP_THRESHOLD, 256 << 20);
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
+  mallopt(M_TOP_PAD, 64 << 20);
+#else
+  (void)digits;
+#endif
+}
+
 }  // namespace
 
 int run_constants(const ConstantsOptions& options) {
   const long digits = parse_digits(options.digits);
+  keep_large_blocks_in_heap(digits);
   const Format format = parse_format(options.format, {Format::text, Format::csv, Format::json});
   std::vector<const ConstantSpec*> selected;
   if (options.only.empty()) {
