@@ -2,6 +2,7 @@
 // each route tight, estimates agreeing to the digits they can reach.
 #include <gtest/gtest.h>
 
+#include "qwell/elliptic/complete_k.hpp"
 #include "qwell/model/constants.hpp"
 #include "qwell/precision/interval_ops.hpp"
 #include "qwell/precision/working_precision.hpp"
@@ -78,6 +79,20 @@ TEST(Constants, TwoThreadsGiveTheSingleThreadReport) {
       ASSERT_EQ(a.routes.size(), b.routes.size());
       for (std::size_t i = 0; i < a.routes.size(); ++i) EXPECT_EQ(a.routes[i].digits, b.routes[i].digits) << s->name;
     }
+  }
+}
+
+TEST(Constants, ThetaAfterGaussTransformationsMatchesTheDirectSeries) {
+  // The theta route sums theta_3 at e^-8pi after three Gauss transformations;
+  // the direct series at e^-pi (three times the terms) must overlap it, and
+  // both must pin K(1/sqrt2) to the working precision.
+  for (const long digits : {60L, 2500L}) {
+    PrecisionScope scope(bits_for_digits(digits));
+    const Interval direct = complete_k_inv_sqrt2_theta();
+    const Interval transformed = complete_k_inv_sqrt2_theta_from_exp_half_pi(exp_ball(-pi_interval() / 2));
+    EXPECT_TRUE(overlaps(direct, transformed)) << digits;
+    EXPECT_GE(accurate_digits(transformed, digits), digits) << digits;
+    EXPECT_GE(accurate_digits(direct, digits), digits) << digits;
   }
 }
 
