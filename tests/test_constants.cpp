@@ -83,10 +83,11 @@ TEST(Constants, TwoThreadsGiveTheSingleThreadReport) {
 }
 
 TEST(Constants, ThetaAfterGaussTransformationsMatchesTheDirectSeries) {
-  // The theta route sums theta_3 at e^-8pi after three Gauss transformations;
-  // the direct series at e^-pi (three times the terms) must overlap it, and
+  // From 10^4 digits the theta route sums theta_3 at e^-32pi after five Gauss
+  // transformations (below, the plain series);
+  // the direct series at e^-pi (six times the terms) must overlap it, and
   // both must pin K(1/sqrt2) to the working precision.
-  for (const long digits : {60L, 2500L}) {
+  for (const long digits : {60L, 12000L}) {
     PrecisionScope scope(bits_for_digits(digits));
     const Interval direct = complete_k_inv_sqrt2_theta();
     const Interval transformed = complete_k_inv_sqrt2_theta_from_exp_half_pi(exp_ball(-pi_interval() / 2));

@@ -29,22 +29,31 @@ Interval complete_k_inv_sqrt2_theta() {
 
 // theta_3(e^-pi)^2 from theta_3(e^(-2^J pi))^2 by J Gauss transformations,
 // theta_3(q)^2 = theta_3(q^2)^2 * 2 / (1 + k'), k' the complementary modulus
-// of nome q, which descends as k'_(j+1) = 2 sqrt(k'_j) / (1 + k'_j) from
-// k'_0 = 1/sqrt2 (DLMF 20.7.12 with theta_4^2 = k' theta_3^2, 22.2.2). Each
-// step halves the series' exponent range: sqrt(2^J) times fewer terms, for J
-// square roots (no AGM code: mpfr_agm is not called).
+// of nome q (DLMF 20.7.12 with theta_4^2 = k' theta_3^2, 22.2.2). Written with
+// k'_j = b_j / a_j, a_0 = 1, b_0 = 1/sqrt2, each factor 2/(1 + k'_j) is
+// a_j / a_(j+1) for a_(j+1) = (a_j + b_j)/2, b_(j+1) = sqrt(a_j b_j): the
+// product telescopes to 1 / a_J. Each step halves the series' exponent range
+// (sqrt(2^J) times fewer terms) for one interval square root; the route never
+// calls mpfr_agm. J = 5 from 10^4 digits (where the series' cost matters):
+// theta_3(e^-32pi) - 1 ~ 2.5e-44, so the J steps fix the first 43 digits and
+// the series, still 15 terms or more, every later one. Below, J = 0: the
+// plain series at e^-pi, as the committed tables record it.
 Interval complete_k_inv_sqrt2_theta_from_exp_half_pi(const Interval& exp_minus_half_pi) {
-  constexpr int kGaussSteps = 3;
+  const int gauss_steps = mpfi_get_prec(exp_minus_half_pi.backend().data()) >= 32768 ? 5 : 0;
   Interval q = exp_minus_half_pi * exp_minus_half_pi;  // e^-pi
-  Interval k_prime = 1 / sqrt(Interval(2));
-  Interval factor(1);
-  for (int j = 0; j < kGaussSteps; ++j) {
+  if (gauss_steps == 0) {
+    Interval t = theta3(q);
+    return pi_interval() / 2 * t * t;
+  }
+  Interval a(1), b = 1 / sqrt(Interval(2));
+  for (int j = 0; j < gauss_steps; ++j) {
     q = q * q;
-    factor = factor * 2 / (1 + k_prime);
-    k_prime = 2 * sqrt(k_prime) / (1 + k_prime);
+    Interval next_a = (a + b) / 2;
+    b = sqrt(a * b);
+    a = next_a;
   }
   Interval t = theta3(q);
-  return pi_interval() / 2 * factor * t * t;
+  return pi_interval() / 2 * t * t / a;
 }
 
 Interval complete_k_i_from_inv_sqrt2(const Interval& k_inv_sqrt2) {

@@ -19,8 +19,8 @@ Interval complete_k_inv_sqrt2_gamma();
 Interval complete_k_inv_sqrt2_theta();
 // The same from an enclosure of exp(-pi/2) (shared with eta = exp(-pi/2)):
 // the nome e^-pi is its square, one multiplication instead of an exponential;
-// the series is summed at e^-8pi after three Gauss transformations (a third
-// of the terms; see complete_k.cpp).
+// from 10^4 digits the series is summed at e^-32pi after five Gauss
+// transformations (a sixth of the terms; see complete_k.cpp).
 Interval complete_k_inv_sqrt2_theta_from_exp_half_pi(const Interval& exp_minus_half_pi);
 
 // K(i) = K(1/sqrt2) / sqrt2 (imaginary-modulus transformation, DLMF 19.7.2).
