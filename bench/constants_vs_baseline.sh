@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The constant table against its baselines, whole process, output discarded,
-# best of REPEATS runs (default 3) of each:
+# best of REPEATS runs (default 3; at least 10 below 10^5 digits) of each:
 #   bare MPFR        pi plus one AGM (build/bench/baseline_pi_agm)
 #   Arb, one route   the ten constants as Arb balls, correctly rounded (bench/arb_constants.c)
 #   Arb, all routes  the same with every route qwell runs, checked for overlap
@@ -32,8 +32,8 @@ if [ ! -x "$arb" ] || [ "$here/bench/arb_constants.c" -nt "$arb" ]; then
 fi
 [ -x "$build/bench/baseline_pi_agm" ] || cmake --build "$build" --target baseline_pi_agm >&2
 
-best() {  # best wall seconds of $repeats runs; fails if the command fails
-  python3 - "$repeats" "$@" <<'PY'
+best() {  # best wall seconds of $runs runs; fails if the command fails
+  python3 - "$runs" "$@" <<'PY'
 import subprocess, sys, time
 n = int(sys.argv[1]); cmd = sys.argv[2:]
 best = None
@@ -46,11 +46,15 @@ print(f"{best:.3f}")
 PY
 }
 
-echo "load: $(uptime | sed 's/.*load average/load average/'), $(nproc) cores, best of $repeats"
+echo "load: $(uptime | sed 's/.*load average/load average/'), $(nproc) cores, best of $repeats (at least 10 below 10^5 digits)"
 printf "| %-8s | %9s | %9s | %9s | %9s | %11s | %9s | %12s | %15s | %17s |\n" digits "bare MPFR" "Arb one" "Arb all" \
   "qwell all" "qwell all t2" "qwell primary" "all/Arb all" "all t2/Arb all" "primary/Arb one"
 printf "|%s|\n" "----------|-----------|-----------|-----------|-----------|-------------|-----------|--------------|-----------------|-------------------"
 for n in "${digits[@]}"; do
+  # Below 10^5 digits a run is mostly start-up (20-70 ms): best of 10 at least,
+  # or one scheduling hiccup on the shared machine decides the ratio.
+  runs=$repeats
+  if [ "$n" -lt 100000 ] && [ "$runs" -lt 10 ]; then runs=10; fi
   b=$(best "$build/bench/baseline_pi_agm" "$n")
   a1=$(best "$arb" "$n" one)
   aa=$(best "$arb" "$n" all)
