@@ -96,7 +96,7 @@ struct Search {
   Interval newton(const Real& m, const Interval& slope) const {
     const Interval residual = g(point(m), bits);
     const auto low = static_cast<long>(mpfi_get_prec(slope.backend().data()));
-    if (low >= bits) return point(m) - residual / slope;
+    if (!cheap_slope || low >= bits) return point(m) - residual / slope;
     Interval quotient;
     {
       PrecisionScope scope(low);
