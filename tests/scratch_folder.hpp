@@ -1,13 +1,23 @@
-// A private temporary folder for one test, removed when the test ends.
+// Test files: a private temporary folder for one test, removed when the test
+// ends, and reading a file whole.
 #pragma once
 
 #include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <string>
 
 namespace qwell::testing {
+
+// A file's whole content ("" if it cannot be read).
+inline std::string read_text(const std::filesystem::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
 
 class ScratchFolder {
  public:

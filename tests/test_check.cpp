@@ -20,12 +20,7 @@ using qwell::testing::run;
 
 namespace {
 
-std::string read(const std::filesystem::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+std::string read(const std::filesystem::path& p) { return qwell::testing::read_text(p); }
 
 std::vector<std::string> lines_of(const std::string& text) {
   std::vector<std::string> out;

@@ -26,12 +26,7 @@
 
 namespace {
 
-std::string read(const std::filesystem::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+std::string read(const std::filesystem::path& p) { return qwell::testing::read_text(p); }
 
 std::vector<std::vector<std::string>> csv_rows(const std::string& table) {
   std::vector<std::vector<std::string>> out;

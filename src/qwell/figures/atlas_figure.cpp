@@ -16,40 +16,11 @@ namespace qwell::figures {
 
 namespace {
 
-// An atlas layer: plain CSV written by `qwell atlas` (no quoted fields).
-struct AtlasTable {
-  std::string name;
-  std::vector<std::string> columns;
-  std::vector<std::vector<std::string>> rows;
-
-  std::size_t column(const std::string& c) const {
-    for (std::size_t i = 0; i < columns.size(); ++i)
-      if (columns[i] == c) return i;
-    throw std::runtime_error("figures: atlas layer " + name + " has no column " + c);
-  }
-};
-
-AtlasTable atlas_table(const FigureInputs& in, const std::string& name) {
+// An atlas layer (written by `qwell atlas`) by file name, with rows.
+CsvTable atlas_table(const FigureInputs& in, const std::string& name) {
   const auto it = in.atlas.find(name);
   if (it == in.atlas.end()) throw std::logic_error("figures: no atlas layer " + name);
-  AtlasTable t;
-  t.name = name;
-  std::size_t start = 0;
-  while (start < it->second.size()) {
-    std::size_t end = it->second.find('\n', start);
-    if (end == std::string::npos) end = it->second.size();
-    const std::string line = it->second.substr(start, end - start);
-    start = end + 1;
-    if (line.empty() || line[0] == '#') continue;
-    std::vector<std::string> cells(1);
-    for (char ch : line) {
-      if (ch == ',') cells.emplace_back();
-      else if (ch != '\r') cells.back() += ch;
-    }
-    if (t.columns.empty()) t.columns = std::move(cells);
-    else if (cells.size() != t.columns.size()) throw std::runtime_error("figures: atlas layer " + name + ": a row has the wrong number of fields");
-    else t.rows.push_back(std::move(cells));
-  }
+  CsvTable t = parse_plain_csv("atlas layer " + name, it->second);
   if (t.rows.empty()) throw std::runtime_error("figures: atlas layer " + name + " has no rows");
   return t;
 }
@@ -68,7 +39,7 @@ bool atlas_figure_available(const FigureInputs& in) { return in.atlas.count("ens
 
 Figure atlas_figure(const FigureInputs& in) {
   // The map: one cell per grid point, P(escape) of its phase ensemble.
-  const AtlasTable ensemble = atlas_table(in, "ensemble.csv");
+  const CsvTable ensemble = atlas_table(in, "ensemble.csv");
   const std::size_t n_Omega = ensemble.column("Omega"), n_f = ensemble.column("f"), n_T = ensemble.column("T"),
                     n_samples = ensemble.column("samples"), n_p = ensemble.column("p_escape"),
                     n_lo = ensemble.column("p_lower95"), n_hi = ensemble.column("p_upper95"),
@@ -89,7 +60,7 @@ Figure atlas_figure(const FigureInputs& in) {
 
   // The lowest escaping f per Omega, from the converged runs from rest (the
   // escape layer's rows in their order: Omega outer, f inner, ascending).
-  const AtlasTable escape = atlas_table(in, "escape.csv");
+  const CsvTable escape = atlas_table(in, "escape.csv");
   const std::size_t e_Omega = escape.column("Omega"), e_f = escape.column("f"), e_T = escape.column("T"),
                     e_escaped = escape.column("escaped"), e_class = escape.column("class");
   std::string T_from_rest;

@@ -12,6 +12,35 @@
 
 namespace qwell::figures {
 
+std::size_t CsvTable::column(const std::string& c) const {
+  for (std::size_t i = 0; i < columns.size(); ++i)
+    if (columns[i] == c) return i;
+  throw std::runtime_error("figures: " + name + " has no column " + c);
+}
+
+CsvTable parse_plain_csv(const std::string& name, const std::string& text) {
+  CsvTable t;
+  t.name = name;
+  std::size_t start = 0;
+  while (start < text.size()) {
+    std::size_t end = text.find('\n', start);
+    if (end == std::string::npos) end = text.size();
+    const std::string line = text.substr(start, end - start);
+    start = end + 1;
+    if (line.empty() || line[0] == '#') continue;
+    std::vector<std::string> cells(1);
+    for (char ch : line) {
+      if (ch == ',') cells.emplace_back();
+      else if (ch != '\r') cells.back() += ch;
+    }
+    if (t.columns.empty()) t.columns = std::move(cells);
+    else if (cells.size() != t.columns.size())
+      throw std::runtime_error("figures: " + name + ": a row has the wrong number of fields");
+    else t.rows.push_back(std::move(cells));
+  }
+  return t;
+}
+
 const Table& table(const FigureInputs& in, const std::string& name) {
   for (const auto& t : in.tables)
     if (t.name == name) return t;

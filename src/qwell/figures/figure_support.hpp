@@ -26,6 +26,18 @@ struct FigureInputs {
   std::map<std::string, std::string> atlas;
 };
 
+// A committed plain CSV file (tables/simulation, tables/atlas): '#' comment
+// lines skipped, the first other line the header, no quoted fields.
+struct CsvTable {
+  std::string name;  // for messages
+  std::vector<std::string> columns;
+  std::vector<std::vector<std::string>> rows;
+  // The index of column c; throws std::runtime_error naming the file.
+  std::size_t column(const std::string& c) const;
+};
+// Throws std::runtime_error on a row whose field count differs from the header's.
+CsvTable parse_plain_csv(const std::string& name, const std::string& text);
+
 // The table named `name`; throws std::logic_error if there is none.
 const Table& table(const FigureInputs& in, const std::string& name);
 // The index of column `name`; throws std::logic_error if there is none.

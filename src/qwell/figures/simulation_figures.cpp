@@ -12,46 +12,11 @@ namespace qwell::figures {
 
 namespace {
 
-// A committed simulation table (plain CSV, '#' comments, no quoted fields).
-struct SimulationTable {
-  std::string name;
-  std::vector<std::string> columns;
-  std::vector<std::vector<std::string>> rows;
-
-  std::size_t column(const std::string& c) const {
-    for (std::size_t i = 0; i < columns.size(); ++i)
-      if (columns[i] == c) return i;
-    throw std::logic_error("figures: simulation table " + name + " has no column " + c);
-  }
-};
-
-std::vector<std::string> split(const std::string& line) {
-  std::vector<std::string> out(1);
-  for (char ch : line) {
-    if (ch == ',') out.emplace_back();
-    else if (ch != '\r') out.back() += ch;
-  }
-  return out;
-}
-
-SimulationTable simulation_table(const FigureInputs& in, const std::string& name) {
+// A committed simulation table by file name.
+CsvTable simulation_table(const FigureInputs& in, const std::string& name) {
   const auto it = in.simulation.find(name);
   if (it == in.simulation.end()) throw std::logic_error("figures: no simulation table " + name);
-  SimulationTable t;
-  t.name = name;
-  std::size_t start = 0;
-  while (start < it->second.size()) {
-    std::size_t end = it->second.find('\n', start);
-    if (end == std::string::npos) end = it->second.size();
-    const std::string line = it->second.substr(start, end - start);
-    start = end + 1;
-    if (line.empty() || line[0] == '#') continue;
-    if (t.columns.empty())
-      t.columns = split(line);
-    else
-      t.rows.push_back(split(line));
-  }
-  return t;
+  return parse_plain_csv("simulation table " + name, it->second);
 }
 
 // gnuplot reads whitespace-separated fields: an empty cell becomes NaN.
@@ -70,8 +35,8 @@ bool simulation_figure_available(const FigureInputs& in, int number) {
 Figure time_history_figure(const FigureInputs& in, int number) {
   const std::string source = "Fig. " + std::to_string(number);
   const ParameterSet& p = parameter_set(in, source);
-  const SimulationTable history = simulation_table(in, history_file(number));
-  const SimulationTable escapes = simulation_table(in, "fig13_fig14_escape.csv");
+  const CsvTable history = simulation_table(in, history_file(number));
+  const CsvTable escapes = simulation_table(in, "fig13_fig14_escape.csv");
   const std::size_t e_Omega = escapes.column("Omega"), e_f = escapes.column("f");
   const std::vector<std::string>* run = nullptr;
   for (const auto& r : escapes.rows)
@@ -131,7 +96,7 @@ Figure time_history_figure(const FigureInputs& in, int number) {
 Figure simulation_envelope_figure(const FigureInputs& in) {
   // (a): the T = 300 reference grid by verdict, the lowest escaping f per
   // Omega at each horizon, and the envelope f_esc sampled on the same span.
-  const SimulationTable grid = simulation_table(in, "fig15a_T300.csv");
+  const CsvTable grid = simulation_table(in, "fig15a_T300.csv");
   const std::size_t g_Omega = grid.column("Omega"), g_f = grid.column("f"), g_escaped = grid.column("escaped"),
                     g_class = grid.column("class");
   DataBlock escaped{"T = 300: converged, escaped", {}}, stayed{"T = 300: converged, no escape", {}},
@@ -146,7 +111,7 @@ Figure simulation_envelope_figure(const FigureInputs& in) {
     const std::string name = std::string("fig15a_T") + T + "_summary.csv";
     DataBlock b{std::string("T = ") + T + ": lowest escaping f", {}};
     if (in.simulation.count(name)) {
-      const SimulationTable s = simulation_table(in, name);
+      const CsvTable s = simulation_table(in, name);
       for (const auto& r : s.rows) b.rows.push_back({r[s.column("Omega")], field(r[s.column("lowest_escaping_f")])});
     }
     if (b.rows.empty()) b.rows.push_back({"NaN", "NaN"});
@@ -170,7 +135,7 @@ Figure simulation_envelope_figure(const FigureInputs& in) {
     const std::string name = std::string("fig15b_response_f") + f + ".csv";
     DataBlock b{std::string("f = ") + f + ": Omega, first-beat maximal energy (simulation), xi_tilde (Eq. (28))", {}};
     if (in.simulation.count(name)) {
-      const SimulationTable s = simulation_table(in, name);
+      const CsvTable s = simulation_table(in, name);
       for (const auto& r : s.rows)
         b.rows.push_back({r[s.column("Omega")], field(r[s.column("first_beat_max_energy")]), field(r[s.column("xi_tilde")])});
     }
