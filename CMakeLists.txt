@@ -201,6 +201,8 @@ target_link_libraries(qwell_cli PRIVATE qwell::qwell qwell::catalogue qwell::ver
                       nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX)
 target_compile_options(qwell_cli PRIVATE ${QWELL_WARNINGS})
 set_target_properties(qwell_cli PROPERTIES OUTPUT_NAME qwell)
+# One version for `qwell --version` and the atlas manifest: the project's.
+target_compile_definitions(qwell_cli PRIVATE QWELL_VERSION="${PROJECT_VERSION}")
 
 # ---- install and export ----
 include(GNUInstallDirs)

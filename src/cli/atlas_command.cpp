@@ -23,18 +23,6 @@ namespace qwell::cli {
 
 namespace {
 
-constexpr const char* kQwellVersion = "0.1.0";  // as `qwell --version`
-
-long whole_number(const std::string& text, const std::string& option, long lowest, long highest) {
-  const std::string expected =
-      option + ": expected a whole number from " + std::to_string(lowest) + " to " + std::to_string(highest) + ", got '" + text + "'";
-  if (text.empty() || text.size() > 18 || text.find_first_not_of("0123456789") != std::string::npos)
-    throw UsageError(expected);
-  const long long n = std::stoll(text);
-  if (n < lowest || n > highest) throw UsageError(expected);
-  return static_cast<long>(n);
-}
-
 // "C:D": two positive decimals, C < D.
 std::pair<ExactDecimal, ExactDecimal> parse_range(const std::string& text, const std::string& option) {
   const auto colon = text.find(':');
@@ -57,8 +45,8 @@ atlas::AtlasSpec parse_spec(const AtlasOptions& o) {
   if (s.horizons.empty()) throw UsageError("--T: " + error);
   for (const ExactDecimal& T : s.horizons) parse_horizon(T.text(), "--T");
   s.max_digits = parse_digits(o.max_digits, "--max-digits");
-  s.ensemble = whole_number(o.ensemble, "--ensemble", 0, 1000000);
-  s.seed = static_cast<std::uint64_t>(whole_number(o.seed, "--seed", 0, 999999999999999999L));
+  s.ensemble = parse_whole_number(o.ensemble, "--ensemble", 0, 1000000);
+  s.seed = static_cast<std::uint64_t>(parse_whole_number(o.seed, "--seed", 0, 999999999999999999L));
   s.ensemble_T = o.ensemble_T.empty() ? s.horizons.front() : parse_horizon(o.ensemble_T, "--ensemble-T");
   if (!o.lines.empty()) {
     std::string lines_error;
@@ -71,7 +59,7 @@ atlas::AtlasSpec parse_spec(const AtlasOptions& o) {
     } else {
       std::tie(s.lines.f_lo, s.lines.f_hi) = parse_range(o.line_f, "--line-f");
     }
-    s.lines.levels = static_cast<int>(whole_number(o.line_levels, "--line-levels", 0, 20));
+    s.lines.levels = static_cast<int>(parse_whole_number(o.line_levels, "--line-levels", 0, 20));
     s.lines.T = o.line_T.empty() ? s.largest_horizon() : parse_horizon(o.line_T, "--line-T");
   }
   return s;
@@ -103,7 +91,7 @@ int run_atlas(const AtlasOptions& o) {
   inputs.spec = parse_spec(o);
   const atlas::AtlasSpec& spec = inputs.spec;
   atlas::DistributionOptions distribution;
-  if (!o.threads.empty()) distribution.threads = static_cast<unsigned>(whole_number(o.threads, "--threads", 1, 9999));
+  distribution.threads = static_cast<unsigned>(parse_threads(o.threads, 0));  // 0: OpenMP's default
   {
     // Serially: the constants cache is not for worker threads.
     PrecisionScope scope(bits_for_digits(30));

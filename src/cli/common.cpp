@@ -22,6 +22,20 @@ long parse_digits(const std::string& text, const std::string& option) {
   return n;
 }
 
+long parse_whole_number(const std::string& text, const std::string& option, long lowest, long highest) {
+  const std::string expected =
+      option + ": expected a whole number from " + std::to_string(lowest) + " to " + std::to_string(highest) + ", got '" + text + "'";
+  if (text.empty() || text.size() > 18 || text.find_first_not_of("0123456789") != std::string::npos)
+    throw UsageError(expected);
+  const long long n = std::stoll(text);
+  if (n < lowest || n > highest) throw UsageError(expected);
+  return static_cast<long>(n);
+}
+
+int parse_threads(const std::string& text, int fallback) {
+  return text.empty() ? fallback : static_cast<int>(parse_whole_number(text, "--threads", 1, 9999));
+}
+
 std::string limits_text() {
   return "Limits: --digits 1 to " + std::to_string(kMaxDigits) + "; decimal exponents of arguments at most " +
          std::to_string(kMaxDecimalExponent) + " in magnitude; harmonic index k of a(k, xi), b(k) at most " +

@@ -19,7 +19,15 @@ struct UsageError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// The project version (CMake's PROJECT_VERSION), for --version and manifests.
+constexpr const char* kQwellVersion = QWELL_VERSION;
+
 constexpr long kMaxDigits = 1000000;
+
+// A whole number from `lowest` to `highest` ("--threads 2"); throws UsageError naming the option.
+long parse_whole_number(const std::string& text, const std::string& option, long lowest, long highest);
+// "--threads N": 1 to 9999 threads, or `fallback` when not given.
+int parse_threads(const std::string& text, int fallback);
 
 // "--digits N": a whole number from 1 to kMaxDigits.
 long parse_digits(const std::string& text, const std::string& option = "--digits");

@@ -145,12 +145,7 @@ int run_escape_scan(const EscapeScanOptions& o) {
   const auto Omegas = parse_grid(o.Omega, "--Omega");
   const auto fs = parse_grid(o.f, "--f");
   const Shard shard = parse_shard(o.shard);
-  int threads = omp_get_max_threads();
-  if (!o.threads.empty()) {
-    if (o.threads.size() > 4 || o.threads.find_first_not_of("0123456789") != std::string::npos || std::stol(o.threads) < 1)
-      throw UsageError("--threads: expected a whole number from 1 to 9999, got '" + o.threads + "'");
-    threads = static_cast<int>(std::stol(o.threads));
-  }
+  const int threads = parse_threads(o.threads, omp_get_max_threads());
   const long total = static_cast<long>(Omegas.size() * fs.size());
   const long begin = (shard.index - 1) * total / shard.count, end = shard.index * total / shard.count;
   const long count = end - begin;

@@ -23,7 +23,7 @@ int main(int argc, char** argv) {
   using namespace qwell::cli;
   CLI::App app{"qwell: certified analytics of the truncated quartic well (Farid)"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", "qwell 0.1.0");
+  app.set_version_flag("--version", std::string("qwell ") + kQwellVersion);
 
   ConstantsOptions constants_options;
   auto* constants = app.add_subcommand("constants", "the paper's constants, certified, each by several routes");

@@ -24,12 +24,7 @@ int run_response(const ResponseOptions& o) {
   DynamicsSettings settings = parse_dynamics_settings(o.dynamics);
   const ExactDecimal f = parse_positive_decimal(o.f, "--f");
   const auto Omegas = parse_grid(o.Omega, "--Omega");
-  int threads = omp_get_max_threads();
-  if (!o.threads.empty()) {
-    if (o.threads.size() > 4 || o.threads.find_first_not_of("0123456789") != std::string::npos || std::stol(o.threads) < 1)
-      throw UsageError("--threads: expected a whole number from 1 to 9999, got '" + o.threads + "'");
-    threads = static_cast<int>(std::stol(o.threads));
-  }
+  const int threads = parse_threads(o.threads, omp_get_max_threads());
   const auto n = static_cast<long>(Omegas.size());
   std::vector<EscapeProblem> problems(Omegas.size());
   std::vector<AnalysisColumns> analysis(Omegas.size());
