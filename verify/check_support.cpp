@@ -16,6 +16,7 @@ std::string verdict_name(Verdict v) {
   switch (v) {
     case Verdict::holds: return "holds";
     case Verdict::erratum: return "erratum";
+    case Verdict::undecided: return "undecided";
     case Verdict::awaiting: return "awaiting";
     case Verdict::unverified: return "unverified";
   }

@@ -235,7 +235,7 @@ long distinct_errata(const std::vector<ClaimResult>& results) {
 }
 
 std::map<Verdict, long> count_verdicts(const std::vector<ClaimResult>& results) {
-  std::map<Verdict, long> counts{{Verdict::holds, 0}, {Verdict::erratum, 0}, {Verdict::awaiting, 0}, {Verdict::unverified, 0}};
+  std::map<Verdict, long> counts{{Verdict::holds, 0}, {Verdict::erratum, 0}, {Verdict::undecided, 0}, {Verdict::awaiting, 0}, {Verdict::unverified, 0}};
   for (const auto& r : results) ++counts[r.verdict];
   return counts;
 }

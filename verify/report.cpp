@@ -20,9 +20,9 @@ std::string cell(std::string s) {
 
 std::string summary_line(const std::vector<ClaimResult>& results) {
   const auto counts = count_verdicts(results);
-  return fmt::format("{} claims: {} holds, {} erratum ({} distinct errata), {} awaiting, {} unverified", results.size(),
-                     counts.at(Verdict::holds), counts.at(Verdict::erratum), distinct_errata(results),
-                     counts.at(Verdict::awaiting), counts.at(Verdict::unverified));
+  return fmt::format("{} claims: {} holds, {} erratum ({} distinct errata), {} undecided, {} awaiting, {} unverified",
+                     results.size(), counts.at(Verdict::holds), counts.at(Verdict::erratum), distinct_errata(results),
+                     counts.at(Verdict::undecided), counts.at(Verdict::awaiting), counts.at(Verdict::unverified));
 }
 
 std::string report_text(const std::vector<ClaimResult>& results) {
@@ -41,7 +41,7 @@ std::string report_json(const std::vector<ClaimResult>& results, long digits) {
   doc["digits"] = digits;
   const auto counts = count_verdicts(results);
   nlohmann::ordered_json summary;
-  for (Verdict v : {Verdict::holds, Verdict::erratum, Verdict::awaiting, Verdict::unverified})
+  for (Verdict v : {Verdict::holds, Verdict::erratum, Verdict::undecided, Verdict::awaiting, Verdict::unverified})
     summary[verdict_name(v)] = counts.at(v);
   summary["distinct_errata"] = distinct_errata(results);
   doc["summary"] = summary;
@@ -73,7 +73,7 @@ std::string report_markdown(const std::vector<ClaimResult>& results, long digits
         "enclosures at " + std::to_string(digits) + " digits.\n\n";
   md += "**" + summary_line(results) + "**\n\n";
   md += "Verdicts: `holds`; `erratum` (the paper's statement is wrong or inconsistent: the statement that holds is "
-        "given); `awaiting` (needs integrating Eq. (2), not built yet); `unverified` (the checker could not "
+        "given); `undecided` (a final verdict: the evidence does not force either reading -- it changes inside the record's robustness set -- and the evidence says what would decide it); `awaiting` (needs integrating Eq. (2), not built yet); `unverified` (the checker could not "
         "decide). Digits of agreement are capped at the run's digits, except where a route runs at its own fixed "
         "precision (the integrated free orbit, 60 digits; quadrature, up to 90): the evidence says so.\n";
   std::string section;

@@ -9,10 +9,13 @@
 namespace qwell::verify {
 
 // holds: the statement is right. erratum: it is wrong or inconsistent (the
-// result carries the statement that holds). awaiting: deciding it needs a
+// result carries the statement that holds). undecided: a final verdict -- the
+// evidence does not force either reading (it flips inside the record's
+// robustness set, or the comparators disagree); the evidence names what
+// flipped it and what would decide it. awaiting: deciding it needs a
 // capability qwell does not have yet. unverified: the checker could not
 // decide -- a failure of ours, never counted as a pass.
-enum class Verdict { holds, erratum, awaiting, unverified };
+enum class Verdict { holds, erratum, undecided, awaiting, unverified };
 
 // What kind of slip an erratum is.
 inline const std::vector<std::string> kErratumClasses = {
