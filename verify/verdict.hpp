@@ -23,6 +23,14 @@ inline const std::vector<std::string> kErratumClasses = {
     "approximation stated as equality"};
 std::string verdict_name(Verdict v);
 
+// One perturbation of what a record decides from (a printed digit, a coefficient, a rule or cutoff, a point of
+// a simulation record's robustness set) and the verdict the record's check gives under it. A record whose
+// check no perturbation flips is vacuous: its verdict could not have come out otherwise.
+struct Perturbation {
+  std::string what;  // e.g. "printed 0.2217 -> 0.2218", "f = 0.2185 (low end of the printed box)", "phase sin (Eq. (4))"
+  Verdict verdict = Verdict::unverified;
+};
+
 struct ClaimResult {
   const Claim* claim = nullptr;
   Verdict verdict = Verdict::unverified;
@@ -31,6 +39,8 @@ struct ClaimResult {
   std::string erratum_class;  // errata: one of kErratumClasses
   std::string detail;         // printed numbers: truncated, off by k units, wrong
   long digits = 0;         // digits of the numeric verification (0: exact/symbolic only)
+  // Filled by checks that evaluate their own robustness set (simulation records) or mutations.
+  std::vector<Perturbation> perturbations;
 };
 
 struct CheckContext {
