@@ -32,6 +32,7 @@ set(QWELL_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conv
 
 # ---- the library: the mathematics ----
 add_library(qwell
+  src/qwell/io/output_file.cpp
   src/qwell/precision/working_precision.cpp
   src/qwell/precision/interval_ops.cpp
   src/qwell/precision/exact_decimal.cpp

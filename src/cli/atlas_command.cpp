@@ -46,7 +46,15 @@ atlas::AtlasSpec parse_spec(const AtlasOptions& o) {
   for (const ExactDecimal& T : s.horizons) parse_horizon(T.text(), "--T");
   s.max_digits = parse_digits(o.max_digits, "--max-digits");
   s.ensemble = parse_whole_number(o.ensemble, "--ensemble", 0, 1000000);
-  s.seed = static_cast<std::uint64_t>(parse_whole_number(o.seed, "--seed", 0, 999999999999999999L));
+  // Options of a layer that is not asked for would be ignored: refused instead.
+  for (const auto& [given, option] : {std::pair{&o.seed, "--seed"}, std::pair{&o.ensemble_T, "--ensemble-T"}})
+    if (s.ensemble == 0 && !given->empty())
+      throw UsageError(std::string(option) + ": an option of the ensemble layer, which needs --ensemble N (N >= 1)");
+  for (const auto& [given, option] :
+       {std::pair{&o.line_f, "--line-f"}, std::pair{&o.line_levels, "--line-levels"}, std::pair{&o.line_T, "--line-T"}})
+    if (o.lines.empty() && !given->empty())
+      throw UsageError(std::string(option) + ": an option of the lines layer, which needs --lines Omega1[,Omega2,...]");
+  s.seed = o.seed.empty() ? 1 : static_cast<std::uint64_t>(parse_whole_number(o.seed, "--seed", 0, 999999999999999999L));
   s.ensemble_T = o.ensemble_T.empty() ? s.horizons.front() : parse_horizon(o.ensemble_T, "--ensemble-T");
   if (!o.lines.empty()) {
     std::string lines_error;
@@ -59,7 +67,7 @@ atlas::AtlasSpec parse_spec(const AtlasOptions& o) {
     } else {
       std::tie(s.lines.f_lo, s.lines.f_hi) = parse_range(o.line_f, "--line-f");
     }
-    s.lines.levels = static_cast<int>(parse_whole_number(o.line_levels, "--line-levels", 0, 20));
+    s.lines.levels = o.line_levels.empty() ? 6 : static_cast<int>(parse_whole_number(o.line_levels, "--line-levels", 0, 20));
     s.lines.T = o.line_T.empty() ? s.largest_horizon() : parse_horizon(o.line_T, "--line-T");
   }
   return s;
@@ -68,30 +76,50 @@ atlas::AtlasSpec parse_spec(const AtlasOptions& o) {
 }  // namespace
 
 void setup_atlas(CLI::App& app, AtlasOptions& o) {
-  app.add_option("--Omega", o.Omega, "frequencies A:B:N (default 0.8:1.6:9)");
-  app.add_option("--f", o.f, "amplitudes C:D:M (default 0.05:0.4:8)");
-  app.add_option("--T", o.T, "horizons T1[,T2,...], increasing (one run per point to the largest)")->required();
-  app.add_option("--ensemble", o.ensemble, "phase-ensemble samples per grid point (default 0: no ensemble layer)");
-  app.add_option("--seed", o.seed, "seed of the ensemble phases (default 1)");
-  app.add_option("--ensemble-T", o.ensemble_T, "horizon of the ensemble runs (default: the smallest --T)");
-  app.add_option("--lines", o.lines, "Omega1[,Omega2,...]: lines of fixed Omega refined in f");
-  app.add_option("--line-f", o.line_f, "C:D: the f range of the lines (default: the --f range)");
-  app.add_option("--line-levels", o.line_levels, "finest refinement level of each line: 2^K + 1 points (default 6)");
-  app.add_option("--line-T", o.line_T, "horizon of the line runs (default: the largest --T)");
-  app.add_option("--out", o.out, "the atlas folder (manifest, chunks, layer CSVs)")->required();
+  refuse_empty(app.add_option("--Omega", o.Omega, "frequencies A:B:N (default 0.8:1.6:9)"));
+  refuse_empty(app.add_option("--f", o.f, "amplitudes C:D:M (default 0.05:0.4:8)"));
+  refuse_empty(app.add_option("--T", o.T, "horizons T1[,T2,...], increasing (one run per point to the largest)")->required());
+  refuse_empty(app.add_option("--ensemble", o.ensemble, "phase-ensemble samples per grid point (default 0: no ensemble layer)"));
+  refuse_empty(app.add_option("--seed", o.seed, "seed of the ensemble phases (default 1)"));
+  refuse_empty(app.add_option("--ensemble-T", o.ensemble_T, "horizon of the ensemble runs (default: the smallest --T)"));
+  refuse_empty(app.add_option("--lines", o.lines, "Omega1[,Omega2,...]: lines of fixed Omega refined in f"));
+  refuse_empty(app.add_option("--line-f", o.line_f, "C:D: the f range of the lines (default: the --f range)"));
+  refuse_empty(app.add_option("--line-levels", o.line_levels, "finest refinement level of each line: 2^K + 1 points (default 6)"));
+  refuse_empty(app.add_option("--line-T", o.line_T, "horizon of the line runs (default: the largest --T)"));
+  refuse_empty(app.add_option("--out", o.out, "the atlas folder (manifest, chunks, layer CSVs)")->required());
   app.add_flag("--resume", o.resume, "continue the run in --out (its manifest must match)");
   app.add_flag("--quiet", o.quiet, "no progress on stderr");
-  app.add_option("--threads", o.threads, "computing threads per process (default: OpenMP's default)");
-  app.add_option("--max-digits", o.max_digits, "reference mode: digit budget of the higher run (default 400)");
+  refuse_empty(app.add_option("--threads", o.threads, "computing threads per process (default: OpenMP's default)"));
+  refuse_empty(app.add_option("--max-digits", o.max_digits, "reference mode: digit budget of the higher run (default 400)"));
 }
 
+namespace {
+int run_atlas_refusing(const AtlasOptions& o);
+}  // namespace
+
 int run_atlas(const AtlasOptions& o) {
+  try {
+    return run_atlas_refusing(o);
+  } catch (const atlas::StoreRefused& e) {  // the folder, or a file in it, is unusable input
+    throw UsageError(e.what());
+  }
+}
+
+namespace {
+
+int run_atlas_refusing(const AtlasOptions& o) {
   // Every process (MPI rank) parses the same command line and prepares the same inputs.
   atlas::AtlasInputs inputs;
   inputs.spec = parse_spec(o);
   const atlas::AtlasSpec& spec = inputs.spec;
   atlas::DistributionOptions distribution;
   distribution.threads = static_cast<unsigned>(parse_threads(o.threads, 0));  // 0: OpenMP's default
+  // The folder is checked (and a fresh one created with its manifest) before any work.
+  std::optional<atlas::ChunkStore> store;
+  if (atlas::is_manager_process()) {
+    if (o.out.empty()) throw UsageError("--out: expected a folder");
+    store.emplace(std::filesystem::path(o.out), atlas::atlas_manifest(spec, kQwellVersion), o.resume);
+  }
   {
     // Serially: the constants cache is not for worker threads.
     PrecisionScope scope(bits_for_digits(30));
@@ -110,16 +138,25 @@ int run_atlas(const AtlasOptions& o) {
     return kExitOk;
   }
 
-  std::optional<atlas::ChunkStore> store;
-  try {
-    if (o.out.empty()) throw UsageError("--out: expected a folder");
-    store.emplace(std::filesystem::path(o.out), atlas::atlas_manifest(spec, kQwellVersion), o.resume);
-  } catch (const atlas::StoreRefused& e) {
-    throw UsageError(e.what());
-  }
   std::vector<std::size_t> pending;
-  for (std::size_t i = 0; i < chunks.size(); ++i)
-    if (!store->has(atlas::chunk_name(chunks[i]))) pending.push_back(i);
+  for (std::size_t i = 0; i < chunks.size(); ++i) {
+    const std::string name = atlas::chunk_name(chunks[i]);
+    if (!store->has(name)) {
+      pending.push_back(i);
+      continue;
+    }
+    // A chunk a disk or a person damaged (a killed run never leaves one): recomputed, and said so;
+    // something other than a file in its place is not ours to remove.
+    const std::filesystem::path path = store->chunk_path(name);
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(std::filesystem::status(path, ec)))
+      throw UsageError("--resume: " + path.string() + " is not a chunk file (a folder or another entry is in its place); "
+                       "remove it to have the chunk recomputed");
+    const std::string problem = atlas::chunk_problem(spec, chunks[i], store->read(name));
+    if (problem.empty()) continue;
+    std::cerr << "atlas: chunk file " << path.string() << " is " << problem << "; recomputing the chunk\n";
+    pending.push_back(i);
+  }
   // Under MPI the workers wait in distribute_chunks: call it even with nothing to do, so they are released.
 
   const bool progress = !o.quiet && isatty(STDERR_FILENO);
@@ -146,5 +183,7 @@ int run_atlas(const AtlasOptions& o) {
                              tally.unresolved_runs, pending.size(), chunks.size() - pending.size(), o.out);
   return tally.unresolved_runs == 0 ? kExitOk : kExitCheckFailed;
 }
+
+}  // namespace
 
 }  // namespace qwell::cli

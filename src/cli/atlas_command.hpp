@@ -13,8 +13,8 @@ namespace qwell::cli {
 
 struct AtlasOptions {
   std::string Omega = "0.8:1.6:9", f = "0.05:0.4:8", T, out;
-  std::string ensemble = "0", seed = "1", ensemble_T;
-  std::string lines, line_f, line_levels = "6", line_T;
+  std::string ensemble = "0", seed, ensemble_T;     // seed: 1 when not given
+  std::string lines, line_f, line_levels, line_T;  // line_levels: 6 when not given
   std::string threads, max_digits = "400";
   bool resume = false, quiet = false;
 };

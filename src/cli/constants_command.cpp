@@ -25,8 +25,8 @@ void setup_constants(CLI::App& app, ConstantsOptions& options) {
                  "all: every certified route, cross-checked (default); primary: one certified route per constant");
   app.add_flag("--estimates", options.estimates, "also run the uncertified estimate routes (quadrature, integration)");
   app.add_flag("--timings", options.timings, "per-route and per-phase seconds on stderr");
-  app.add_option("--threads", options.threads,
-                 "threads computing independent routes (default 1); the output is the same for every count");
+  refuse_empty(app.add_option("--threads", options.threads,
+                 "threads computing independent routes (default 1); the output is the same for every count"));
 }
 
 namespace {
@@ -100,11 +100,10 @@ int run_constants(const ConstantsOptions& options) {
     throw UsageError("--routes: expected all or primary, got '" + options.routes + "'");
   const bool primary = options.routes == "primary";
   const long routes_needed = primary ? 1 : 2;
-  if (options.threads < 1 || options.threads > 64)
-    throw UsageError("--threads: expected 1 to 64, got " + std::to_string(options.threads));
+  const int threads = static_cast<int>(parse_whole_number(options.threads, "--threads", 1, 64));
   ConstantEngine engine(digits, primary ? RouteSelection::primary : RouteSelection::all);
   const auto precompute_start = std::chrono::steady_clock::now();
-  if (options.threads > 1) engine.precompute(selected, options.threads);
+  if (threads > 1) engine.precompute(selected, threads);
   const double precompute_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - precompute_start).count();
   std::vector<ConstantReport> reports;
@@ -119,10 +118,10 @@ int run_constants(const ConstantsOptions& options) {
   }
   if (options.timings) {
     std::string t = fmt::format("qwell constants --timings ({} digits, routes {}, {} thread{}):\n", digits,
-                                options.routes, options.threads, options.threads == 1 ? "" : "s");
-    if (options.threads > 1)
+                                options.routes, threads, threads == 1 ? "" : "s");
+    if (threads > 1)
       t += fmt::format("  phase   {:<36} {:>9.3f} s (wall; route seconds below include waiting)\n",
-                       "routes on " + std::to_string(options.threads) + " threads", precompute_seconds);
+                       "routes on " + std::to_string(threads) + " threads", precompute_seconds);
     for (const auto& rt : engine.timings())
       t += fmt::format("  route   {:<36} {:>8} bits {:>9.3f} s\n", rt.name, rt.bits, rt.seconds);
     for (std::size_t i = 0; i < reports.size(); ++i)

@@ -15,7 +15,7 @@ struct ConstantsOptions {
   std::string routes = "all";
   bool estimates = false;
   bool timings = false;
-  int threads = 1;
+  std::string threads = "1";
 };
 
 void setup_constants(CLI::App& app, ConstantsOptions& options);

@@ -99,11 +99,18 @@ std::vector<ExactDecimal> parse_grid(const std::string& text, const std::string&
   const auto a = ExactDecimal::parse(text.substr(0, first));
   const auto b = ExactDecimal::parse(text.substr(first + 1, second - first - 1));
   const std::string n_text = text.substr(second + 1);
-  if (!a || !b || n_text.empty() || n_text.size() > 7 || n_text.find_first_not_of("0123456789") != std::string::npos)
+  if (!a || !b || n_text.empty() || n_text.find_first_not_of("0123456789") != std::string::npos)
     throw UsageError(expected);
+  const auto first_digit = n_text.find_first_not_of('0');
+  if (first_digit != std::string::npos && n_text.size() - first_digit > 7)
+    throw UsageError(option + ": N is at most " + std::to_string(kMaxGridPoints) + " points per axis, got '" + text + "'");
   const long n = std::stol(n_text);
   if (n == 0) throw UsageError(option + ": N must be at least 1, got '" + text + "'");
+  if (n > kMaxGridPoints)
+    throw UsageError(option + ": N is at most " + std::to_string(kMaxGridPoints) + " points per axis, got '" + text + "'");
   if (n == 1 && a->compare_exact(*b) != 0) throw UsageError(option + ": N = 1 needs A = B, got '" + text + "'");
+  if (n > 1 && a->compare_exact(*b) == 0)
+    throw UsageError(option + ": N > 1 points need A < B (A = B is one point, A:A:1), got '" + text + "'");
   if (a->compare_exact(*b) > 0) throw UsageError(option + ": expected A <= B, got '" + text + "'");
   Rational ra(*a), rb(*b), step, point, scaled;
   std::vector<ExactDecimal> out;
@@ -131,13 +138,14 @@ void setup_escape_scan(CLI::App& app, EscapeScanOptions& o) {
   app.add_option("--Omega", o.Omega, "frequencies A:B:N (N points from A to B inclusive)")->required();
   app.add_option("--f", o.f, "amplitudes C:D:M")->required();
   add_dynamics_options(app, o.dynamics);
-  app.add_option("--threads", o.threads, "worker threads (default: OpenMP's default)");
+  refuse_empty(app.add_option("--threads", o.threads, "worker threads (default: OpenMP's default)"));
   app.add_option("--shard", o.shard, "K/N: only the K-th of N contiguous blocks of points (default 1/1)");
-  app.add_option("--out", o.out, "write the rows to FILE (atomically) instead of stdout");
-  app.add_option("--summary", o.summary, "also write one row per Omega to FILE");
+  refuse_empty(app.add_option("--out", o.out, "write the rows to FILE (atomically) instead of stdout"));
+  refuse_empty(app.add_option("--summary", o.summary, "also write one row per Omega to FILE"));
   app.add_flag("--quiet", o.quiet, "no progress on stderr");
-  app.add_flag("--certify", o.certify, "also prove each point's verdict by validated interval integration (columns appended)");
-  app.add_option("--certify-digits", o.certify_digits, "digits of the certified runs (default auto)");
+  auto* certify =
+      app.add_flag("--certify", o.certify, "also prove each point's verdict by validated interval integration (columns appended)");
+  app.add_option("--certify-digits", o.certify_digits, "digits of the certified runs (default auto)")->needs(certify);
 }
 
 int run_escape_scan(const EscapeScanOptions& o) {
@@ -149,6 +157,15 @@ int run_escape_scan(const EscapeScanOptions& o) {
   const long total = static_cast<long>(Omegas.size() * fs.size());
   const long begin = (shard.index - 1) * total / shard.count, end = shard.index * total / shard.count;
   const long count = end - begin;
+  if (count > kMaxScanPoints)
+    throw UsageError(fmt::format("--Omega, --f: {} points in this run (a {} x {} grid, shard {}/{}), above the limit of "
+                                 "{} points per run; split the grid with --shard K/N",
+                                 count, Omegas.size(), fs.size(), shard.index, shard.count, kMaxScanPoints));
+  if (o.certify && o.certify_digits != "auto") parse_digits(o.certify_digits, "--certify-digits");
+  // Unusable output paths are refused before any work.
+  if (!o.out.empty()) require_output_file(o.out, "--out");
+  if (!o.summary.empty()) require_output_file(o.summary, "--summary");
+  require_distinct_outputs(o.out, "--out", o.summary, "--summary");
 
   // Serially: the constants cache is not for worker threads. Workers get plain data.
   std::vector<EscapeProblem> problems(static_cast<std::size_t>(count));
@@ -168,7 +185,6 @@ int run_escape_scan(const EscapeScanOptions& o) {
   }
 
   std::vector<EscapeResult> results(static_cast<std::size_t>(count));
-  if (o.certify && o.certify_digits != "auto") parse_digits(o.certify_digits, "--certify-digits");
   std::vector<std::vector<std::pair<std::string, std::string>>> certified(static_cast<std::size_t>(o.certify ? count : 0));
   const bool progress = !o.quiet && isatty(STDERR_FILENO);
   const auto start = std::chrono::steady_clock::now();
@@ -215,7 +231,7 @@ int run_escape_scan(const EscapeScanOptions& o) {
     if (o.certify) unresolved += certified_verdict_of(certified[k]) == "undecided";  // as `escape --certify`: exit 1
   }
   if (o.out.empty()) std::cout << rows;
-  else write_file_atomically(o.out, rows);
+  else write_output_file(o.out, rows, "--out");
 
   if (!o.summary.empty()) {
     std::vector<std::string> summary_header{"Omega",  "lowest_escaping_f", "highest_non_escaping_f", "alternations", "f_esc",
@@ -277,7 +293,7 @@ int run_escape_scan(const EscapeScanOptions& o) {
           cells.push_back(cell);
       summary += csv_line(cells);
     }
-    write_file_atomically(o.summary, summary);
+    write_output_file(o.summary, summary, "--summary");
   }
   return unresolved == 0 ? kExitOk : kExitCheckFailed;
 }

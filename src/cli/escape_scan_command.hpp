@@ -23,6 +23,11 @@ struct EscapeScanOptions {
 void setup_escape_scan(CLI::App& app, EscapeScanOptions& options);
 int run_escape_scan(const EscapeScanOptions& options);
 
+// Limits: points per grid axis (N of A:B:N), and points one escape-scan run
+// computes (after --shard): its rows are held in memory until written whole.
+constexpr long kMaxGridPoints = 100000;
+constexpr long kMaxScanPoints = 1000000;
+
 // "A:B:N": N exact decimals from A to B inclusive (the step must be a finite
 // decimal). Throws UsageError naming `option`.
 std::vector<ExactDecimal> parse_grid(const std::string& text, const std::string& option);

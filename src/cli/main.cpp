@@ -2,10 +2,14 @@
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
 #include <iostream>
 #include <string>
 
 #include "common.hpp"
+#include "qwell/io/output_file.hpp"
 #include "qwell/model/constants.hpp"
 #include "atlas_command.hpp"
 #include "check_command.hpp"
@@ -19,7 +23,41 @@
 #include "tables_command.hpp"
 #include "verify_command.hpp"
 
+namespace {
+
+// Standard output, flushed and checked once for every command: a write the
+// system refused (`> /dev/full`, a closed pipe, a full disk) is exit 4, not a
+// silent success with the output lost.
+int with_standard_output_checked(const std::string& command, int code) {
+  using namespace qwell::cli;
+  errno = 0;
+  std::cout.flush();
+  const bool stream_failed = !std::cout;
+  const bool flush_failed = std::fflush(stdout) != 0;
+  const int error = errno;
+  if (!stream_failed && !flush_failed && !std::ferror(stdout)) return code;
+  std::cerr << "qwell " << command << ": cannot write standard output"
+            << (error != 0 ? std::string(": ") + std::strerror(error) : std::string()) << "\n";
+  return kExitWriteFailed;
+}
+
+int run(int argc, char** argv);
+
+}  // namespace
+
 int main(int argc, char** argv) {
+  std::string command = "qwell";
+  for (int i = 1; i < argc; ++i)
+    if (argv[i][0] != '-') {
+      command = qwell::cli::printable(argv[i]);
+      break;
+    }
+  return with_standard_output_checked(command, run(argc, argv));
+}
+
+namespace {
+
+int run(int argc, char** argv) {
   using namespace qwell::cli;
   CLI::App app{"qwell: certified analytics of the truncated quartic well (Farid)"};
   app.require_subcommand(1);
@@ -75,7 +113,7 @@ int main(int argc, char** argv) {
       std::none_of(all.begin(), all.end(), [&](CLI::App* sub) { return sub->check_name(argv[1]); })) {
     std::string known;
     for (const CLI::App* sub : all) known += (known.empty() ? "" : ", ") + sub->get_name();
-    std::cerr << "qwell: unknown subcommand '" << argv[1] << "'; expected one of " << known << "\n";
+    std::cerr << "qwell: unknown subcommand '" << printable(argv[1]) << "'; expected one of " << known << "\n";
     return kExitBadInput;
   }
   try {
@@ -90,7 +128,7 @@ int main(int argc, char** argv) {
     // CLI11 names the option or subcommand; say which subcommand it was for.
     std::string where = "qwell";
     for (const CLI::App* sub : app.get_subcommands()) where += " " + sub->get_name();
-    std::cerr << where << ": " << e.what() << (app.get_subcommands().empty() ? " (qwell --help lists the subcommands)" : "")
+    std::cerr << where << ": " << printable(e.what()) << (app.get_subcommands().empty() ? " (qwell --help lists the subcommands)" : "")
               << "\n";
     return kExitBadInput;
   }
@@ -107,14 +145,22 @@ int main(int argc, char** argv) {
     if (simulate->parsed()) return run_simulate(simulate_options);
     if (atlas->parsed()) return run_atlas(atlas_options);
   } catch (const UsageError& e) {
-    std::cerr << "qwell " << app.get_subcommands().front()->get_name() << ": " << e.what() << "\n";
+    std::cerr << "qwell " << app.get_subcommands().front()->get_name() << ": " << printable(e.what()) << "\n";
     return kExitBadInput;
   } catch (const qwell::RoutesDisagree& e) {
-    std::cerr << "qwell " << app.get_subcommands().front()->get_name() << ": check failed: " << e.what() << "\n";
+    std::cerr << "qwell " << app.get_subcommands().front()->get_name() << ": check failed: " << printable(e.what()) << "\n";
     return kExitCheckFailed;
+  } catch (const qwell::io::WriteFailed& e) {
+    std::cerr << "qwell " << app.get_subcommands().front()->get_name() << ": " << printable(e.what()) << "\n";
+    return kExitWriteFailed;
+  } catch (const ToolFailed& e) {
+    std::cerr << "qwell " << app.get_subcommands().front()->get_name() << ": " << printable(e.what()) << "\n";
+    return kExitToolFailed;
   } catch (const std::exception& e) {
-    std::cerr << "qwell: internal error (a bug: please report it with the command line): " << e.what() << "\n";
+    std::cerr << "qwell: internal error (a bug: please report it with the command line): " << printable(e.what()) << "\n";
     return kExitInternalError;
   }
   return kExitOk;
 }
+
+}  // namespace

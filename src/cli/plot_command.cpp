@@ -1,6 +1,7 @@
 #include "plot_command.hpp"
 
 #include <spawn.h>
+#include <sys/statvfs.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -18,6 +19,7 @@
 #include "catalogue.hpp"
 #include "common.hpp"
 #include "staged_folder.hpp"
+#include "qwell/io/output_file.hpp"
 #include "qwell/figures/figures.hpp"
 #include "qwell/tables/reference_tables.hpp"
 
@@ -73,12 +75,43 @@ void run_gnuplot(const fs::path& folder, const std::string& script, const std::s
   if (spawned == ENOENT)
     throw UsageError("gnuplot: not found on PATH; install the Debian package gnuplot-nox "
                      "(apt-get install gnuplot-nox), or pass --script-only to write the scripts and data only");
-  if (spawned != 0) throw std::runtime_error("cannot run gnuplot: " + std::string(std::strerror(spawned)));
+  if (spawned != 0) throw ToolFailed("gnuplot: cannot be started: " + std::string(std::strerror(spawned)));
   int status = 0;
   while (::waitpid(pid, &status, 0) < 0)
     if (errno != EINTR) throw std::runtime_error("waiting for gnuplot: " + std::string(std::strerror(errno)));
+  const std::string run = " on " + script + " (format " + format + ")";
+  if (WIFSIGNALED(status))
+    throw ToolFailed("gnuplot was killed by signal " + std::to_string(WTERMSIG(status)) + " (" +
+                     std::string(strsignal(WTERMSIG(status))) + ")" + run);
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
-    throw std::runtime_error("gnuplot failed on " + script + " (format " + format + ")");
+    throw ToolFailed("gnuplot failed" + run + ": exit status " + std::to_string(WEXITSTATUS(status)) +
+                     " (its messages are above)");
+}
+
+// gnuplot exits 0 even when it could not write its output (a full disk gives
+// a truncated file): the file asked for must exist and be complete, an SVG
+// closed by </svg>, a PNG by its IEND chunk.
+void require_drawn(const fs::path& folder, const std::string& script, const std::string& file) {
+  std::ifstream in(folder / file, std::ios::binary);
+  const std::string bytes = in ? std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()) : "";
+  std::string problem;
+  if (!in) problem = "did not write " + file;
+  else if (bytes.empty()) problem = "wrote an empty " + file;
+  else if (file.size() > 4 && file.substr(file.size() - 4) == ".svg") {
+    const auto end = bytes.find_last_not_of(" \t\r\n");
+    if (end == std::string::npos || end < 5 || bytes.compare(end - 5, 6, "</svg>") != 0)
+      problem = "wrote an incomplete " + file + " (" + std::to_string(bytes.size()) + " bytes, no closing </svg>)";
+  } else if (file.size() > 4 && file.substr(file.size() - 4) == ".png") {
+    static const std::string iend("IEND\xae\x42\x60\x82", 8);
+    if (bytes.size() < iend.size() || bytes.compare(bytes.size() - iend.size(), iend.size(), iend) != 0)
+      problem = "wrote an incomplete " + file + " (" + std::to_string(bytes.size()) + " bytes, no IEND chunk)";
+  }
+  if (problem.empty()) return;
+  struct statvfs space {};
+  if (::statvfs(folder.c_str(), &space) == 0 && (::geteuid() == 0 ? space.f_bfree : space.f_bavail) == 0)
+    throw io::WriteFailed("--out: gnuplot " + problem + " on " + script +
+                          ": the file system is full (no space left on device); the old figures are kept");
+  throw ToolFailed("gnuplot exited 0 but " + problem + " on " + script + "; the old figures are kept");
 }
 
 // The .csv files of `folder` by name; none if it is missing.
@@ -115,11 +148,7 @@ int run_plot(const PlotOptions& options) {
   for (const auto& f : options.formats)
     if (f != "svg" && f != "png") throw UsageError("--format: expected svg or png, got '" + f + "'");
   const fs::path out = output_target(options.out);
-  std::error_code ec;
-  fs::create_directories(out.parent_path(), ec);
-  if (ec || !fs::is_directory(out.parent_path()))
-    throw UsageError("--out: cannot create folder '" + out.parent_path().string() + "'");
-  if (fs::exists(out) && !fs::is_directory(out)) throw UsageError("--out: '" + options.out + "' is not a folder");
+  require_usable_folder(out, options.out);
 
   // Compute everything first; draw in a folder beside the target; move the
   // files in only once every figure has been drawn.
@@ -169,6 +198,7 @@ int run_plot(const PlotOptions& options) {
     if (options.script_only) continue;
     for (const auto& format : options.formats) {
       run_gnuplot(folder.path(), fig.id + ".gp", format);
+      require_drawn(folder.path(), fig.id + ".gp", fig.id + "." + format);
       files.insert(fig.id + "." + format);
     }
   }

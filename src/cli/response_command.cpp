@@ -16,8 +16,17 @@ void setup_response(CLI::App& app, ResponseOptions& o) {
   app.add_option("--f", o.f, "forcing amplitude, a positive decimal")->required();
   app.add_option("--Omega", o.Omega, "frequencies A:B:N (N points from A to B inclusive)")->required();
   add_dynamics_options(app, o.dynamics);
-  app.add_option("--threads", o.threads, "worker threads (default: OpenMP's default)");
-  app.add_option("--out", o.out, "write the rows to FILE (atomically) instead of stdout");
+  // Each point is integrated over its own first beat: a horizon is not an input here.
+  app.get_option("--T")
+      ->description("not an option of response: each Omega is integrated over its first beat (rounded up to 0.001)")
+      ->check(CLI::Validator(
+          [](std::string&) {
+            return std::string("response integrates each Omega over its own first beat (rounded up to 0.001), so it "
+                               "takes no horizon; use escape-scan for a horizon T");
+          },
+          ""));
+  refuse_empty(app.add_option("--threads", o.threads, "worker threads (default: OpenMP's default)"));
+  refuse_empty(app.add_option("--out", o.out, "write the rows to FILE (atomically) instead of stdout"));
 }
 
 int run_response(const ResponseOptions& o) {
@@ -25,6 +34,7 @@ int run_response(const ResponseOptions& o) {
   const ExactDecimal f = parse_positive_decimal(o.f, "--f");
   const auto Omegas = parse_grid(o.Omega, "--Omega");
   const int threads = parse_threads(o.threads, omp_get_max_threads());
+  if (!o.out.empty()) require_output_file(o.out, "--out");
   const auto n = static_cast<long>(Omegas.size());
   std::vector<EscapeProblem> problems(Omegas.size());
   std::vector<AnalysisColumns> analysis(Omegas.size());
@@ -66,7 +76,7 @@ int run_response(const ResponseOptions& o) {
                         jump ? "jump" : "");
   }
   if (o.out.empty()) std::cout << rows;
-  else write_file_atomically(o.out, rows);
+  else write_output_file(o.out, rows, "--out");
   return unresolved == 0 ? kExitOk : kExitCheckFailed;
 }
 

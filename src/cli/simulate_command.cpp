@@ -32,8 +32,7 @@ int run_simulate(const SimulateOptions& o) {
   EscapeProblem problem = settings.base;
   problem.Omega = parse_positive_decimal(o.Omega, "--Omega");
   problem.f = parse_positive_decimal(o.f, "--f");
-  const long samples = parse_digits(o.samples, "--samples");
-  if (samples < 2) throw UsageError("--samples: expected at least 2, got '" + o.samples + "'");
+  const long samples = parse_whole_number(o.samples, "--samples", 2, kMaxDigits);
 
   double Omega = 0, f = 0, T = 0;
   LptSlowFlow flow{};

@@ -14,6 +14,12 @@ namespace qwell::cli {
 // Throws UsageError for an empty path.
 std::filesystem::path output_target(const std::string& out);
 
+// Refuses (UsageError, before any work) a target the set cannot be swapped
+// into: a path that exists and is not a folder, a folder that is not
+// writable, a parent (where the set is prepared) that cannot be created or
+// written, or a full file system.
+void require_usable_folder(const std::filesystem::path& target, const std::string& given);
+
 class StagedFolder {
  public:
   // Creates ".<target>.qwell-<tag>-<pid>-XXXXXX" beside the target, after
@@ -24,7 +30,8 @@ class StagedFolder {
   StagedFolder& operator=(const StagedFolder&) = delete;
 
   const std::filesystem::path& path() const { return path_; }
-  // Writes one file of the new set; throws UsageError naming it on failure.
+  // Writes one file of the new set, synced; throws io::WriteFailed naming it
+  // and the system's reason (a full disk: exit 4).
   void write(const std::string& name, const std::string& content) const;
   // Copies the target's entries for which `carry_over` is true into the new
   // set, then puts the new set in place of the target in one step

@@ -27,29 +27,21 @@ bool part_of_the_set(const fs::path& entry) {
   return name == "tables.json" || name == "README.md" || entry.extension() == ".csv";
 }
 
-// Refuses an unusable --out before anything is computed.
+// Refuses an unusable --out before anything is computed: require_usable_folder,
+// and a non-empty folder that is not a set of tables (it is not replaced).
 void require_usable(const fs::path& target, const std::string& given) {
+  require_usable_folder(target, given);
   std::error_code ec;
-  const auto status = fs::status(target, ec);
-  if (fs::exists(status)) {
-    if (!fs::is_directory(status)) throw UsageError("--out: '" + given + "' exists and is not a folder");
-    if (::access(target.c_str(), W_OK | X_OK) != 0)
-      throw UsageError("--out: folder '" + given + "' is not writable");
-    bool empty = true, has_set = false;
-    for (const auto& entry : fs::directory_iterator(target, ec)) {
-      empty = false;
-      if (entry.path().filename() == "tables.json") has_set = true;
-    }
-    if (ec) throw UsageError("--out: cannot read folder '" + given + "': " + ec.message());
-    if (!empty && !has_set)
-      throw UsageError("--out: folder '" + given +
-                       "' is not empty and holds no tables.json: not a set of qwell tables, so it is not replaced");
+  if (!fs::is_directory(target, ec)) return;
+  bool empty = true, has_set = false;
+  for (const auto& entry : fs::directory_iterator(target, ec)) {
+    empty = false;
+    if (entry.path().filename() == "tables.json") has_set = true;
   }
-  const fs::path parent = target.parent_path();
-  fs::create_directories(parent, ec);
-  if (ec || !fs::is_directory(parent)) throw UsageError("--out: cannot create folder '" + parent.string() + "'");
-  if (::access(parent.c_str(), W_OK | X_OK) != 0)
-    throw UsageError("--out: folder '" + parent.string() + "' (where the new set is prepared) is not writable");
+  if (ec) throw UsageError("--out: cannot read folder '" + given + "': " + ec.message());
+  if (!empty && !has_set)
+    throw UsageError("--out: folder '" + given +
+                     "' is not empty and holds no tables.json: not a set of qwell tables, so it is not replaced");
 }
 
 }  // namespace

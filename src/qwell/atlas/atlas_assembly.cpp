@@ -82,22 +82,19 @@ std::string first_beat_csv(const std::vector<Row>& rows) {
   return out;
 }
 
-// The rows of every chunk of `layer`, in chunk order; `rows_of(index)` is how many each must have.
-std::vector<Row> layer_rows(const AtlasSpec& s, const ChunkReader& read, Layer layer,
-                            const std::function<std::size_t(std::size_t)>& rows_of) {
+// The rows of every chunk of `layer`, in chunk order, each chunk with its expected row count.
+std::vector<Row> layer_rows(const AtlasSpec& s, const ChunkReader& read, Layer layer) {
   std::vector<Row> rows;
   for (const ChunkId& c : atlas_chunks(s)) {
     if (c.layer != layer) continue;
     auto part = parse_chunk(read(c), chunk_fields(layer), chunk_name(c));
-    if (part.size() != rows_of(c.index)) throw std::runtime_error("atlas: chunk " + chunk_name(c) + " has the wrong row count");
+    if (part.size() != chunk_rows(s, c)) throw std::runtime_error("atlas: chunk " + chunk_name(c) + " has the wrong row count");
     rows.insert(rows.end(), part.begin(), part.end());
   }
   return rows;
 }
 
-std::vector<Row> escape_rows(const AtlasSpec& s, const ChunkReader& read) {
-  return layer_rows(s, read, Layer::escape, [&](std::size_t) { return s.fs.size(); });
-}
+std::vector<Row> escape_rows(const AtlasSpec& s, const ChunkReader& read) { return layer_rows(s, read, Layer::escape); }
 
 // A run as the statistics read it back: verdict, escape time, class.
 EscapeResult run_of(const Row& r) {
@@ -159,21 +156,43 @@ std::string lines_summary_csv(const AtlasSpec& s, const std::vector<Row>& points
 
 }  // namespace
 
+std::size_t chunk_rows(const AtlasSpec& s, const ChunkId& c) {
+  switch (c.layer) {
+    case Layer::escape: return s.fs.size();
+    case Layer::ensemble: return static_cast<std::size_t>(s.ensemble);
+    case Layer::lines: {
+      const auto per_line = static_cast<std::size_t>(s.lines.levels) + 1;
+      return line_level_points(line_spec(s, c.index / per_line), static_cast<int>(c.index % per_line)).size();
+    }
+  }
+  return 0;
+}
+
+std::string chunk_problem(const AtlasSpec& s, const ChunkId& c, const std::string& bytes) {
+  if (bytes.empty()) return "empty";
+  if (bytes.back() != '\n') return "truncated (its last line is cut off)";
+  try {
+    const auto rows = parse_chunk(bytes, chunk_fields(c.layer), chunk_name(c)).size();
+    if (rows != chunk_rows(s, c))
+      return "truncated or malformed (" + std::to_string(rows) + " rows, expected " + std::to_string(chunk_rows(s, c)) + ")";
+  } catch (const std::runtime_error& e) {
+    return std::string("malformed (") + e.what() + ")";
+  }
+  return "";
+}
+
 std::vector<std::pair<std::string, std::string>> assemble_atlas(const AtlasSpec& s, const ChunkReader& read) {
   const auto rows = escape_rows(s, read);
   std::vector<std::pair<std::string, std::string>> files;
   files.emplace_back("escape.csv", escape_csv(s, rows));
   files.emplace_back("first_beat.csv", first_beat_csv(rows));
   if (s.ensemble > 0) {
-    const auto samples = layer_rows(s, read, Layer::ensemble, [&](std::size_t) { return static_cast<std::size_t>(s.ensemble); });
+    const auto samples = layer_rows(s, read, Layer::ensemble);
     files.emplace_back("ensemble.csv", ensemble_csv(s, samples));
     files.emplace_back("ensemble_samples.csv", rows_csv(chunk_fields(Layer::ensemble), samples));
   }
   if (!s.lines.Omegas.empty()) {
-    const auto per_line = static_cast<std::size_t>(s.lines.levels) + 1;
-    const auto points = layer_rows(s, read, Layer::lines, [&](std::size_t i) {
-      return line_level_points(line_spec(s, i / per_line), static_cast<int>(i % per_line)).size();
-    });
+    const auto points = layer_rows(s, read, Layer::lines);
     files.emplace_back("lines.csv", rows_csv(chunk_fields(Layer::lines), points));
     files.emplace_back("lines_summary.csv", lines_summary_csv(s, points));
   }

@@ -29,6 +29,14 @@ namespace qwell::atlas {
 
 using ChunkReader = std::function<std::string(const ChunkId&)>;
 
+// The rows chunk `c` holds: a grid column, one point's samples, one line level.
+std::size_t chunk_rows(const AtlasSpec& spec, const ChunkId& c);
+// Why the bytes of a chunk file are not a complete chunk `c` ("" when they
+// are): empty, cut off mid-line, a wrong header, a malformed row or missing
+// rows. A resumed run recomputes such a chunk (a killed run never leaves one;
+// a disk or a person can).
+std::string chunk_problem(const AtlasSpec& spec, const ChunkId& c, const std::string& bytes);
+
 // (file name, content) for every output file of the spec, in a fixed order.
 std::vector<std::pair<std::string, std::string>> assemble_atlas(const AtlasSpec& spec, const ChunkReader& read);
 

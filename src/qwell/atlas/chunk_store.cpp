@@ -1,8 +1,5 @@
 #include "qwell/atlas/chunk_store.hpp"
 
-#include <fcntl.h>
-#include <unistd.h>
-
 #include <cerrno>
 #include <cstring>
 #include <fstream>
@@ -10,6 +7,7 @@
 #include <system_error>
 
 #include "qwell/atlas/atlas_manifest.hpp"
+#include "qwell/io/output_file.hpp"
 
 namespace qwell::atlas {
 
@@ -18,11 +16,13 @@ namespace fs = std::filesystem;
 namespace {
 const char* kTemporaryMark = ".qwell-partial-";
 
+// A file of the folder, as input: one that cannot be read is refused, naming it.
 std::string read_file(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error("atlas: cannot read " + path.string());
+  if (!in) throw StoreRefused("--resume: cannot read " + path.string() + ": " + std::strerror(errno));
   std::ostringstream s;
   s << in.rdbuf();
+  if (in.bad()) throw StoreRefused("--resume: cannot read " + path.string());
   return s.str();
 }
 
@@ -34,25 +34,7 @@ void remove_partial_files(const fs::path& folder) {
 }
 }  // namespace
 
-void write_atomically(const fs::path& path, const std::string& bytes) {
-  const fs::path temporary =
-      path.parent_path() / ("." + path.filename().string() + kTemporaryMark + std::to_string(getpid()));
-  const int fd = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  if (fd < 0) throw std::runtime_error("atlas: cannot write " + temporary.string() + ": " + std::strerror(errno));
-  std::size_t written = 0;
-  while (written < bytes.size()) {
-    const ssize_t n = ::write(fd, bytes.data() + written, bytes.size() - written);
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      ::close(fd);
-      throw std::runtime_error("atlas: cannot write " + temporary.string() + ": " + std::strerror(errno));
-    }
-    written += static_cast<std::size_t>(n);
-  }
-  if (::fsync(fd) != 0 || ::close(fd) != 0)
-    throw std::runtime_error("atlas: cannot write " + temporary.string() + ": " + std::strerror(errno));
-  fs::rename(temporary, path);
-}
+void write_atomically(const fs::path& path, const std::string& bytes) { io::write_output_file(path, bytes); }
 
 ChunkStore::ChunkStore(fs::path dir, const std::string& manifest, bool resume) : dir_(std::move(dir)) {
   const fs::path manifest_path = dir_ / "manifest.json";
@@ -77,11 +59,19 @@ ChunkStore::ChunkStore(fs::path dir, const std::string& manifest, bool resume) :
     throw StoreRefused("--out: cannot create the folder " + dir_.string() + ": " + ec.message());
   remove_partial_files(dir_);
   if (empty) write_atomically(manifest_path, manifest);  // first: a folder with chunks always has its manifest
-  fs::create_directories(dir_ / "chunks");
+  fs::create_directories(dir_ / "chunks", ec);
+  if (ec) throw io::WriteFailed("cannot create the folder " + (dir_ / "chunks").string() + ": " + ec.message());
+  if (!fs::is_directory(dir_ / "chunks"))
+    throw StoreRefused("--resume: " + (dir_ / "chunks").string() + " is not a folder");
   remove_partial_files(dir_ / "chunks");
 }
 
-bool ChunkStore::has(const std::string& chunk) const { return fs::exists(dir_ / "chunks" / (chunk + ".csv")); }
+fs::path ChunkStore::chunk_path(const std::string& chunk) const { return dir_ / "chunks" / (chunk + ".csv"); }
+
+bool ChunkStore::has(const std::string& chunk) const {
+  std::error_code ec;
+  return fs::exists(fs::symlink_status(chunk_path(chunk), ec));
+}
 
 std::string ChunkStore::read(const std::string& chunk) const { return read_file(dir_ / "chunks" / (chunk + ".csv")); }
 

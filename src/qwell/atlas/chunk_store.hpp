@@ -24,8 +24,9 @@ class ChunkStore {
  public:
   ChunkStore(std::filesystem::path dir, const std::string& manifest, bool resume);
 
-  bool has(const std::string& chunk) const;  // DIR/chunks/<chunk>.csv exists
-  std::string read(const std::string& chunk) const;
+  bool has(const std::string& chunk) const;  // DIR/chunks/<chunk>.csv exists (a file or anything else)
+  std::filesystem::path chunk_path(const std::string& chunk) const;
+  std::string read(const std::string& chunk) const;  // throws StoreRefused naming a file that cannot be read
   void commit(const std::string& chunk, const std::string& bytes) const;  // atomic
   void write_output(const std::string& file, const std::string& bytes) const;  // DIR/<file>, atomic
   const std::filesystem::path& dir() const { return dir_; }
@@ -35,7 +36,8 @@ class ChunkStore {
 };
 
 // Writes `bytes` to `path` through a temporary file beside it (flushed and
-// synced) and a rename: a reader sees the old file or the whole new one.
+// synced) and a rename: a reader sees the old file or the whole new one
+// (io::write_output_file; a write the system refuses throws io::WriteFailed).
 void write_atomically(const std::filesystem::path& path, const std::string& bytes);
 
 }  // namespace qwell::atlas
