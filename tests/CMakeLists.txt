@@ -128,3 +128,9 @@ if(QWELL_MPI)
     set_tests_properties(mpi_atlas_${scenario} PROPERTIES LABELS mpi TIMEOUT 300)
   endforeach()
 endif()
+
+# Adversarial output paths, standard output, options and gnuplot (issue 18):
+# device nodes and FIFOs, symbolic links, full and read-only file systems (a
+# small tmpfs, as root; skipped otherwise), a failing or crashing stub gnuplot.
+add_test(NAME adversarial_io
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/adversarial_io.sh $<TARGET_FILE:qwell_cli> ${PROJECT_SOURCE_DIR})

@@ -188,6 +188,14 @@ if [ "$(id -u)" = 0 ] && mkdir "$scratch/disk" && mount -t tmpfs -o size=256k tm
     "$qwell" escape-scan --Omega 1.1:1.2:41 --f 0.2:0.2:1 --T 1 --quiet --threads 1 --out "$scratch/disk/rows.csv"
   cmp -s "$scratch/disk/rows.csv" "$scratch/rows.before" || fail "a full disk changed the old rows.csv"
   ls -A "$scratch/disk" | grep -q partial && fail "a full disk left a temporary file"
+  expect 4 "tables: --out: cannot write .*No space left on device" "tables, the disk full mid-write" -- \
+    "$qwell" tables --out "$scratch/disk/tables" --digits 10
+  [ ! -e "$scratch/disk/tables" ] || fail "tables on a full disk left a half set"
+  rm -f "$scratch/disk/filler"
+  fill "$scratch/disk" 8192  # the manifest and one chunk fit
+  expect 4 "cannot write '.*chunks/escape-0000.\.csv': No space left on device" "atlas, the disk full mid-run" -- \
+    "$qwell" atlas --Omega 1.1:1.2:6 --f 0.2:0.21:11 --T 1 --quiet --threads 1 --out "$scratch/disk/atlas"
+  rm -rf "$scratch/disk/atlas"
   rm -f "$scratch/disk/filler"
   fill "$scratch/disk"
   expect 4 "cannot write '.*manifest.json': No space left on device" "atlas on a full disk" -- \
