@@ -72,6 +72,8 @@ mkfifo "$scratch/fifo"
 cat "$scratch/fifo" >"$scratch/fifo.csv" &
 reader=$!
 expect 0 "" "escape-scan --out FIFO" -- "$qwell" "${scan[@]}" --out "$scratch/fifo"
+# A run that never opened the FIFO leaves the reader waiting: release it, never hang.
+kill -0 $reader 2>/dev/null && sleep 1 && kill -0 $reader 2>/dev/null && timeout 5 bash -c ": >\"\$0\"" "$scratch/fifo"
 wait $reader
 [ -p "$scratch/fifo" ] || fail "--out replaced the FIFO"
 cmp -s "$scratch/fifo.csv" "$scratch/scan.csv" || fail "the rows read from the FIFO differ from stdout's"
