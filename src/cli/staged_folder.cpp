@@ -127,7 +127,10 @@ void StagedFolder::write(const std::string& name, const std::string& content) co
   try {
     io::write_new_file(path_ / name, content);
   } catch (const io::WriteFailed& e) {
-    throw io::WriteFailed("--out: " + std::string(e.what()));
+    // Named as the file of the target it is for, with the system's reason.
+    const std::string what = e.what(), staged = "cannot write '" + (path_ / name).string() + "'";
+    const std::string reason = what.rfind(staged, 0) == 0 ? what.substr(staged.size()) : ": " + what;
+    throw io::WriteFailed("--out: cannot write '" + (target_ / name).string() + "'" + reason);
   }
 }
 
