@@ -81,6 +81,7 @@ add_library(qwell
   src/qwell/tables/reference_tables.cpp
   src/qwell/check/check_input.cpp
   src/qwell/check/check_rows.cpp
+  src/qwell/check/check_tolerance.cpp
   src/qwell/figures/figure_support.cpp
   src/qwell/figures/figure_catalogue.cpp
   src/qwell/figures/action_angle_figures.cpp

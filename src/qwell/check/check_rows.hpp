@@ -9,24 +9,10 @@
 #include <string>
 
 #include "qwell/check/check_input.hpp"
+#include "qwell/check/check_tolerance.hpp"
 #include "qwell/model/function_catalogue.hpp"
 
 namespace qwell {
-
-struct Tolerance {
-  // faithful: the value is within one unit of its own last digit of the true
-  //   value, and within one unit of that digit position at the true value's
-  //   magnitude: it is one of the two decimals with as many significant
-  //   digits that bracket the true value (faithful rounding; the sign right);
-  // digits: at least `digits` correct significant digits (Higham: |error|
-  //   <= 0.5 * 10^(E - digits + 1), E the true value's decimal exponent);
-  // relative / absolute: the error is within `bound`.
-  enum class Kind { faithful, digits, relative, absolute };
-  Kind kind = Kind::faithful;
-  long digits = 0;
-  std::string bound;  // an exact decimal, for relative / absolute
-  std::string describe() const;
-};
 
 struct ValidatedItem {
   CheckItem item;
@@ -36,9 +22,6 @@ struct ValidatedItem {
 // Names, argument counts and domains (the same FunctionSpec::validate that
 // evaluation applies), with the item's file:line; throws InputError.
 ValidatedItem validate_item(const CheckItem& item, const std::string& file_name);
-
-enum class Verdict { pass, fail, uncertified };
-std::string verdict_name(Verdict v);  // "PASS", "FAIL", "UNCERTIFIED"
 
 struct ItemVerdict {
   Verdict verdict = Verdict::uncertified;
@@ -50,11 +33,18 @@ struct ItemVerdict {
   long correct_digits = 0;     // a lower bound
   long supplied_digits = 0;
   std::string reason;          // why it failed, or why it could not be decided
+  // Value rows: the error in ulps of the tolerance's binary format (64 bits
+  // unless it says 32), in every mode, from an enclosure the row alone
+  // determines (so the same with the first pass on or off), never weaker
+  // than the verdict beside it.
+  UlpFigures ulps;
 };
 
 // Which rows the report prints with their fields (reference, radius, errors,
 // reason). A row whose verdict the report only counts may be decided by the
-// first pass: one certified enclosure at about 64 bits (evaluate_once). A
+// first pass: one certified enclosure at the format's precision plus 64 bits
+// (117 for binary64, 88 for binary32; evaluate_once), the one its ulp
+// figures come from. A
 // verdict it decides is the full path's verdict (both are certified facts
 // about the true value); rows it cannot decide, and rows whose fields are
 // printed, take the full path, so every printed field is the same whether
