@@ -82,6 +82,7 @@ add_library(qwell
   src/qwell/check/check_input.cpp
   src/qwell/check/check_rows.cpp
   src/qwell/check/check_tolerance.cpp
+  src/qwell/check/check_text.cpp
   src/qwell/figures/figure_support.cpp
   src/qwell/figures/figure_catalogue.cpp
   src/qwell/figures/action_angle_figures.cpp

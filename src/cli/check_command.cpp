@@ -6,6 +6,7 @@
 
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -14,6 +15,7 @@
 #include "common.hpp"
 #include "qwell/check/check_input.hpp"
 #include "qwell/check/check_rows.hpp"
+#include "qwell/check/check_text.hpp"
 #include "qwell/tables/reference_tables.hpp"
 
 namespace qwell::cli {
@@ -22,16 +24,34 @@ void setup_check(CLI::App& app, CheckOptions& options) {
   app.add_option("file", options.file,
                  "CSV (expr,value or a qwell table layout) or JSON [{expr, value}]; - reads standard input")
       ->required();
+  options.ulps_option = app.add_option(
+      "--ulps", options.ulps,
+      "pass when the value, read as the nearest binary64 (or --format-bits 32) number, is within N ulps of the "
+      "true value (0.5: correctly rounded)");
+  app.add_flag("--faithful-binary64", options.faithful_binary64,
+               "pass when the value read in binary64 is one of the two doubles that bracket the true value");
+  app.add_flag("--faithful-binary32", options.faithful_binary32,
+               "pass when the value read in binary32 is one of the two floats that bracket the true value");
+  options.format_bits_option = app.add_option(
+      "--format-bits", options.format_bits, "64 or 32: the binary format of --ulps and of every row's ulps (default 64)");
+  app.add_flag("--binary32", options.binary32, "the same as --format-bits 32");
   options.rel_tol_option = app.add_option("--rel-tol", options.rel_tol, "pass when the relative error is at most X");
   options.abs_tol_option = app.add_option("--abs-tol", options.abs_tol, "pass when the absolute error is at most X");
   options.digits_option = app.add_option("--digits", options.digits, "pass with at least D correct significant digits");
   app.add_option("--format", options.format, "text, json or junit (default text)");
   app.add_flag("--no-first-pass", options.no_first_pass,
-               "decide every row by the full path, not by a first pass at 64 bits (same output, slower)");
+               "decide every row by the full path, not by a first pass at the format's precision plus 64 bits "
+               "(same output, slower)");
   app.footer(
-      "Default tolerance: faithful rounding, a value within one unit of its own last digit of the true value\n"
-      "(beta = 0.78689...: 0.7869 and 0.7868 pass, 0.7870, 0 and 1e400 fail). Every verdict is decided with\n"
-      "certified bounds; a row the reference cannot decide is UNCERTIFIED. Exit 0 all pass, 1 a row failed or\n"
+      "Double-precision implementations: --faithful-binary64 (one of the two doubles that bracket the true value)\n"
+      "or --ulps N. A value is read as the nearest binary64 number (exactly when it is one); the ulp is Goldberg's,\n"
+      "as in Muller et al.'s Handbook of Floating-Point Arithmetic, taken at the true value x: 2^(max(e, -1022) - 52)\n"
+      "for 2^e <= |x| < 2^(e+1) (binary32: 2^(max(e, -126) - 23)); a true value at or beyond 2^1024 (2^128) is not\n"
+      "representable. Every row reports its error in ulps; the summary gives per function the largest error, its\n"
+      "row, and how many rows are correctly rounded and faithful.\n"
+      "Default tolerance: faithful rounding of the decimal, a value within one unit of its own last digit of the\n"
+      "true value (beta = 0.78689...: 0.7869 and 0.7868 pass, 0.7870, 0 and 1e400 fail). Every verdict is decided\n"
+      "with certified bounds; a row the reference cannot decide is UNCERTIFIED. Exit 0 all pass, 1 a row failed or\n"
       "is uncertified, 2 unusable input (file:line).");
 }
 
@@ -43,12 +63,32 @@ bool given(const CLI::Option* option, const std::string& value) {
 
 Tolerance parse_tolerance(const CheckOptions& o) {
   const bool relative = given(o.rel_tol_option, o.rel_tol), absolute = given(o.abs_tol_option, o.abs_tol),
-             digits = given(o.digits_option, o.digits);
-  if (relative + absolute + digits > 1) throw UsageError("give at most one of --rel-tol, --abs-tol, --digits");
+             digits = given(o.digits_option, o.digits), ulps = given(o.ulps_option, o.ulps);
+  if (relative + absolute + digits + ulps + o.faithful_binary64 + o.faithful_binary32 > 1)
+    throw UsageError(
+        "give at most one of --ulps, --faithful-binary64, --faithful-binary32, --rel-tol, --abs-tol, --digits");
   Tolerance t;
+  if (given(o.format_bits_option, o.format_bits)) {
+    if (o.format_bits != "64" && o.format_bits != "32")
+      throw UsageError("--format-bits: expected 64 or 32, got '" + visible_text(o.format_bits) + "'");
+    t.format_bits = o.format_bits == "32" ? 32 : 64;
+  }
+  if (o.binary32) {
+    if (given(o.format_bits_option, o.format_bits) && t.format_bits != 32)
+      throw UsageError("--binary32 contradicts --format-bits " + o.format_bits);
+    t.format_bits = 32;
+  }
+  if (o.faithful_binary64 && t.format_bits != 64)
+    throw UsageError("--faithful-binary64 with a 32-bit format: use --faithful-binary32");
+  if (o.faithful_binary32) {
+    if (given(o.format_bits_option, o.format_bits) && t.format_bits != 32)
+      throw UsageError("--faithful-binary32 contradicts --format-bits " + o.format_bits);
+    t.format_bits = 32;
+  }
   auto bound = [](const std::string& option, const std::string& text) {
     auto d = ExactDecimal::parse(text);
-    if (!d || d->negative()) throw UsageError(option + ": expected a non-negative decimal such as 1e-12, got '" + text + "'");
+    if (!d || d->negative())
+      throw UsageError(option + ": expected a non-negative decimal such as 1e-12, got '" + visible_text(text) + "'");
     return text;
   };
   if (relative) {
@@ -60,23 +100,16 @@ Tolerance parse_tolerance(const CheckOptions& o) {
   } else if (digits) {
     t.kind = Tolerance::Kind::digits;
     t.digits = parse_digits(o.digits);
+  } else if (ulps) {
+    t.kind = Tolerance::Kind::ulps;
+    t.bound = bound("--ulps", o.ulps);
+  } else if (o.faithful_binary64 || o.faithful_binary32) {
+    t.kind = Tolerance::Kind::faithful_binary;
   }
   return t;
 }
 
-std::string xml(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
+std::string xml(const std::string& s) { return xml_text(s); }
 
 // Where the rows come from. A regular file is read twice: validated whole
 // first (unusable input: exit 2, nothing printed), then checked. Standard
@@ -118,18 +151,55 @@ Source source_of(const std::string& file) {
   return s;
 }
 
+// Per function (the name of the call), over its value rows: the largest
+// error in ulps and its row, how many rows are correctly rounded and faithful.
+struct FunctionUlps {
+  std::string function;
+  long rows = 0;
+  std::string max_ulps;  // the largest upper bound shown; empty: none known
+  bool max_infinite = false;  // a row not representable, or a value read as infinity
+  long max_line = 0;
+  long correctly_rounded = 0, faithful = 0, undecided_correctly_rounded = 0, undecided_faithful = 0;
+  void add(const UlpFigures& f, long line, const BinaryFormat& format) {
+    ++rows;
+    if (f.correctly_rounded) correctly_rounded += *f.correctly_rounded;
+    else ++undecided_correctly_rounded;
+    if (f.faithful) faithful += *f.faithful;
+    else ++undecided_faithful;
+    if (!f.known || max_infinite) return;
+    if (!f.representable || f.value_overflows) {
+      max_infinite = true;
+      max_ulps = f.text(format);
+      max_line = line;
+      return;
+    }
+    const auto shown = ExactDecimal::parse(f.ulps);
+    if (!shown) return;
+    if (max_ulps.empty() || shown->compare_exact(*ExactDecimal::parse(max_ulps)) > 0) {
+      max_ulps = f.ulps;
+      max_line = line;
+    }
+  }
+};
+
+std::string count_text(long n, long undecided) {
+  return undecided ? fmt::format("{} ({} undecided)", n, undecided) : std::to_string(n);
+}
+
 // The report, streamed in the chosen format. finish() always completes the
 // document, also when checking stops at an input or internal error, so a
-// reader never gets a document cut off half-way.
+// reader never gets a document cut off half-way. Every text echoed from the
+// input goes through check_text (valid UTF-8; XML: no control characters).
 class Report {
  public:
   Report(std::ostream& out, Format format, std::string file, const Tolerance& tolerance)
-      : out_(out), format_(format), file_(std::move(file)), tolerance_(tolerance) {}
+      : out_(out), format_(format), file_(std::move(file)), tolerance_(tolerance),
+        binary_(binary_format(tolerance.format_bits)) {}
 
   void begin(std::optional<long> items) {
     if (format_ == Format::json)
-      out_ << "{\n  \"file\": " << nlohmann::json(file_).dump() << ",\n  \"tolerance\": "
-           << nlohmann::json(tolerance_.describe()).dump() << ",\n  \"rows\": [\n";
+      out_ << "{\n  \"file\": " << json(file_) << ",\n  \"tolerance\": " << json(tolerance_.describe())
+           << ",\n  \"ulps_format\": " << json(binary_.name) << ",\n  \"rows\": [\n";
     if (format_ == Format::junit) {
       out_ << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<testsuites>\n<testsuite name=\"qwell check " << xml(file_)
            << "\"";
@@ -139,28 +209,43 @@ class Report {
   }
 
   // Which rows row() prints with their fields; the others it only counts.
+  // (An uncertified row always has its fields: no first pass decides it.)
   CheckDetail detail(bool first_pass) const {
     CheckDetail d;
     d.first_pass = first_pass;
     if (format_ == Format::text) {
       d.pass_fields = passes_.size() < kShown;
-      d.fail_fields = not_passed_.size() < kShown;
+      d.fail_fields = failures_.size() < kShown;
     } else if (format_ == Format::junit) {
       d.pass_fields = false;  // a passing test case is its name only
     }
     return d;
   }
 
-  void row(const CheckItem& item, const ItemVerdict& verdict) {
+  void row(const ValidatedItem& v, const ItemVerdict& verdict) {
+    const CheckItem& item = v.item;
     switch (verdict.verdict) {
       case Verdict::pass: ++passed_; break;
       case Verdict::fail: ++failed_; break;
       case Verdict::uncertified: ++uncertified_; break;
     }
     const bool pass = verdict.verdict == Verdict::pass;
-    if (format_ == Format::text && (pass ? passes_.size() : not_passed_.size()) >= kShown) {
-      first_ = false;
-      return;  // counted only
+    if (item.kind == CheckItem::Kind::value) {
+      function(v.call.name).add(verdict.ulps, item.line, binary_);
+      // Decimal faithful rounding failed a value with a double's digits that
+      // is a faithful binary64 rounding: the hint, once.
+      if (tolerance_.kind == Tolerance::Kind::faithful && binary_.precision == 53 && verdict.verdict == Verdict::fail &&
+          (verdict.supplied_digits == 16 || verdict.supplied_digits == 17) && verdict.ulps.faithful.value_or(false))
+        ++double_hints_;
+    }
+    const std::string ulps = verdict.ulps.text(binary_);
+    if (format_ == Format::text) {
+      std::vector<std::string>& list =
+          pass ? passes_ : (verdict.verdict == Verdict::fail ? failures_ : uncertain_);
+      if (list.size() >= kShown) {
+        first_ = false;
+        return;  // counted only
+      }
     }
     const std::string name = verdict_name(verdict.verdict);
     const std::string where = fmt::format("{}:{}", file_, item.line);
@@ -168,9 +253,9 @@ class Report {
     if (format_ == Format::json) {
       nlohmann::ordered_json j;
       j["line"] = item.line;
-      j["expr"] = item.expression;
-      j["column"] = item.column;
-      j["value"] = item.text;
+      j["expr"] = valid_utf8(item.expression);
+      j["column"] = valid_utf8(item.column);
+      j["value"] = valid_utf8(item.text);
       j["reference"] = verdict.reference;
       if (!verdict.radius.empty()) j["reference_radius"] = verdict.radius;
       if (!verdict.absolute_error.empty()) j["absolute_error"] = verdict.absolute_error;
@@ -178,11 +263,16 @@ class Report {
       if (item.kind == CheckItem::Kind::value) {
         j["supplied_digits"] = verdict.supplied_digits;
         j["correct_digits"] = verdict.correct_digits;
+        j["ulps"] = ulps;
+        j["correctly_rounded"] = verdict.ulps.correctly_rounded ? nlohmann::ordered_json(*verdict.ulps.correctly_rounded)
+                                                                : nlohmann::ordered_json(nullptr);
+        j["faithful"] = verdict.ulps.faithful ? nlohmann::ordered_json(*verdict.ulps.faithful)
+                                              : nlohmann::ordered_json(nullptr);
       }
       j["reference_digits"] = verdict.reference_digits;
       j["verdict"] = name == "UNCERTIFIED" ? "uncertified" : (pass ? "pass" : "fail");
       j["pass"] = pass;
-      if (!pass) j["reason"] = verdict.reason;
+      if (!pass) j["reason"] = valid_utf8(verdict.reason);
       out_ << (first_ ? "" : ",\n") << "    " << j.dump();
     } else if (format_ == Format::junit) {
       out_ << "<testcase classname=\"" << xml(file_) << "\" name=\"" << xml("line " + std::to_string(item.line) + ": " + what)
@@ -191,25 +281,27 @@ class Report {
         out_ << "/>\n";
       } else {
         const char* element = verdict.verdict == Verdict::fail ? "failure" : "error";
+        std::string body = fmt::format("value {}, reference {}", item.text, verdict.reference.empty() ? "-" : verdict.reference);
+        if (item.kind == CheckItem::Kind::value) body += fmt::format(", error {} ulps of {}", ulps, binary_.name);
         out_ << "><" << element << " type=\"" << (verdict.verdict == Verdict::fail ? "fail" : "uncertified")
-             << "\" message=\"" << xml(verdict.reason) << "\">"
-             << xml(fmt::format("value {}, reference {}", item.text, verdict.reference.empty() ? "-" : verdict.reference))
-             << "</" << element << "></testcase>\n";
+             << "\" message=\"" << xml(verdict.reason) << "\">" << xml(body) << "</" << element << "></testcase>\n";
       }
     } else {
       std::string line;
       if (verdict.verdict == Verdict::uncertified) {
         line = fmt::format("{} UNCERTIFIED {}: value {} ({})", where, what, item.text, verdict.reason);
       } else if (item.kind == CheckItem::Kind::value) {
-        line = fmt::format("{} {} {}: value {} reference {} abs err {} rel err {} correct digits {}/{}{}", where, name,
-                           what, item.text, verdict.reference, verdict.absolute_error,
-                           verdict.relative_error.empty() ? "-" : verdict.relative_error, verdict.correct_digits,
+        line = fmt::format("{} {} {}: value {} reference {} abs err {} rel err {} ulps {} correct digits {}/{}{}", where,
+                           name, what, item.text, verdict.reference, verdict.absolute_error,
+                           verdict.relative_error.empty() ? "-" : verdict.relative_error, ulps, verdict.correct_digits,
                            verdict.supplied_digits, pass ? "" : " (" + verdict.reason + ")");
       } else {
         line = fmt::format("{} {} {}: {} (reference {})", where, name, what, item.text, verdict.reference);
       }
-      if (!pass && not_passed_.size() < kShown) not_passed_.push_back(line);
-      if (pass && passes_.size() < kShown) passes_.push_back(line);
+      line = visible_text(line);
+      if (pass) passes_.push_back(line);
+      else if (verdict.verdict == Verdict::fail) failures_.push_back(line);
+      else uncertain_.push_back(line);
     }
     first_ = false;
   }
@@ -219,25 +311,46 @@ class Report {
     const long rows = passed_ + failed_ + uncertified_;
     if (format_ == Format::json) {
       out_ << (first_ ? "" : "\n") << "  ],\n";
-      if (error) out_ << "  \"error\": " << nlohmann::json(*error).dump() << ",\n";
+      if (error) out_ << "  \"error\": " << json(*error) << ",\n";
+      nlohmann::ordered_json functions = nlohmann::ordered_json::array();
+      for (const auto& f : functions_) {
+        nlohmann::ordered_json j;
+        j["function"] = f.function;
+        j["rows"] = f.rows;
+        j["max_ulps"] = f.max_ulps.empty() ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(f.max_ulps);
+        j["max_ulps_line"] = f.max_line;
+        j["correctly_rounded"] = f.correctly_rounded;
+        j["faithful"] = f.faithful;
+        j["undecided_correctly_rounded"] = f.undecided_correctly_rounded;
+        j["undecided_faithful"] = f.undecided_faithful;
+        functions.push_back(j);
+      }
+      out_ << "  \"functions\": " << functions.dump() << ",\n";
+      if (double_hints_) out_ << "  \"hint\": " << json(hint()) << ",\n";
       out_ << "  \"summary\": {\"rows\": " << rows << ", \"passed\": " << passed_ << ", \"failed\": " << failed_
            << ", \"uncertified\": " << uncertified_ << ", \"complete\": " << (error ? "false" : "true") << "}\n}\n";
     } else if (format_ == Format::junit) {
       if (error)
         out_ << "<testcase classname=\"" << xml(file_) << "\" name=\"stopped\"><error type=\"input\" message=\""
              << xml(*error) << "\"/></testcase>\n";
+      if (!functions_.empty()) out_ << "<system-out>" << xml_block(ulp_table()) << "</system-out>\n";
       out_ << "</testsuite>\n</testsuites>\n";
     } else {
-      const long not_passed = failed_ + uncertified_;
-      for (const auto& l : not_passed_) out_ << l << "\n";
-      if (not_passed > static_cast<long>(not_passed_.size()))
-        out_ << "... " << not_passed - static_cast<long>(not_passed_.size()) << " more failed or uncertified\n";
-      for (const auto& l : passes_) out_ << l << "\n";
-      if (passed_ > static_cast<long>(passes_.size()))
-        out_ << "... " << passed_ - static_cast<long>(passes_.size()) << " more passes\n";
-      if (error) out_ << "stopped: " << *error << "\n";
-      out_ << fmt::format("{}: {} cells checked against {}{}; {} passed, {} failed, {} uncertified\n", file_, rows,
-                          tolerance_.describe(), error ? " before the error" : "", passed_, failed_, uncertified_);
+      // Uncertified rows first: they need a person.
+      auto print = [&](const std::vector<std::string>& lines, long count, const char* more) {
+        for (const auto& l : lines) out_ << l << "\n";
+        if (count > static_cast<long>(lines.size()))
+          out_ << "... " << count - static_cast<long>(lines.size()) << " more " << more << "\n";
+      };
+      print(uncertain_, uncertified_, "uncertified");
+      print(failures_, failed_, "failed");
+      print(passes_, passed_, "passes");
+      if (error) out_ << "stopped: " << visible_text(*error) << "\n";
+      if (!functions_.empty()) out_ << ulp_table();
+      if (double_hints_) out_ << "note: " << hint() << "\n";
+      out_ << visible_text(fmt::format("{}: {} cells checked against {}{}; {} passed, {} failed, {} uncertified\n",
+                                       file_, rows, tolerance_.describe(), error ? " before the error" : "", passed_,
+                                       failed_, uncertified_));
     }
     out_.flush();
   }
@@ -245,14 +358,59 @@ class Report {
   bool all_passed() const { return failed_ == 0 && uncertified_ == 0; }
 
  private:
-  static constexpr std::size_t kShown = 200;  // text: lines kept, so memory stays bounded
+  static std::string json(const std::string& s) { return nlohmann::json(valid_utf8(s)).dump(); }
+  // XML element text: lines kept (a control character other than a newline shown as \xNN).
+  static std::string xml_block(const std::string& s) {
+    std::string out;
+    std::size_t start = 0;
+    for (std::size_t at; (at = s.find('\n', start)) != std::string::npos; start = at + 1)
+      out += xml(s.substr(start, at - start)) + "\n";
+    return out + xml(s.substr(start));
+  }
+
+  FunctionUlps& function(const std::string& name) {
+    auto [it, added] = function_at_.emplace(name, functions_.size());
+    if (added) {
+      functions_.push_back({});
+      functions_.back().function = name;
+    }
+    return functions_[it->second];
+  }
+
+  std::string hint() const {
+    return fmt::format(
+        "{} failed {} 16 or 17 significant digits, as a shortest round-trip double has, and {} faithful in "
+        "binary64 (one of the two doubles that bracket the true value): to judge a double-precision "
+        "implementation as doubles, use --faithful-binary64 (or --ulps 1)",
+        double_hints_, double_hints_ == 1 ? "row has" : "rows have", double_hints_ == 1 ? "is" : "are");
+  }
+
+  // The per-function table in ulps, as Markdown (what a maintainer pastes
+  // into a bug report).
+  std::string ulp_table() const {
+    std::string t = fmt::format("errors in ulps of {} (ulp at the true value; upper bounds):\n\n", binary_.name);
+    t += "| function | rows | max error (ulps) | at line | correctly rounded | faithful |\n";
+    t += "|---|---:|---:|---:|---:|---:|\n";
+    for (const auto& f : functions_)
+      t += fmt::format("| {} | {} | {} | {} | {} | {} |\n", f.function, f.rows, f.max_ulps.empty() ? "-" : f.max_ulps,
+                       f.max_ulps.empty() ? "-" : std::to_string(f.max_line),
+                       count_text(f.correctly_rounded, f.undecided_correctly_rounded),
+                       count_text(f.faithful, f.undecided_faithful));
+    return t + "\n";
+  }
+
+  static constexpr std::size_t kShown = 200;  // text: lines kept per verdict, so memory stays bounded
   std::ostream& out_;
   Format format_;
   std::string file_;
   const Tolerance& tolerance_;
+  const BinaryFormat& binary_;
   long passed_ = 0, failed_ = 0, uncertified_ = 0;
+  long double_hints_ = 0;
   bool first_ = true;
-  std::vector<std::string> not_passed_, passes_;
+  std::vector<std::string> uncertain_, failures_, passes_;
+  std::vector<FunctionUlps> functions_;
+  std::map<std::string, std::size_t> function_at_;
 };
 
 }  // namespace
@@ -292,7 +450,7 @@ int run_check(const CheckOptions& options) {
       } catch (const ExpressionError& e) {
         throw InputError(source.name + ":" + std::to_string(item.line) + ": " + e.what());
       }
-      report.row(item, verdict);
+      report.row(v, verdict);
       ++rows;
     });
     if (rows == 0) throw InputError(source.name + ": no rows to check");
