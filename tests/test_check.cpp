@@ -370,3 +370,332 @@ TEST_F(CheckFiles, ARowOutsideTheDomainIsAnInputErrorWithFileAndLine) {
     EXPECT_EQ(j["summary"]["complete"], false);
   }
 }
+
+// ---- errors in ulps (issue 22) ----
+
+#include <gmp.h>
+#include <mpfr.h>
+
+#include <cmath>
+#include <random>
+
+#include "qwell/check/check_rows.hpp"
+#include "qwell/check/check_text.hpp"
+#include "qwell/model/function_catalogue.hpp"
+#include "qwell/precision/working_precision.hpp"
+
+namespace {
+
+qwell::ItemVerdict check_value(const std::string& expr, const std::string& value, const qwell::Tolerance& t,
+                               bool counted_only = false) {
+  qwell::CheckItem item;
+  item.line = 1;
+  item.expression = expr;
+  item.text = value;
+  item.column = "value";
+  qwell::CheckDetail detail;
+  if (counted_only) detail.pass_fields = detail.fail_fields = false;
+  return qwell::check_item(qwell::validate_item(item, "test"), t, detail);
+}
+
+qwell::Tolerance ulps(const std::string& n, int bits = 64) { return {qwell::Tolerance::Kind::ulps, 0, n, bits}; }
+qwell::Tolerance faithful_binary(int bits = 64) { return {qwell::Tolerance::Kind::faithful_binary, 0, "", bits}; }
+
+std::string shortest(double d) {
+  char s[40];
+  std::snprintf(s, sizeof s, "%.17g", d);
+  return s;
+}
+std::string shortest(float f) {
+  char s[40];
+  std::snprintf(s, sizeof s, "%.9g", static_cast<double>(f));
+  return s;
+}
+
+// The true value rounded to nearest in binary64 and binary32 by MPFR's own
+// conversions (mpfr_get_d, mpfr_get_flt: correctly rounded, subnormals
+// included), from a 40-digit certified enclosure; nothing when its two ends
+// round apart. `side`: the sign of (true value - rounded).
+struct Rounded {
+  double d;
+  float f;
+  int side_d, side_f;
+};
+std::optional<Rounded> rounded(const std::string& expr) {
+  const qwell::CallResult r = qwell::evaluate_call(qwell::parse_call(expr), 40);
+  if (!r.value.certified) return std::nullopt;
+  const auto* x = r.value.enclosure.backend().data();
+  Rounded out{};
+  out.d = mpfr_get_d(&x->left, MPFR_RNDN);
+  out.f = mpfr_get_flt(&x->left, MPFR_RNDN);
+  if (out.d != mpfr_get_d(&x->right, MPFR_RNDN) || out.f != mpfr_get_flt(&x->right, MPFR_RNDN)) return std::nullopt;
+  auto side = [&](double v) {
+    const int lo = mpfr_cmp_d(&x->left, v), hi = mpfr_cmp_d(&x->right, v);
+    return lo > 0 && hi > 0 ? 1 : (lo < 0 && hi < 0 ? -1 : 0);
+  };
+  out.side_d = side(out.d);
+  out.side_f = side(static_cast<double>(out.f));
+  if (out.side_d == 0 || out.side_f == 0) return std::nullopt;
+  return out;
+}
+
+bool power_of_two(double v) {
+  int e = 0;
+  return std::frexp(std::fabs(v), &e) == 0.5;
+}
+
+std::vector<std::string> catalogue_points() {
+  std::mt19937 generator(22);
+  std::uniform_real_distribution<double> unit(0.01, 0.99), Omega(0.3, 2.5), f(0.05, 0.4), nu(-3, 3);
+  auto d = [&](std::uniform_real_distribution<double>& g) {
+    char s[32];
+    std::snprintf(s, sizeof s, "%.6f", g(generator));
+    return std::string(s);
+  };
+  std::vector<std::string> out = {"beta", "alpha", "K_inv_sqrt2", "eta", "Omega_hat", "Omega_m0_zero"};
+  for (int i = 0; i < 3; ++i) {
+    out.push_back("J(" + d(unit) + ")");
+    out.push_back("omega(" + d(unit) + ")");
+    out.push_back("a1(" + d(unit) + ")");
+    out.push_back("a(3, " + d(unit) + ")");
+    out.push_back("b(" + std::to_string(2 * i + 1) + ")");
+    out.push_back("C(" + d(nu) + ", " + d(unit) + ", " + d(Omega) + ", " + d(f) + ")");
+    out.push_back("xi_s(" + d(Omega) + ")");
+    out.push_back("f_s(" + d(Omega) + ")");
+    out.push_back("f_m0(" + d(Omega) + ")");
+    out.push_back("f_m0(" + d(Omega) + ", " + d(unit) + ")");
+    out.push_back("f_mpi(" + d(Omega) + ")");
+    out.push_back("f_esc(" + d(Omega) + ")");
+    out.push_back("xi_tilde(" + d(Omega) + ", " + d(f) + ")");
+    out.push_back("xi_jump_saddle(" + d(f) + ")");
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST(CheckUlps, CorrectlyRoundedValuesPassHalfAnUlpTheirNeighboursOneUlp) {
+  int tried = 0;
+  for (const std::string& expr : catalogue_points()) {
+    const auto r = rounded(expr);
+    if (!r || power_of_two(r->d) || power_of_two(r->f) || r->d == 0) continue;
+    ++tried;
+    for (bool counted_only : {false, true}) {
+      const std::string where = expr + (counted_only ? " (first pass)" : "");
+      // binary64: the nearest double, its neighbour on the true value's side
+      // (between 1/2 and 1 ulp away) and the one on the other side (more than 1).
+      const double near = std::nextafter(r->d, r->side_d > 0 ? INFINITY : -INFINITY);
+      const double far = std::nextafter(r->d, r->side_d > 0 ? -INFINITY : INFINITY);
+      EXPECT_EQ(check_value(expr, shortest(r->d), ulps("0.5"), counted_only).verdict, qwell::Verdict::pass) << where;
+      EXPECT_EQ(check_value(expr, shortest(near), ulps("0.5"), counted_only).verdict, qwell::Verdict::fail) << where;
+      EXPECT_EQ(check_value(expr, shortest(near), ulps("1"), counted_only).verdict, qwell::Verdict::pass) << where;
+      EXPECT_EQ(check_value(expr, shortest(far), ulps("1"), counted_only).verdict, qwell::Verdict::fail) << where;
+      EXPECT_EQ(check_value(expr, shortest(r->d), faithful_binary(), counted_only).verdict, qwell::Verdict::pass) << where;
+      EXPECT_EQ(check_value(expr, shortest(near), faithful_binary(), counted_only).verdict, qwell::Verdict::pass) << where;
+      EXPECT_EQ(check_value(expr, shortest(far), faithful_binary(), counted_only).verdict, qwell::Verdict::fail) << where;
+      // binary32 the same.
+      const float near_f = std::nextafter(r->f, r->side_f > 0 ? INFINITY : -INFINITY);
+      const float far_f = std::nextafter(r->f, r->side_f > 0 ? -INFINITY : INFINITY);
+      EXPECT_EQ(check_value(expr, shortest(r->f), ulps("0.5", 32), counted_only).verdict, qwell::Verdict::pass) << where;
+      EXPECT_EQ(check_value(expr, shortest(near_f), ulps("0.5", 32), counted_only).verdict, qwell::Verdict::fail) << where;
+      EXPECT_EQ(check_value(expr, shortest(near_f), ulps("1", 32), counted_only).verdict, qwell::Verdict::pass) << where;
+      EXPECT_EQ(check_value(expr, shortest(far_f), faithful_binary(32), counted_only).verdict, qwell::Verdict::fail) << where;
+      EXPECT_EQ(check_value(expr, shortest(near_f), faithful_binary(32), counted_only).verdict, qwell::Verdict::pass) << where;
+    }
+    // The figures: the nearest double is correctly rounded and faithful,
+    // within half an ulp; the far neighbour neither.
+    const auto v = check_value(expr, shortest(r->d), qwell::Tolerance{});
+    EXPECT_EQ(v.ulps.correctly_rounded, std::optional<bool>(true)) << expr;
+    EXPECT_EQ(v.ulps.faithful, std::optional<bool>(true)) << expr;
+    EXPECT_LE(std::stod(v.ulps.ulps), 0.5) << expr;
+    const double far = std::nextafter(r->d, r->side_d > 0 ? -INFINITY : INFINITY);
+    const auto w = check_value(expr, shortest(far), qwell::Tolerance{});
+    EXPECT_EQ(w.ulps.correctly_rounded, std::optional<bool>(false)) << expr;
+    EXPECT_EQ(w.ulps.faithful, std::optional<bool>(false)) << expr;
+    EXPECT_GT(std::stod(w.ulps.ulps), 1.0) << expr;
+  }
+  EXPECT_GT(tried, 40);
+}
+
+TEST(CheckUlps, SubnormalAndHugeValuesGetTheirUlp) {
+  // xi_tilde(1.1, 1e-155) is about 3e-311, a subnormal: its ulp is 2^-1074.
+  const std::string tiny = "xi_tilde(1.1, 1e-155)";
+  const auto r = rounded(tiny);
+  ASSERT_TRUE(r);
+  ASSERT_LT(std::fabs(r->d), 2.2250738585072014e-308);
+  const double near = r->d + (r->side_d > 0 ? 1 : -1) * std::ldexp(1.0, -1074);
+  EXPECT_EQ(check_value(tiny, shortest(r->d), ulps("0.5")).verdict, qwell::Verdict::pass);
+  EXPECT_EQ(check_value(tiny, shortest(near), ulps("0.5")).verdict, qwell::Verdict::fail);
+  EXPECT_EQ(check_value(tiny, shortest(near), ulps("1")).verdict, qwell::Verdict::pass);
+  EXPECT_EQ(check_value(tiny, shortest(near), faithful_binary()).verdict, qwell::Verdict::pass);
+  // Below the smallest subnormal: 0 is the correctly rounded double.
+  const auto zero = check_value("xi_tilde(1.1, 1e-200)", "0", ulps("0.5"));
+  EXPECT_EQ(zero.verdict, qwell::Verdict::pass);
+  EXPECT_EQ(zero.ulps.correctly_rounded, std::optional<bool>(true));
+  // 1e-300: normal, ulp 2^(floor(log2 1e-300) - 52).
+  const std::string small = "xi_tilde(1.1, 1e-150)";
+  const auto s = rounded(small);
+  ASSERT_TRUE(s);
+  ASSERT_GT(std::fabs(s->d), 2.2250738585072014e-308);
+  EXPECT_EQ(check_value(small, shortest(s->d), ulps("0.5")).verdict, qwell::Verdict::pass);
+  EXPECT_EQ(check_value(small, shortest(std::nextafter(s->d, s->side_d > 0 ? INFINITY : -INFINITY)), ulps("0.5")).verdict,
+            qwell::Verdict::fail);
+  // Huge but representable: f_s(8e102) is about 8e307.
+  const auto h = rounded("f_s(8e102)");
+  ASSERT_TRUE(h);
+  EXPECT_EQ(check_value("f_s(8e102)", shortest(h->d), ulps("0.5")).verdict, qwell::Verdict::pass);
+  EXPECT_EQ(check_value("f_s(8e102)", shortest(std::nextafter(h->d, h->side_d > 0 ? INFINITY : -INFINITY)), ulps("0.5")).verdict,
+            qwell::Verdict::fail);
+  // Beyond the range: f_s(1e110) is about 1.5e329, not representable.
+  const auto beyond = check_value("f_s(1e110)", "1.7976931348623157e308", faithful_binary());
+  EXPECT_EQ(beyond.verdict, qwell::Verdict::fail);
+  EXPECT_NE(beyond.reason.find("not representable"), std::string::npos) << beyond.reason;
+  EXPECT_EQ(beyond.ulps.text(qwell::binary_format(64)), "not representable in binary64");
+  // A value beyond the range reads as infinity.
+  const auto infinite = check_value("f_s(8e102)", "1e400", ulps("4"));
+  EXPECT_EQ(infinite.verdict, qwell::Verdict::fail);
+  EXPECT_NE(infinite.reason.find("infinity"), std::string::npos) << infinite.reason;
+  // binary32: f_s(1e13) is about 1.5e38 (representable), f_s(2e13) about 1.2e39 (not).
+  const auto f32 = rounded("f_s(1e13)");
+  ASSERT_TRUE(f32);
+  EXPECT_EQ(check_value("f_s(1e13)", shortest(f32->f), ulps("0.5", 32)).verdict, qwell::Verdict::pass);
+  EXPECT_NE(check_value("f_s(2e13)", "3.4e38", ulps("1", 32)).reason.find("not representable"), std::string::npos);
+}
+
+TEST(CheckUlps, AnExactReferenceIsDecidedExactly) {
+  // xi_tilde clipped to 1 (escape): one unit of the 16th digit below it is
+  // exactly one unit off, so not faithful; decided, not UNCERTIFIED.
+  const auto off = check_value("xi_tilde(1.0, 0.6)", "0.9999999999999999", qwell::Tolerance{});
+  EXPECT_EQ(off.verdict, qwell::Verdict::fail) << off.reason;
+  EXPECT_NE(off.reason.find("exactly one unit"), std::string::npos) << off.reason;
+  EXPECT_EQ(check_value("xi_tilde(1.0, 0.6)", "1.000000000000000", qwell::Tolerance{}).verdict, qwell::Verdict::pass);
+  // In ulps: 1 - 2^-53, the double below 1, is one (Harrison) ulp of 1 off:
+  // within 1 ulp, not within half, and not faithful (1 is a double).
+  EXPECT_EQ(check_value("xi_tilde(1.0, 0.6)", "0.99999999999999988897769753748434595763683319091796875", ulps("1")).verdict,
+            qwell::Verdict::pass);
+  EXPECT_EQ(check_value("xi_tilde(1.0, 0.6)", "0.99999999999999988897769753748434595763683319091796875",
+                        faithful_binary()).verdict,
+            qwell::Verdict::fail);
+  EXPECT_EQ(check_value("xi_tilde(1.0, 0.6)", "0.99999999999999988897769753748434595763683319091796875", ulps("0.5")).verdict,
+            qwell::Verdict::fail);
+}
+
+TEST(CheckText, InvalidUtf8AndControlCharactersAreReplacedVisibly) {
+  EXPECT_EQ(qwell::valid_utf8("a\xff" "b"), "a\xEF\xBF\xBD" "b");
+  EXPECT_EQ(qwell::valid_utf8("\xC3\xA9"), "\xC3\xA9");          // é stays
+  EXPECT_EQ(qwell::valid_utf8("\xC0\xAF"), "\xEF\xBF\xBD\xEF\xBF\xBD");  // overlong
+  EXPECT_EQ(qwell::valid_utf8("\xED\xA0\x80"), "\xEF\xBF\xBD\xEF\xBF\xBD\xEF\xBF\xBD");  // a surrogate
+  EXPECT_EQ(qwell::visible_text(std::string("a\x01\x1b", 3) + std::string(1, '\0')), "a\\x01\\x1B\\x00");
+  EXPECT_EQ(qwell::xml_text("<\x01&\">"), "&lt;\\x01&amp;&quot;&gt;");
+}
+
+TEST_F(CheckFiles, DuplicatedOrUnknownColumnsAreInputErrors) {
+  const auto twice = run("check " + write("twice.csv", "expr,value,value\nbeta,0.7869,0.1\n"));
+  EXPECT_EQ(twice.exit_code, 2) << twice.output;
+  EXPECT_NE(twice.output.find("column 'value' appears twice"), std::string::npos) << twice.output;
+  const auto unknown = run("check " + write("unknown.csv", "expr,value,comment\nbeta,0.7869,x\n"));
+  EXPECT_EQ(unknown.exit_code, 2) << unknown.output;
+  EXPECT_NE(unknown.output.find("unknown column 'comment'"), std::string::npos) << unknown.output;
+  const auto key = run("check " + write("twice.json", R"([{"expr":"beta","value":0.1,"value":0.7869}])"));
+  EXPECT_EQ(key.exit_code, 2) << key.output;
+  EXPECT_NE(key.output.find("\"value\" appears twice"), std::string::npos) << key.output;
+  const auto object = run("check " + write("object.json", R"({"expr":"beta","value":0.7869})"));
+  EXPECT_EQ(object.exit_code, 2) << object.output;
+  EXPECT_NE(object.output.find("a JSON object; expected a JSON array"), std::string::npos) << object.output;
+}
+
+TEST_F(CheckFiles, JsonNumbersAreReadAsTheirExactDecimalText) {
+  // 1e400 as a JSON number: a value like any other (it fails), not an overflow.
+  const auto huge = run("check " + write("huge.json", R"([{"expr":"beta","value":1e400}])"));
+  EXPECT_EQ(huge.exit_code, 1) << huge.output;
+  EXPECT_EQ(huge.output.find("overflow"), std::string::npos) << huge.output;
+  // A 25-digit number keeps every digit: right to 25 digits passes the default.
+  const std::string beta = lines_of(run("eval beta --digits 25").output).at(0);
+  const std::string digits = beta.substr(beta.find("0.7"), 27);
+  const auto exact = run("check " + write("exact.json", "[{\"expr\":\"beta\",\"value\":" + digits + "}]"));
+  EXPECT_EQ(exact.exit_code, 0) << exact.output << digits;
+  // Not a JSON number (a leading zero): still the parser's error.
+  EXPECT_EQ(run("check " + write("bad.json", R"([{"expr":"beta","value":07}])")).exit_code, 2);
+}
+
+TEST_F(CheckFiles, InvalidUtf8AndControlCharactersGiveCompleteDocuments) {
+  // A mechanism cell with invalid UTF-8 and control characters: a FAIL row
+  // echoing it, in a complete JSON document and well-formed XML.
+  std::string text = table("frequency_response");
+  const auto at = text.find(",MM");
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at + 1, text.find(',', at + 1) - at - 1, "M\xff\x01\x1b");
+  const std::string file = write("bad\xfe.csv", text.substr(0, text.find('\n', at) + 1));
+  const auto json = run("check '" + file + "' --format json", false);
+  EXPECT_EQ(json.exit_code, 1) << json.output;
+  EXPECT_TRUE(nlohmann::json::accept(json.output)) << json.output;
+  const auto junit = run("check '" + file + "' --format junit", false);
+  EXPECT_EQ(junit.exit_code, 1);
+  for (unsigned char c : junit.output) EXPECT_TRUE(c >= 0x20 || c == '\n') << static_cast<int>(c);
+  EXPECT_EQ(junit.output, qwell::valid_utf8(junit.output));
+  EXPECT_NE(junit.output.find("\\x01\\x1B"), std::string::npos);
+  // A value with them, in a stream: exit 2, the JSON document still complete.
+  const auto stream = qwell::testing::run_shell("printf 'expr,value\\nbeta,0.7869\\nbeta,\\377\\001\\n' | " +
+                                                std::string(QWELL_CLI) + " check - --format json 2>/dev/null");
+  EXPECT_EQ(stream.exit_code, 2);
+  const auto document = nlohmann::json::parse(stream.output);
+  EXPECT_FALSE(document["summary"]["complete"].get<bool>());
+  EXPECT_NE(document["error"].get<std::string>().find("\\x01"), std::string::npos);
+}
+
+TEST_F(CheckFiles, UncertifiedRowsAreShownFirstAndNeverHidden) {
+  std::string rows = "expr,value\n";
+  for (int i = 0; i < 250; ++i) rows += "beta,0.1\n";
+  rows += "\"C(1e10000, 0.5, 1, 0.25)\",0.1\n";
+  const auto r = run("check " + write("many.csv", rows), false);
+  EXPECT_EQ(r.exit_code, 1);
+  const auto uncertified = r.output.find("UNCERTIFIED C(1e10000");
+  ASSERT_NE(uncertified, std::string::npos) << r.output.substr(0, 400);
+  EXPECT_LT(uncertified, r.output.find(" FAIL beta"));
+  EXPECT_NE(r.output.find("... 50 more failed"), std::string::npos);
+}
+
+TEST_F(CheckFiles, DoublesAreJudgedInUlpsWithAPerFunctionTable) {
+  // The example model's doubles (Python repr, 16-17 digits): the default
+  // decimal mode fails some and says once that --faithful-binary64 judges
+  // them as doubles; that mode reports each row's error in ulps and a table.
+  const std::string model = "python3 " + std::string(QWELL_SOURCE_DIR) + "/examples/python/quartic_well.py rows";
+  const auto decimal = qwell::testing::run_shell(model + " | " + std::string(QWELL_CLI) + " check - 2>&1");
+  EXPECT_EQ(decimal.exit_code, 1);
+  const auto hint = decimal.output.find("use --faithful-binary64");
+  EXPECT_NE(hint, std::string::npos) << decimal.output;
+  EXPECT_EQ(decimal.output.find("use --faithful-binary64", hint + 1), std::string::npos);
+  const auto binary = qwell::testing::run_shell(model + " | " + std::string(QWELL_CLI) + " check - --faithful-binary64 2>&1");
+  EXPECT_EQ(binary.output.find("use --faithful-binary64"), std::string::npos);
+  EXPECT_NE(binary.output.find("| function | rows | max error (ulps) | at line | correctly rounded | faithful |"),
+            std::string::npos)
+      << binary.output;
+  EXPECT_NE(binary.output.find("| beta | 1 |"), std::string::npos);
+  for (const auto& line : lines_of(binary.output))
+    if (line.find("stdin:") == 0 && line.find(" cells checked") == std::string::npos) {
+      EXPECT_NE(line.find(" ulps "), std::string::npos) << line;
+    }
+  const auto json = qwell::testing::run_shell(model + " | " + std::string(QWELL_CLI) +
+                                              " check - --faithful-binary64 --format json 2>/dev/null");
+  const auto document = nlohmann::json::parse(json.output);
+  EXPECT_EQ(document["ulps_format"], "binary64");
+  EXPECT_GT(document["functions"].size(), 5u);
+  for (const auto& row : document["rows"]) {
+    EXPECT_TRUE(row.contains("ulps"));
+    // A row passes faithful-binary64 exactly when its figures say faithful.
+    EXPECT_EQ(row["pass"].get<bool>(), row["faithful"] == true) << row.dump();
+  }
+}
+
+TEST_F(CheckFiles, UlpOptionsAreValidated) {
+  const std::string rows = write("rows.csv", "expr,value\nbeta,0.7869\n");
+  EXPECT_EQ(run("check " + rows + " --ulps -1").exit_code, 2);
+  EXPECT_EQ(run("check " + rows + " --ulps ''").exit_code, 2);
+  EXPECT_EQ(run("check " + rows + " --ulps 1 --digits 3").exit_code, 2);
+  EXPECT_EQ(run("check " + rows + " --format-bits 16").exit_code, 2);
+  EXPECT_EQ(run("check " + rows + " --faithful-binary64 --binary32").exit_code, 2);
+  EXPECT_EQ(run("check " + rows + " --faithful-binary32 --format-bits 64").exit_code, 2);
+  // beta to 4 digits is millions of ulps off in binary64, a few in binary32? no: fails both.
+  EXPECT_EQ(run("check " + rows + " --ulps 1 --binary32").exit_code, 1);
+  EXPECT_NE(run("check " + rows + " --ulps 1 --binary32").output.find("ulps in binary32"), std::string::npos);
+}

@@ -44,9 +44,10 @@ void setup_check(CLI::App& app, CheckOptions& options) {
                "(same output, slower)");
   app.footer(
       "Double-precision implementations: --faithful-binary64 (one of the two doubles that bracket the true value)\n"
-      "or --ulps N. A value is read as the nearest binary64 number (exactly when it is one); the ulp is Goldberg's,\n"
+      "or --ulps N. A value is read as the nearest binary64 number (exactly when it is one); the ulp is Harrison's,\n"
       "as in Muller et al.'s Handbook of Floating-Point Arithmetic, taken at the true value x: 2^(max(e, -1022) - 52)\n"
-      "for 2^e <= |x| < 2^(e+1) (binary32: 2^(max(e, -126) - 23)); a true value at or beyond 2^1024 (2^128) is not\n"
+      "for 2^e <= |x| < 2^(e+1), half that at x = 2^e exactly, so --ulps 0.5 is correct rounding (binary32:\n"
+      "2^(max(e, -126) - 23)); a true value at or beyond 2^1024 (binary32: 2^128) is not\n"
       "representable. Every row reports its error in ulps; the summary gives per function the largest error, its\n"
       "row, and how many rows are correctly rounded and faithful.\n"
       "Default tolerance: faithful rounding of the decimal, a value within one unit of its own last digit of the\n"
@@ -348,9 +349,10 @@ class Report {
       if (error) out_ << "stopped: " << visible_text(*error) << "\n";
       if (!functions_.empty()) out_ << ulp_table();
       if (double_hints_) out_ << "note: " << hint() << "\n";
-      out_ << visible_text(fmt::format("{}: {} cells checked against {}{}; {} passed, {} failed, {} uncertified\n",
+      out_ << visible_text(fmt::format("{}: {} cells checked against {}{}; {} passed, {} failed, {} uncertified",
                                        file_, rows, tolerance_.describe(), error ? " before the error" : "", passed_,
-                                       failed_, uncertified_));
+                                       failed_, uncertified_))
+           << "\n";
     }
     out_.flush();
   }

@@ -1,5 +1,7 @@
 #include "qwell/check/check_input.hpp"
 
+#include "qwell/check/check_text.hpp"
+
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -12,8 +14,10 @@ namespace {
 
 constexpr std::size_t kMaxRecordBytes = 1 << 20;  // a record longer than 1 MiB is not a table row
 
+// Every message echoes input through visible_text: valid UTF-8, control
+// characters (a NUL byte included) shown as \xNN.
 [[noreturn]] void fail(const std::string& file, long line, const std::string& message) {
-  throw InputError(file + ":" + std::to_string(line) + ": " + message);
+  throw InputError(visible_text(file + ":" + std::to_string(line) + ": " + message));
 }
 
 // RFC 4180 records, one at a time; a quoted field may span lines.
@@ -94,6 +98,19 @@ std::string trim(const std::string& s) {
 void require_decimal(const std::string& file, long line, const std::string& column, const std::string& text) {
   if (!ExactDecimal::parse(text))
     fail(file, line, "column " + column + ": expected a decimal number such as 0.25, got '" + text + "'");
+}
+
+// A rows file has exactly the columns expr and value (in either order): a
+// repeated or unknown column would otherwise be silently ignored (a false
+// pass on the first of two values).
+void require_rows_header(const std::string& file, long line, const std::vector<std::string>& header) {
+  for (std::size_t i = 0; i < header.size(); ++i) {
+    if (header[i] != "expr" && header[i] != "value")
+      fail(file, line, "unknown column '" + header[i] + "' in the header: a file of rows has exactly the columns "
+                       "expr and value");
+    for (std::size_t j = 0; j < i; ++j)
+      if (header[j] == header[i]) fail(file, line, "column '" + header[i] + "' appears twice in the header");
+  }
 }
 
 void read_rows_csv(CsvReader& csv, const std::string& file, const std::vector<std::string>& header,
@@ -193,6 +210,90 @@ class LineCountingBuffer : public std::streambuf {
   long lines_before_;
 };
 
+// Hands a JSON text to nlohmann with every number outside a string turned
+// into a string of the same characters, so that a number is read as its
+// exact decimal text (1e400 as 1e400, not an overflowing double; 0.1 as
+// 0.1). Only tokens of the JSON number grammar are quoted; anything else
+// passes unchanged for the parser to report.
+class NumbersAsText : public std::streambuf {
+ public:
+  explicit NumbersAsText(std::streambuf* source) : source_(source) {}
+
+ protected:
+  int_type underflow() override {
+    out_.clear();
+    while (out_.empty()) {
+      const std::streamsize n = source_->sgetn(in_, sizeof in_);
+      if (n <= 0) {
+        flush_token();
+        if (out_.empty()) return traits_type::eof();
+        break;
+      }
+      for (std::streamsize i = 0; i < n; ++i) take(in_[i]);
+    }
+    setg(out_.data(), out_.data(), out_.data() + out_.size());
+    return traits_type::to_int_type(out_[0]);
+  }
+
+ private:
+  static bool number_char(char c) { return (c >= '0' && c <= '9') || c == '-' || c == '+' || c == '.' || c == 'e' || c == 'E'; }
+  // -?(0|[1-9][0-9]*)(\.[0-9]+)?([eE][+-]?[0-9]+)?
+  static bool json_number(const std::string& t) {
+    std::size_t i = 0;
+    auto digits = [&] {
+      const std::size_t from = i;
+      while (i < t.size() && t[i] >= '0' && t[i] <= '9') ++i;
+      return i - from;
+    };
+    if (i < t.size() && t[i] == '-') ++i;
+    if (i < t.size() && t[i] == '0') ++i;
+    else if (digits() == 0) return false;
+    if (i < t.size() && t[i] == '.') {
+      ++i;
+      if (digits() == 0) return false;
+    }
+    if (i < t.size() && (t[i] == 'e' || t[i] == 'E')) {
+      ++i;
+      if (i < t.size() && (t[i] == '+' || t[i] == '-')) ++i;
+      if (digits() == 0) return false;
+    }
+    return i == t.size();
+  }
+  void flush_token() {
+    if (!in_token_) return;
+    in_token_ = false;
+    if (json_number(token_)) out_ += '"' + token_ + '"';
+    else out_ += token_;
+    token_.clear();
+  }
+  void take(char c) {
+    if (in_token_) {
+      if (number_char(c)) {
+        token_ += c;
+        return;
+      }
+      flush_token();
+    }
+    if (in_string_) {
+      if (escaped_) escaped_ = false;
+      else if (c == '\\') escaped_ = true;
+      else if (c == '"') in_string_ = false;
+    } else if (c == '"') {
+      in_string_ = true;
+    } else if (c == '-' || (c >= '0' && c <= '9')) {
+      in_token_ = true;
+      token_ = c;
+      return;
+    }
+    out_ += c;
+  }
+
+  std::streambuf* source_;
+  char in_[1 << 16];
+  std::string out_, token_;
+  bool in_string_ = false, escaped_ = false, in_token_ = false;
+};
+
 // JSON: SAX events, so one object at a time is held.
 class JsonRows : public nlohmann::json_sax<nlohmann::json> {
  public:
@@ -201,8 +302,7 @@ class JsonRows : public nlohmann::json_sax<nlohmann::json> {
 
   bool null() override { return scalar("null", false); }
   bool boolean(bool v) override { return scalar(v ? "true" : "false", false); }
-  // Integers that fit 64 bits keep every digit in to_string; larger ones
-  // arrive as number_float with their original text.
+  // Numbers arrive as strings (NumbersAsText); these are for completeness.
   bool number_integer(number_integer_t v) override { return scalar(std::to_string(v), true); }
   bool number_unsigned(number_unsigned_t v) override { return scalar(std::to_string(v), true); }
   bool number_float(number_float_t, const string_t& text) override { return scalar(text, true); }
@@ -217,6 +317,11 @@ class JsonRows : public nlohmann::json_sax<nlohmann::json> {
     return true;
   }
   bool key(string_t& k) override {
+    if (depth_ != 2) fail(file_, lines_.line(), "expected an array of objects with \"expr\" and \"value\"");
+    if (k != "expr" && k != "value")
+      fail(file_, lines_.line(), "unknown key \"" + k + "\": an object has exactly \"expr\" and \"value\"");
+    if ((k == "expr" && expr_) || (k == "value" && value_))
+      fail(file_, lines_.line(), "key \"" + k + "\" appears twice in one object");
     key_ = k;
     return true;
   }
@@ -277,15 +382,19 @@ void read_check_input(std::istream& in, const std::string& file_name, const std:
     char bom[3] = {};
     in.read(bom, 3);
     if (in.gcount() != 3 || bom[1] != '\xBB' || bom[2] != '\xBF')
-      throw InputError(file_name + ":1: the first byte is 0xEF but the file does not start with the UTF-8 "
-                       "byte-order mark EF BB BF");
+      fail(file_name, 1, "the first byte is 0xEF but the file does not start with the UTF-8 byte-order mark EF BB BF");
   }
   long first_line = 1;
   while (in.peek() == ' ' || in.peek() == '\t' || in.peek() == '\n' || in.peek() == '\r')
     if (in.get() == '\n') ++first_line;
-  if (in.peek() == std::char_traits<char>::eof()) throw InputError(file_name + ":" + std::to_string(first_line) + ": empty input");
+  if (in.peek() == std::char_traits<char>::eof()) fail(file_name, first_line, "empty input");
+  if (in.peek() == '{')
+    throw InputError(visible_text(file_name + ":" + std::to_string(first_line) +
+                                  ": a JSON object; expected a JSON array of objects, "
+                                  R"([{"expr": "beta", "value": "0.7869"}, ...])"));
   if (in.peek() == '[') {
-    LineCountingBuffer lines(in.rdbuf(), first_line);
+    NumbersAsText numbers(in.rdbuf());
+    LineCountingBuffer lines(&numbers, first_line);
     std::istream counted(&lines);
     JsonRows rows(file_name, on_item, lines);
     nlohmann::json::sax_parse(counted, &rows);
@@ -294,10 +403,11 @@ void read_check_input(std::istream& in, const std::string& file_name, const std:
   CsvReader csv(in, file_name, first_line);
   std::vector<std::string> header;
   long line = 0;
-  if (!csv.next(header, line)) throw InputError(file_name + ":1: empty input");
+  if (!csv.next(header, line)) fail(file_name, 1, "empty input");
   for (auto& h : header) h = trim(h);
   if (std::find(header.begin(), header.end(), "expr") != header.end() &&
       std::find(header.begin(), header.end(), "value") != header.end()) {
+    require_rows_header(file_name, line, header);
     read_rows_csv(csv, file_name, header, on_item);
     return;
   }
@@ -309,8 +419,8 @@ void read_check_input(std::istream& in, const std::string& file_name, const std:
   }
   std::string known;
   for (const auto& spec : tables) known += (known.empty() ? "" : ", ") + spec.name;
-  throw InputError(file_name + ":" + std::to_string(line) +
-                   ": the header is neither `expr,value` nor the columns of a qwell table (" + known + ")");
+  fail(file_name, line,
+       "the header is neither `expr,value` nor the columns of a qwell table (" + known + ")");
 }
 
 }  // namespace qwell

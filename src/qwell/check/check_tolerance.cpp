@@ -153,11 +153,25 @@ bool beyond_range(const Real& magnitude, const BinaryFormat& f) {
   return !mpfr_zero_p(magnitude.backend().data()) && mpfr_get_exp(magnitude.backend().data()) - 1 > f.emax;
 }
 
-// k with ulp(m) = 2^k for m = |x| (Goldberg's definition, see the header).
-long ulp_exponent(const Real& magnitude, const BinaryFormat& f) {
+// k with 2^k = Goldberg's ulp of m = |x|: 2^(max(e, emin) - p + 1) for
+// 2^e <= m < 2^(e+1). Monotone in m, never below Harrison's.
+long goldberg_ulp_exponent(const Real& magnitude, const BinaryFormat& f) {
   if (mpfr_zero_p(magnitude.backend().data())) return f.emin - f.precision + 1;
   const long e = mpfr_get_exp(magnitude.backend().data()) - 1;  // 2^e <= m < 2^(e+1)
   return std::max(e, f.emin) - f.precision + 1;
+}
+
+// k with 2^k = Harrison's ulp of m = |x| (see the header): Goldberg's, but
+// half of it at a power of two above the subnormals, where the closest
+// straddling pair is the number itself and its lower neighbour. For
+// m <= y, harrison(m) <= harrison(y)'s lower values: harrison(lo) bounds the
+// ulp below over [lo, hi], goldberg(hi) above.
+long ulp_exponent(const Real& magnitude, const BinaryFormat& f) {
+  const long k = goldberg_ulp_exponent(magnitude, f);
+  if (mpfr_zero_p(magnitude.backend().data())) return k;
+  const long e = mpfr_get_exp(magnitude.backend().data()) - 1;
+  const bool power = mpfr_cmp_ui_2exp(magnitude.backend().data(), 1, e) == 0;
+  return power && e > f.emin ? k - 1 : k;
 }
 
 // The distances from a finite format number xhat to its neighbours below
@@ -309,7 +323,7 @@ Decision decide_binary(const Interval& x, const ExactDecimal& theirs, const Tole
   if (t.kind == Tolerance::Kind::ulps) {
     const Interval error = abs(d);
     Real low = lower(error), high = upper(error);
-    mpfr_mul_2si(low.backend().data(), low.backend().data(), -ulp_exponent(upper(magnitude), f), MPFR_RNDD);
+    mpfr_mul_2si(low.backend().data(), low.backend().data(), -goldberg_ulp_exponent(upper(magnitude), f), MPFR_RNDD);
     mpfr_mul_2si(high.backend().data(), high.backend().data(), -ulp_exponent(lower(magnitude), f), MPFR_RNDU);
     const Interval bound = ExactDecimal::parse(t.bound)->to_interval();
     if (high <= lower(bound)) return {Verdict::pass, ""};
@@ -465,10 +479,10 @@ UlpFigures ulp_figures(const Interval& x, const ExactDecimal& theirs, const Bina
     return out;
   }
   if (beyond_range(upper(magnitude), format)) return out;  // straddles the edge: nothing decided
-  // |x - xhat| / ulp(x), the ulp's exponent taken at both ends of |x|.
+  // |x - xhat| / ulp(x): the ulp bounded below at the lower end of |x|, above at the upper end.
   const Interval error = abs(x - point(xhat));
   Real low = lower(error), high = upper(error);
-  mpfr_mul_2si(low.backend().data(), low.backend().data(), -ulp_exponent(upper(magnitude), format), MPFR_RNDD);
+  mpfr_mul_2si(low.backend().data(), low.backend().data(), -goldberg_ulp_exponent(upper(magnitude), format), MPFR_RNDD);
   mpfr_mul_2si(high.backend().data(), high.backend().data(), -ulp_exponent(lower(magnitude), format), MPFR_RNDU);
   out.ulps = upper_string(from_bounds(low, high), 3);
   if (const auto d = decide(x, theirs, correctly).verdict) out.correctly_rounded = *d == Verdict::pass;

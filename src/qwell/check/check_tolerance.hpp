@@ -9,14 +9,18 @@
 // tolerance's boundary (a clipped 1, one unit of the last digit off) gets its
 // verdict rather than "undecided".
 //
-// Errors in ulps use Goldberg's definition as Muller et al.'s "Handbook of
-// Floating-Point Arithmetic" gives it (not Harrison's): for a real x with
-// 2^e <= |x| < 2^(e+1),
-// ulp(x) = 2^(max(e, emin) - p + 1), taken at the true value; ulp(0) is the
-// smallest subnormal. binary64: p = 53, emin = -1022; binary32: p = 24,
-// emin = -126. A true value at or beyond 2^(emax + 1) is not representable
-// in the format. The supplied decimal is read as its round-to-nearest value
-// in the format (exactly when representable), by MPFR with the format's
+// Errors in ulps use Harrison's definition, as Muller et al.'s "Handbook of
+// Floating-Point Arithmetic" gives it: ulp(x) is the distance between the
+// two closest format numbers a <= x <= b, a != b (the exponent unbounded
+// above), taken at the true value x. For 2^e <= |x| < 2^(e+1) that is
+// 2^(max(e, emin) - p + 1), except at x = 2^e exactly (e > emin), where it is
+// half that; ulp(0) is the smallest subnormal. With it, an error of at most
+// half an ulp means exactly "correctly rounded" (ties either way), also at a
+// power of two, where Goldberg's definition would let the lower neighbour
+// pass. binary64: p = 53, emin = -1022; binary32: p = 24, emin = -126. A true
+// value at or beyond 2^(emax + 1) is not representable in the format. The
+// supplied decimal is read as its round-to-nearest value in the format
+// (exactly when representable), by MPFR with the format's precision,
 // exponent range and subnormals (mpfr_subnormalize).
 #pragma once
 
