@@ -109,6 +109,8 @@ std::string varied_rows() {
       // --digits 12 allows 0.5e(lead - 11): 5e(lead - 12) plus or minus 1e(lead - 24).
       edge.push_back(expr + "," + shifted(shifted(xi, 5, lead - 12), 1, lead - 24));
       edge.push_back(expr + "," + shifted(shifted(xi, 5, lead - 12), -1, lead - 24));
+      // ... and 1e-33 of a unit from it, past what the first pass's 117 bits tell.
+      edge.push_back(expr + "," + shifted(shifted(xi, 5, lead - 12), 1, lead - 45));
     }
   }
   for (const auto& l : right) out += l + "\n";
@@ -133,7 +135,7 @@ TEST_F(FirstPass, OutputIsIdenticalWithTheFirstPassOnAndOff) {
   // The file does exercise the first pass: more than 200 rows pass and fail.
   const auto summary = qwell::testing::run("check " + rows + " --digits 12", false).output;
   EXPECT_NE(summary.find("more passes"), std::string::npos) << summary.substr(summary.size() - 300);
-  EXPECT_NE(summary.find("more failed or uncertified"), std::string::npos);
+  EXPECT_NE(summary.find("more failed"), std::string::npos);
 }
 
 TEST_F(FirstPass, TableLayoutsWithMechanismAndEscapeCellsAreIdentical) {
@@ -179,8 +181,9 @@ TEST(FirstPassRows, DecidesPlainRowsAndLeavesTheEdgeToTheFullPath) {
   const auto off = check(expr, shifted(r[2], 3, lead - 9));
   EXPECT_EQ(off.verdict, qwell::Verdict::fail);
   EXPECT_TRUE(off.reference.empty());
-  // 1e-24 of a unit from the threshold: 64 bits cannot tell, the full path can.
-  const auto edge = check(expr, shifted(shifted(r[2], 5, lead - 12), 1, lead - 24));
+  // 1e-33 of a unit from the threshold: the first pass's 117 bits cannot
+  // tell, the full path can.
+  const auto edge = check(expr, shifted(shifted(r[2], 5, lead - 12), 1, lead - 45));
   EXPECT_EQ(edge.verdict, qwell::Verdict::fail);
   EXPECT_FALSE(edge.reference.empty());
 }

@@ -12,6 +12,7 @@ set(root ${CMAKE_CURRENT_SOURCE_DIR}/../..)
 add_executable(fuzz_check_input
   fuzz_check_input.cpp
   ${root}/src/qwell/check/check_input.cpp
+  ${root}/src/qwell/check/check_text.cpp
   ${root}/src/qwell/tables/table_layout.cpp
   ${root}/src/qwell/model/call_syntax.cpp
   ${root}/src/qwell/precision/exact_decimal.cpp

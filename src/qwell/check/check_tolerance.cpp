@@ -127,16 +127,20 @@ class ExponentRange {
 Real read_in_format(const ExactDecimal& v, const BinaryFormat& f) {
   Real r;
   mpfr_set_prec(r.backend().data(), f.precision);
-  mpq_t q;
-  mpq_init(q);
-  mpq_set_str(q, v.rational_string().c_str(), 10);
-  mpq_canonicalize(q);
-  {
-    ExponentRange range(f.emin - f.precision + 2, f.emax + 1);
-    const int t = mpfr_set_q(r.backend().data(), q, MPFR_RNDN);
-    mpfr_subnormalize(r.backend().data(), t, MPFR_RNDN);
+  ExponentRange range(f.emin - f.precision + 2, f.emax + 1);
+  // mpfr_strtofr rounds the decimal text correctly; the exact rational
+  // where it would not take the whole text.
+  char* end = nullptr;
+  int t = mpfr_strtofr(r.backend().data(), v.text().c_str(), &end, 10, MPFR_RNDN);
+  if (end != v.text().c_str() + v.text().size()) {
+    mpq_t q;
+    mpq_init(q);
+    mpq_set_str(q, v.rational_string().c_str(), 10);
+    mpq_canonicalize(q);
+    t = mpfr_set_q(r.backend().data(), q, MPFR_RNDN);
+    mpq_clear(q);
   }
-  mpq_clear(q);
+  mpfr_subnormalize(r.backend().data(), t, MPFR_RNDN);
   return r;
 }
 
@@ -308,9 +312,8 @@ Decision decimal_point(const Real& x, const ExactDecimal& theirs, const Toleranc
 }
 
 // --ulps and the faithful binary modes over an enclosure.
-Decision decide_binary(const Interval& x, const ExactDecimal& theirs, const Tolerance& t) {
+Decision decide_binary(const Interval& x, const ExactDecimal& theirs, const Tolerance& t, const Real& xhat) {
   const BinaryFormat& f = binary_format(t.format_bits);
-  const Real xhat = read_in_format(theirs, f);
   if (mpfr_inf_p(xhat.backend().data()))
     return {Verdict::fail, std::string("the value is beyond the ") + f.name + " range: it reads as infinity"};
   const Interval magnitude = abs(x);
@@ -345,7 +348,8 @@ Decision decide(const Interval& x, const ExactDecimal& theirs, const Tolerance& 
   const mpfr_prec_t bits = static_cast<mpfr_prec_t>(current_bits());
   const Decision undecided{};
   if (!mpfr_number_p(lower(x).backend().data()) || !mpfr_number_p(upper(x).backend().data())) return undecided;
-  if (tolerance.binary()) return decide_binary(x, theirs, tolerance);
+  if (tolerance.binary())
+    return decide_binary(x, theirs, tolerance, read_in_format(theirs, binary_format(tolerance.format_bits)));
   if (lower(x) == upper(x)) return decimal_point(lower(x), theirs, tolerance);
   const Interval v = theirs.to_interval();
   const Interval error = abs(v - x);
@@ -485,8 +489,8 @@ UlpFigures ulp_figures(const Interval& x, const ExactDecimal& theirs, const Bina
   mpfr_mul_2si(low.backend().data(), low.backend().data(), -goldberg_ulp_exponent(upper(magnitude), format), MPFR_RNDD);
   mpfr_mul_2si(high.backend().data(), high.backend().data(), -ulp_exponent(lower(magnitude), format), MPFR_RNDU);
   out.ulps = upper_string(from_bounds(low, high), 3);
-  if (const auto d = decide(x, theirs, correctly).verdict) out.correctly_rounded = *d == Verdict::pass;
-  if (const auto d = decide(x, theirs, faithful).verdict) out.faithful = *d == Verdict::pass;
+  if (const auto d = decide_binary(x, theirs, correctly, xhat).verdict) out.correctly_rounded = *d == Verdict::pass;
+  if (const auto d = decide_binary(x, theirs, faithful, xhat).verdict) out.faithful = *d == Verdict::pass;
   return out;
 }
 
