@@ -181,9 +181,10 @@ TEST(FirstPassRows, DecidesPlainRowsAndLeavesTheEdgeToTheFullPath) {
   const auto off = check(expr, shifted(r[2], 3, lead - 9));
   EXPECT_EQ(off.verdict, qwell::Verdict::fail);
   EXPECT_TRUE(off.reference.empty());
-  // 1e-33 of a unit from the threshold: the first pass's 117 bits cannot
-  // tell, the full path can.
-  const auto edge = check(expr, shifted(shifted(r[2], 5, lead - 12), 1, lead - 45));
+  // 1e-33 of a unit from the threshold (from a 60-digit reference, not the
+  // table's 25 digits): the first pass's 117 bits cannot tell, the full path can.
+  const std::string xi60 = qwell::evaluate_call(qwell::parse_call(expr), 60).value.value;
+  const auto edge = check(expr, shifted(shifted(xi60, 5, lead - 12), 1, lead - 45));
   EXPECT_EQ(edge.verdict, qwell::Verdict::fail);
   EXPECT_FALSE(edge.reference.empty());
 }
