@@ -699,3 +699,16 @@ TEST_F(CheckFiles, UlpOptionsAreValidated) {
   EXPECT_EQ(run("check " + rows + " --ulps 1 --binary32").exit_code, 1);
   EXPECT_NE(run("check " + rows + " --ulps 1 --binary32").output.find("ulps in binary32"), std::string::npos);
 }
+
+TEST_F(CheckFiles, MessagesShowControlCharactersVisibly) {
+  // A NUL byte and an escape in a value and an expression: the message on
+  // standard error shows them as \xNN, never raw.
+  const std::string file = write("nul.csv", std::string("expr,value\nbeta,0.78\0\x1b\n", 25));
+  const auto r = run("check " + file);
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("\\x00\\x1B"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find('\0'), std::string::npos);
+  const auto e = run("check " + write("expr.csv", "expr,value\n\"be\x01ta\",0.78\n"));
+  EXPECT_EQ(e.exit_code, 2) << e.output;
+  EXPECT_EQ(e.output.find('\x01'), std::string::npos) << e.output;
+}

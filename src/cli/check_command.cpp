@@ -129,7 +129,7 @@ struct Source {
       return std::cin;
     }
     file_ = std::make_unique<std::ifstream>(name, std::ios::binary);
-    if (!*file_) throw UsageError("cannot read '" + name + "'");
+    if (!*file_) throw UsageError("cannot read '" + visible_text(name) + "'");
     return *file_;
   }
 
@@ -146,8 +146,8 @@ Source source_of(const std::string& file) {
   }
   s.name = file;
   struct stat st {};
-  if (::stat(file.c_str(), &st) != 0) throw UsageError("cannot read '" + file + "'");
-  if (S_ISDIR(st.st_mode)) throw UsageError("'" + file + "' is a folder; expected a CSV or JSON file");
+  if (::stat(file.c_str(), &st) != 0) throw UsageError("cannot read '" + visible_text(file) + "'");
+  if (S_ISDIR(st.st_mode)) throw UsageError("'" + visible_text(file) + "' is a folder; expected a CSV or JSON file");
   s.one_pass = !S_ISREG(st.st_mode);
   return s;
 }
@@ -435,7 +435,7 @@ int run_check(const CheckOptions& options) {
     } catch (const InputError& e) {
       throw UsageError(e.what());
     }
-    if (count == 0) throw UsageError(source.name + ": no rows to check");
+    if (count == 0) throw UsageError(visible_text(source.name + ": no rows to check"));
     items = count;
   }
 
@@ -450,12 +450,12 @@ int run_check(const CheckOptions& options) {
       try {
         verdict = check_item(v, tolerance, report.detail(!options.no_first_pass));
       } catch (const ExpressionError& e) {
-        throw InputError(source.name + ":" + std::to_string(item.line) + ": " + e.what());
+        throw InputError(visible_text(source.name + ":" + std::to_string(item.line) + ": " + e.what()));
       }
       report.row(v, verdict);
       ++rows;
     });
-    if (rows == 0) throw InputError(source.name + ": no rows to check");
+    if (rows == 0) throw InputError(visible_text(source.name + ": no rows to check"));
   } catch (const InputError& e) {
     // One pass: the rows before it stand as reported; the document is
     // completed with the error, and the exit code is 2.

@@ -1,5 +1,7 @@
 #include "qwell/check/check_rows.hpp"
 
+#include "qwell/check/check_text.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <optional>
@@ -18,7 +20,7 @@ ValidatedItem validate_item(const CheckItem& item, const std::string& file_name)
     spec.validate(call.args);
     return {item, std::move(call)};
   } catch (const ExpressionError& e) {
-    throw InputError(file_name + ":" + std::to_string(item.line) + ": " + e.what());
+    throw InputError(visible_text(file_name + ":" + std::to_string(item.line) + ": " + e.what()));
   }
 }
 
