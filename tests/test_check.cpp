@@ -712,3 +712,14 @@ TEST_F(CheckFiles, MessagesShowControlCharactersVisibly) {
   EXPECT_EQ(e.exit_code, 2) << e.output;
   EXPECT_EQ(e.output.find('\x01'), std::string::npos) << e.output;
 }
+
+TEST_F(CheckFiles, CommittedTablesPassInUlps) {
+  // 25-digit references read as doubles are within one ulp (in fact half).
+  for (const char* name : {"envelope", "frequency_response"}) {
+    const auto r = run("check " + std::string(QWELL_SOURCE_DIR) + "/tables/" + name + ".csv --ulps 1 --format json", false);
+    EXPECT_EQ(r.exit_code, 0) << name;
+    const auto document = nlohmann::json::parse(r.output);
+    EXPECT_FALSE(document["functions"].empty()) << name;
+    for (const auto& f : document["functions"]) EXPECT_EQ(f["faithful"], f["rows"]) << f.dump();
+  }
+}
