@@ -83,8 +83,11 @@ Figures figures_of(const ValidatedItem& v, const ExactDecimal& theirs, const Bin
   return out;
 }
 
-// What a verdict under a binary tolerance proves about the figures: a pass
-// within N ulps bounds the error by N, a faithful pass by one ulp, and so on.
+// What a verdict under a binary tolerance proves about the figures (Harrison's
+// ulp): a pass within N ulps bounds the error by N, and within 1/2 is correct
+// rounding; a faithful value is within one ulp, so a failure beyond N >= 1
+// is not faithful (but an error below one ulp need not be faithful: the
+// number below a power of two, for a true value just above it).
 void reconcile(UlpFigures& f, Verdict verdict, const Tolerance& t) {
   if (!f.known || verdict == Verdict::uncertified || !t.binary()) return;
   auto clamp = [&](const std::string& bound) {
@@ -101,7 +104,6 @@ void reconcile(UlpFigures& f, Verdict verdict, const Tolerance& t) {
   if (verdict == Verdict::pass) {
     clamp(t.bound);
     if (n->compare_exact(half) <= 0) f.correctly_rounded = true;
-    if (n->compare_exact(one) < 0) f.faithful = f.faithful.value_or(true);
   } else {
     if (n->compare_exact(half) >= 0) f.correctly_rounded = false;
     if (n->compare_exact(one) >= 0) f.faithful = false;
