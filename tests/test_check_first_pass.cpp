@@ -130,7 +130,9 @@ std::string varied_rows() {
 
 TEST_F(FirstPass, OutputIsIdenticalWithTheFirstPassOnAndOff) {
   const std::string rows = write("varied.csv", varied_rows());
-  for (const char* tolerance : {"", "--digits 12", "--rel-tol 1e-13"})
+  // The binary modes too: the first pass (at 117 or 88 bits) decides their
+  // verdicts soundly, and the per-function table in ulps is the same.
+  for (const char* tolerance : {"", "--digits 12", "--rel-tol 1e-13", "--ulps 1", "--faithful-binary32"})
     expect_identical(rows, tolerance);
   // The file does exercise the first pass: more than 200 rows pass and fail.
   const auto summary = qwell::testing::run("check " + rows + " --digits 12", false).output;
