@@ -109,6 +109,8 @@ std::string varied_rows() {
       // --digits 12 allows 0.5e(lead - 11): 5e(lead - 12) plus or minus 1e(lead - 24).
       edge.push_back(expr + "," + shifted(shifted(xi, 5, lead - 12), 1, lead - 24));
       edge.push_back(expr + "," + shifted(shifted(xi, 5, lead - 12), -1, lead - 24));
+      // ... and 1e-33 of a unit from it, past what the first pass's 117 bits tell.
+      edge.push_back(expr + "," + shifted(shifted(xi, 5, lead - 12), 1, lead - 45));
     }
   }
   for (const auto& l : right) out += l + "\n";
@@ -128,12 +130,14 @@ std::string varied_rows() {
 
 TEST_F(FirstPass, OutputIsIdenticalWithTheFirstPassOnAndOff) {
   const std::string rows = write("varied.csv", varied_rows());
-  for (const char* tolerance : {"", "--digits 12", "--rel-tol 1e-13"})
+  // The binary modes too: the first pass (at 117 or 88 bits) decides their
+  // verdicts soundly, and the per-function table in ulps is the same.
+  for (const char* tolerance : {"", "--digits 12", "--rel-tol 1e-13", "--ulps 1", "--faithful-binary32"})
     expect_identical(rows, tolerance);
   // The file does exercise the first pass: more than 200 rows pass and fail.
   const auto summary = qwell::testing::run("check " + rows + " --digits 12", false).output;
   EXPECT_NE(summary.find("more passes"), std::string::npos) << summary.substr(summary.size() - 300);
-  EXPECT_NE(summary.find("more failed or uncertified"), std::string::npos);
+  EXPECT_NE(summary.find("more failed"), std::string::npos);
 }
 
 TEST_F(FirstPass, TableLayoutsWithMechanismAndEscapeCellsAreIdentical) {
@@ -179,8 +183,10 @@ TEST(FirstPassRows, DecidesPlainRowsAndLeavesTheEdgeToTheFullPath) {
   const auto off = check(expr, shifted(r[2], 3, lead - 9));
   EXPECT_EQ(off.verdict, qwell::Verdict::fail);
   EXPECT_TRUE(off.reference.empty());
-  // 1e-24 of a unit from the threshold: 64 bits cannot tell, the full path can.
-  const auto edge = check(expr, shifted(shifted(r[2], 5, lead - 12), 1, lead - 24));
+  // 1e-33 of a unit from the threshold (from a 60-digit reference, not the
+  // table's 25 digits): the first pass's 117 bits cannot tell, the full path can.
+  const std::string xi60 = qwell::evaluate_call(qwell::parse_call(expr), 60).value.value;
+  const auto edge = check(expr, shifted(shifted(xi60, 5, lead - 12), 1, lead - 45));
   EXPECT_EQ(edge.verdict, qwell::Verdict::fail);
   EXPECT_FALSE(edge.reference.empty());
 }
