@@ -2,6 +2,8 @@
 # The one list of Debian packages qwell needs. README commands and .ci/run call this.
 # Boost 1.81 (not Debian's default 1.74): its multiprecision default precision
 # is thread-local, which qwell's per-thread PrecisionScope relies on.
+# The Python module (python/, `import qwell`): pybind11, numpy and pytest; none of them pulls in
+# another Boost (python3-scipy cannot be installed beside libboost1.81-dev: it wants libboost1.74-dev).
 # Installs only what is missing; runs `apt-get update` once, and only if something is missing.
 # Optional lists (add their flag): --mpi  OpenMPI for the -DQWELL_MPI=ON build (scripts/test-mpi.sh).
 set -euo pipefail
@@ -13,6 +15,7 @@ packages=(
   libcli11-dev libfmt-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   python3 time
+  python3-dev pybind11-dev python3-pybind11 python3-numpy python3-pytest
   gnuplot-nox
   clang libclang-rt-14-dev
 )
