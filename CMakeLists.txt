@@ -231,3 +231,9 @@ endif()
 if(QWELL_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
+# The Python module `import qwell` (python/): on by default, built when the
+# Python headers, numpy and pybind11 are found (scripts/install-deps.sh installs them).
+option(QWELL_PYTHON "Build the Python module (import qwell, into build/python)" ON)
+if(QWELL_PYTHON)
+  add_subdirectory(python)
+endif()

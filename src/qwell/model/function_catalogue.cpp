@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 
 #include "qwell/model/action_angle.hpp"
 #include "qwell/model/constants.hpp"
@@ -86,6 +87,17 @@ bool in_domain(Domain d, const ExactDecimal& x) {
   return false;
 }
 
+bool in_domain(Domain d, double x) {
+  switch (d) {
+    case Domain::any: return true;
+    case Domain::positive: return x > 0;
+    case Domain::nonnegative: return x >= 0;
+    case Domain::unit_interval: return x >= 0 && x <= 1;
+    case Domain::harmonic: return x == std::floor(x) && x >= 1 && x <= static_cast<double>(kMaxHarmonic);
+  }
+  return false;
+}
+
 Interval arg(const std::vector<ExactDecimal>& a, std::size_t i) { return a.at(i).to_interval(); }
 long integer_arg(const std::vector<ExactDecimal>& a, std::size_t i) { return std::stol(a.at(i).rational_string()); }
 
@@ -107,6 +119,11 @@ FunctionSpec make(std::string name, std::vector<Param> params, std::string equat
       if (!in_domain(params[i].domain, a.at(i)))
         throw ExpressionError(signature + ": " + params[i].name + " must satisfy " + domain_text(params[i]) +
                               ", got " + a[i].text());
+  };
+  s.in_domain_binary = [params](const std::vector<double>& a) {
+    for (std::size_t i = 0; i < params.size(); ++i)
+      if (!in_domain(params[i].domain, a.at(i))) return false;
+    return true;
   };
   return s;
 }

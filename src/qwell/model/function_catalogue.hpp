@@ -36,6 +36,9 @@ struct FunctionSpec {
   std::string description;
   // Checks exact arguments; throws ExpressionError naming the argument.
   std::function<void(const std::vector<ExactDecimal>&)> validate;
+  // The same rules for arguments given as doubles (their exact binary values):
+  // false where one is outside the domain (the Python module's evaluate).
+  std::function<bool(const std::vector<double>&)> in_domain_binary;
   // Evaluates at the current working precision.
   std::function<Evaluation(const std::vector<ExactDecimal>&)> evaluate;
   // Where set: a cheaper certified enclosure at the current precision, or
