@@ -124,5 +124,25 @@ def test_bad_input_messages():
         qwell.evaluate("xi_tilde", [1.0], ["0.2"])
     with pytest.raises(ValueError, match="threads"):
         qwell.evaluate("f_s", [1.0], threads=0)
-    with pytest.raises(ValueError):
-        qwell.evaluate("f_s", np.array([1, 2], dtype=np.int64) * 2**60)
+    with pytest.raises(ValueError, match="integers beyond 2"):
+        qwell.evaluate("f_s", np.array([2**53 + 1], dtype=np.int64))
+
+
+EDGES = [-1.0, -0.0, 0.0, 5e-324, 0.5, 1.0, 1.0000000000000002, 2.5, 100000.0, 100000.5, 100001.0]
+
+
+@pytest.mark.parametrize("spec", FUNCTIONS, ids=[s["signature"].replace(" ", "") for s in FUNCTIONS])
+def test_domain_edges_are_the_command_lines(spec):
+    """OUTSIDE_DOMAIN exactly where eval (the catalogue's validate on exact decimals) refuses."""
+    n = len(spec["params"])
+    points = np.array(np.meshgrid(*[EDGES] * n)).reshape(n, -1) if n <= 2 else \
+        np.array([rng.choice(EDGES, 40) for _ in range(n)])
+    _, status = qwell.evaluate(spec["name"], *points, return_status=True)
+    for i in range(points.shape[1]):
+        expr = f"{spec['name']}({', '.join(str(decimal.Decimal(x)) for x in points[:, i])})"
+        try:
+            qwell.eval(expr, 5)
+            refused = False
+        except ValueError:
+            refused = True
+        assert refused == (status[i] == qwell.OUTSIDE_DOMAIN), expr

@@ -34,9 +34,10 @@ def test_not_certified_is_a_status_not_an_exception(cli):
 
 def test_names_are_what_eval_list_lists(cli):
     listed = cli("eval", "--list").stdout.splitlines()
-    signatures = [line.split()[0] for line in listed[1:] if line and not line.startswith(" ")]
-    ours = [n["signature"].replace(" ", "") for n in qwell.names()]
-    assert ours == signatures[:len(ours)]
+    # the first column, 28 characters wide, up to the blank line before the limits
+    rows = listed[1:listed.index("")]
+    assert [n["signature"] for n in qwell.names()] == [line[:28].strip() for line in rows]
+    assert [n["equation"] for n in qwell.names()] == [line[29:39].strip() for line in rows]
     assert {"signature", "equation", "domain", "description", "params"} <= set(qwell.names()[0])
 
 
