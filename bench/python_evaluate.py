@@ -17,12 +17,15 @@ import qwell  # noqa: E402
 
 
 def best_of(repeats, run):
-    times = []
+    """The best wall time and the best CPU time of this process (one thread: CPU time is the
+    time on one core, which a loaded machine does not inflate)."""
+    wall, cpu = [], []
     for _ in range(repeats):
-        start = time.perf_counter()
+        start, start_cpu = time.perf_counter(), time.process_time()
         result = run()
-        times.append(time.perf_counter() - start)
-    return min(times), result
+        wall.append(time.perf_counter() - start)
+        cpu.append(time.process_time() - start_cpu)
+    return (min(wall), min(cpu)), result
 
 
 def main():
@@ -34,9 +37,11 @@ def main():
     numpy_time, plain = best_of(repeats, lambda: numpy_model.xi_tilde(Omega, f))
     counts = np.bincount(status, minlength=len(qwell.STATUS))
     print(f"points                  {n}")
-    print(f"qwell.evaluate          {certified_time:.3f} s  {n / certified_time:,.0f} points/s (one thread, best of {repeats})")
-    print(f"numpy Eq. (28)          {numpy_time:.4f} s  {n / numpy_time:,.0f} points/s (float64, not certified)")
-    print(f"ratio                   {certified_time / numpy_time:.1f}x the time of numpy")
+    for label, (wall, cpu) in (("qwell.evaluate", certified_time), ("numpy Eq. (28)", numpy_time)):
+        print(f"{label:<23} wall {wall:.3f} s = {n / wall:,.0f} points/s, CPU {cpu:.3f} s = {n / cpu:,.0f} points/s")
+    print(f"ratio                   {certified_time[0] / numpy_time[0]:.1f}x numpy's wall time, "
+          f"{certified_time[1] / numpy_time[1]:.1f}x its CPU time (one thread, best of {repeats}; "
+          "numpy not certified)")
     print("status                  " + ", ".join(f"{name} {c}" for name, c in zip(qwell.STATUS, counts)))
     far = np.abs(f / numpy_model.f_s(Omega) - 1) > 1e-3
     print(f"numpy's largest relative error (f not within 0.1% of f_s): {np.max(np.abs(plain[far] / values[far] - 1)):.1e}")

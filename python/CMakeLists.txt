@@ -67,10 +67,10 @@ install(FILES ${QWELL_PYTHON_SOURCES} DESTINATION ${QWELL_PYTHON_INSTALL_DIR}/qw
 # The pytest suite, by ctest; skipped (ctest's SKIP_RETURN_CODE) without pytest.
 if(QWELL_BUILD_TESTS)
   add_test(NAME python_module
-    COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${PROJECT_BINARY_DIR}/python QWELL_CLI=$<TARGET_FILE:qwell_cli>
+    COMMAND ${CMAKE_COMMAND} -E env PYTHONDONTWRITEBYTECODE=1 PYTHONPATH=${PROJECT_BINARY_DIR}/python QWELL_CLI=$<TARGET_FILE:qwell_cli>
             ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tests/run_pytest.py ${CMAKE_CURRENT_SOURCE_DIR}/tests)
   add_test(NAME python_example_numpy_model
-    COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${PROJECT_BINARY_DIR}/python
+    COMMAND ${CMAKE_COMMAND} -E env PYTHONDONTWRITEBYTECODE=1 PYTHONPATH=${PROJECT_BINARY_DIR}/python
             ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tests/run_pytest.py ${PROJECT_SOURCE_DIR}/examples/python)
   set_tests_properties(python_module python_example_numpy_model PROPERTIES SKIP_RETURN_CODE 77)
 endif()

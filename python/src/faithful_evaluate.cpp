@@ -93,6 +93,7 @@ void evaluate_slice(const FunctionSpec& spec, const Columns& c, std::size_t begi
   std::vector<double> point(arity);
   PrecisionScope first_pass_scope(64);  // the first pass of `qwell check`
   Interval Omega, f;
+  const WellParameters w = well_parameters();  // at 64 bits, once per slice
   auto fail = [&](std::size_t i, ElementStatus why) {
     out[i] = std::nan("");
     status[i] = static_cast<std::int8_t>(why);
@@ -116,7 +117,7 @@ void evaluate_slice(const FunctionSpec& spec, const Columns& c, std::size_t begi
         mpfi_set_d(Omega.backend().data(), point[0]);
         mpfi_set_d(f.backend().data(), point[1]);
         try {
-          if (auto m = maximal_transient_energy_from_seed(Omega, f, well_parameters())) fast = faithful_double(m->xi);
+          if (auto m = maximal_transient_energy_from_seed(Omega, f, w)) fast = faithful_double(m->xi);
         } catch (const std::exception&) {
           // undecided here: the full path decides or reports it
         }
