@@ -73,4 +73,7 @@ if(QWELL_BUILD_TESTS)
     COMMAND ${CMAKE_COMMAND} -E env PYTHONDONTWRITEBYTECODE=1 PYTHONPATH=${PROJECT_BINARY_DIR}/python
             ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tests/run_pytest.py ${PROJECT_SOURCE_DIR}/examples/python)
   set_tests_properties(python_module python_example_numpy_model PROPERTIES SKIP_RETURN_CODE 77)
+  # cmake --install puts an importable package into QWELL_PYTHON_INSTALL_DIR under the prefix.
+  add_test(NAME python_module_installs
+    COMMAND bash -c "prefix=$(mktemp -d) && trap 'rm -rf $prefix' EXIT && cmake --install ${PROJECT_BINARY_DIR} --prefix $prefix > /dev/null && cd $prefix && PYTHONDONTWRITEBYTECODE=1 PYTHONPATH=$prefix/${QWELL_PYTHON_INSTALL_DIR} ${Python3_EXECUTABLE} -c 'import qwell, sys; assert qwell.__file__.startswith(sys.argv[1]), qwell.__file__; print(qwell.constant(\"beta\", 40))' $prefix")
 endif()
