@@ -45,12 +45,17 @@ target_link_libraries(qwell_python PRIVATE qwell::qwell nlohmann_json::nlohmann_
 target_compile_options(qwell_python PRIVATE ${QWELL_WARNINGS})
 target_compile_definitions(qwell_python PRIVATE QWELL_VERSION="${PROJECT_VERSION}")
 set_target_properties(qwell_python PROPERTIES OUTPUT_NAME _qwell LIBRARY_OUTPUT_DIRECTORY ${QWELL_PYTHON_PACKAGE_DIR})
-# The pure-Python part of the package, copied beside the extension on every build.
+# The pure-Python part of the package, copied beside the extension whenever it changes.
 set(QWELL_PYTHON_SOURCES qwell/__init__.py)
+set(QWELL_PYTHON_COPIES "")
 foreach(file ${QWELL_PYTHON_SOURCES})
-  add_custom_command(TARGET qwell_python POST_BUILD
-    COMMAND ${CMAKE_COMMAND} -E copy_if_different ${CMAKE_CURRENT_SOURCE_DIR}/${file} ${PROJECT_BINARY_DIR}/python/${file})
+  add_custom_command(OUTPUT ${PROJECT_BINARY_DIR}/python/${file}
+    COMMAND ${CMAKE_COMMAND} -E copy ${CMAKE_CURRENT_SOURCE_DIR}/${file} ${PROJECT_BINARY_DIR}/python/${file}
+    DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${file})
+  list(APPEND QWELL_PYTHON_COPIES ${PROJECT_BINARY_DIR}/python/${file})
 endforeach()
+add_custom_target(qwell_python_sources ALL DEPENDS ${QWELL_PYTHON_COPIES})
+add_dependencies(qwell_python qwell_python_sources)
 
 # Install: the interpreter's platlib, relative to the install prefix when it
 # lies under it (Debian: lib/python3.11/dist-packages under /usr/local),

@@ -76,7 +76,7 @@ def evaluate(name, *arrays, threads=1, return_status=False):
     value, or arrays of decimal strings, taken as exact decimals; broadcast together.
     threads: split the points over this many threads (the GIL is released).
 
-    Returns a float64 array of the broadcast shape. Every element is proved to be one of the
+    Returns a float64 array of the broadcast shape (a numpy.float64 for scalar arguments). Every element is proved to be one of the
     two doubles that bracket the true value at the exact input (faithful rounding; the value
     itself when it is a double), or NaN where it could not be certified; with
     return_status=True also an int8 array of codes (FAITHFUL, NOT_CERTIFIED, OUTSIDE_DOMAIN,
@@ -104,6 +104,8 @@ def evaluate(name, *arrays, threads=1, return_status=False):
         values, status = _qwell._evaluate_doubles(name, [_np.ascontiguousarray(b).ravel() for b in broadcast],
                                                   int(threads))
     values, status = values.reshape(shape), status.reshape(shape)
+    if shape == ():  # scalars in, numpy scalars out (as numpy's ufuncs)
+        values, status = values[()], status[()]
     return (values, status) if return_status else values
 
 

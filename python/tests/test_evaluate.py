@@ -72,7 +72,7 @@ def test_xi_tilde_near_the_double_root_and_tiny_roots():
 
 
 def test_constants_and_broadcasting():
-    assert qwell.evaluate("beta").shape == ()
+    assert qwell.evaluate("beta").shape == () and isinstance(qwell.evaluate("beta"), np.float64)
     assert support.is_faithful(float(qwell.evaluate("beta")), *support.enclosure(qwell.constant("beta", 40)))
     grid = qwell.evaluate("xi_tilde", np.linspace(0.5, 2.5, 7)[:, None], np.linspace(0.01, 1.5, 5)[None, :])
     assert grid.shape == (7, 5)
@@ -146,3 +146,14 @@ def test_domain_edges_are_the_command_lines(spec):
         except ValueError:
             refused = True
         assert refused == (status[i] == qwell.OUTSIDE_DOMAIN), expr
+
+
+def test_decimal_points_beside_the_double_root_and_tiny():
+    """Exact decimals the CLI certifies: f within 1e-60 of f_s (nearly a double root of Eq. (28))
+    and f = 1e-1000 (a tiny root); faithful against eval at 40 digits."""
+    f_s = decimal.Decimal(qwell.eval("f_s(1.184)", 90).value)
+    fs = [str(f_s + decimal.Decimal("1e-60")), str(f_s - decimal.Decimal("1e-60")), "1e-1000", "3e-500"]
+    values, status = qwell.evaluate("xi_tilde", "1.184", fs, return_status=True)
+    assert (status == qwell.FAITHFUL).all(), status
+    for v, f in zip(values, fs):
+        assert support.is_faithful(v, *support.enclosure(qwell.eval(f"xi_tilde(1.184, {f})", 40))), f
