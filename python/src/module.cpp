@@ -14,7 +14,6 @@
 #include "escape_binding.hpp"
 #include "faithful_evaluate.hpp"
 #include "qwell/model/function_catalogue.hpp"
-#include "qwell/tables/csv.hpp"
 
 namespace py = pybind11;
 using namespace qwell;
