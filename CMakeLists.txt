@@ -67,6 +67,7 @@ add_library(qwell
   src/qwell/dynamics/interval_taylor.cpp
   src/qwell/dynamics/lohner_enclosure.cpp
   src/qwell/dynamics/certified_escape.cpp
+  src/qwell/dynamics/validated_step.cpp
   src/qwell/atlas/chunk_distribution.cpp
   src/qwell/atlas/atlas_grid.cpp
   src/qwell/atlas/atlas_layers.cpp
@@ -81,6 +82,8 @@ add_library(qwell
   src/qwell/tables/reference_tables.cpp
   src/qwell/check/check_input.cpp
   src/qwell/check/check_rows.cpp
+  src/qwell/check/trajectory_input.cpp
+  src/qwell/check/trajectory_check.cpp
   src/qwell/figures/figure_support.cpp
   src/qwell/figures/figure_catalogue.cpp
   src/qwell/figures/action_angle_figures.cpp
@@ -190,6 +193,7 @@ add_executable(qwell_cli
   src/cli/tables_command.cpp
   src/cli/verify_command.cpp
   src/cli/check_command.cpp
+  src/cli/check_trajectory_command.cpp
   src/cli/plot_command.cpp
   src/cli/escape_command.cpp
   src/cli/escape_scan_command.cpp

@@ -197,7 +197,7 @@ std::string thousandths(unsigned k) {
 // The certified run at the digits `qwell escape --certify` chooses from the reference run.
 qwell::CertifiedEscapeResult certified_like_the_cli(const qwell::EscapeProblem& p, const qwell::EscapeResult& reference) {
   qwell::CertifiedEscapeOptions o;
-  o.digits = std::max(30L, 25 + static_cast<long>(std::ceil(reference.log10_variational_growth)));
+  o.digits = qwell::certified_digits_for_growth(reference.log10_variational_growth);
   return qwell::certified_escape(p, o);
 }
 

@@ -153,9 +153,8 @@ std::vector<std::string> certified_fields() {
 
 std::vector<std::pair<std::string, std::string>> certified_columns(const EscapeProblem& problem, const EscapeResult& r,
                                                                    const std::string& digits_text) {
-  const long digits = digits_text == "auto"
-                          ? std::max(30L, 25 + static_cast<long>(std::ceil(r.log10_variational_growth)))
-                          : parse_digits(digits_text, "--certify-digits");
+  const long digits = digits_text == "auto" ? certified_digits_for_growth(r.log10_variational_growth)
+                                            : parse_digits(digits_text, "--certify-digits");
   PrecisionScope scope(bits_for_digits(digits));
   CertifiedEscapeOptions options;
   options.digits = digits;

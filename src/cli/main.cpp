@@ -9,6 +9,7 @@
 #include "qwell/model/constants.hpp"
 #include "atlas_command.hpp"
 #include "check_command.hpp"
+#include "check_trajectory_command.hpp"
 #include "constants_command.hpp"
 #include "escape_command.hpp"
 #include "escape_scan_command.hpp"
@@ -40,6 +41,11 @@ int main(int argc, char** argv) {
   CheckOptions check_options;
   auto* check = app.add_subcommand("check", "check another implementation's values against the certified references");
   setup_check(*check, check_options);
+
+  CheckTrajectoryOptions check_trajectory_options;
+  auto* check_trajectory = app.add_subcommand(
+      "check-trajectory", "check another implementation's simulation of Eq. (2) against a certified run");
+  setup_check_trajectory(*check_trajectory, check_trajectory_options);
 
   TablesOptions tables_options;
   auto* tables = app.add_subcommand("tables", "write the reference tables");
@@ -100,6 +106,7 @@ int main(int argc, char** argv) {
     if (tables->parsed()) return run_tables(tables_options);
     if (verify->parsed()) return run_verify(verify_options);
     if (check->parsed()) return run_check(check_options);
+    if (check_trajectory->parsed()) return run_check_trajectory(check_trajectory_options);
     if (plot->parsed()) return run_plot(plot_options);
     if (escape->parsed()) return run_escape(escape_options);
     if (escape_scan->parsed()) return run_escape_scan(escape_scan_options);

@@ -49,6 +49,10 @@ struct CertifiedEscapeResult {
 // options.digits; read them inside a PrecisionScope at least that large
 // (Boost rounds a copy to the current default, outward for MPFI: still an
 // enclosure, only wider).
+// The working digits a certified run needs when the first variation grows by
+// 10^log10_growth: max(30, 25 + ceil(log10 growth)) (`escape --certify`'s rule).
+long certified_digits_for_growth(double log10_growth);
+
 CertifiedEscapeResult certified_escape(const EscapeProblem& problem, const CertifiedEscapeOptions& options = {});
 
 }  // namespace qwell

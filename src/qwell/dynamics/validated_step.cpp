@@ -1,0 +1,191 @@
+#include "qwell/dynamics/validated_step.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "qwell/precision/interval_ops.hpp"
+
+namespace qwell {
+
+namespace {
+
+Real lo(const Interval& x) {
+  Real r;
+  mpfi_get_left(r.backend().data(), x.backend().data());
+  return r;
+}
+Real hi(const Interval& x) {
+  Real r;
+  mpfi_get_right(r.backend().data(), x.backend().data());
+  return r;
+}
+bool is_empty(const Interval& x) { return mpfi_is_empty(x.backend().data()) != 0; }
+Interval power(const Interval& x, int n) {
+  Interval out(1);
+  for (int i = 0; i < n; ++i) out *= x;
+  return out;
+}
+
+}  // namespace
+
+Interval StepEnclosure::q(const Interval& s) const { return component(at_box->q, 0, s); }
+Interval StepEnclosure::p(const Interval& s) const { return component(at_box->p, 1, s); }
+
+Interval StepEnclosure::component(const std::vector<Interval>& c, std::size_t i, const Interval& s) const {
+  const int n = at_box->order;
+  Interval direct = evaluate_interval_polynomial(c, n - 1, s) + apriori.remainder_coefficient[i] * power(s, n);
+  return boost::multiprecision::intersect(direct, apriori.enclosure[i]);
+}
+
+Interval StepEnclosure::q_range(const Interval& S) const {
+  const Interval m = point(midpoint(S));
+  return boost::multiprecision::intersect(q(S), q(m) + p(S) * (S - m));
+}
+
+Interval StepEnclosure::energy_at(const Interval& s) const {
+  const Interval qs = q(s), ps = p(s);
+  const Interval q2 = qs * qs;
+  return ps * ps / 2 + q2 * q2;  // H0, Eq. (4)
+}
+
+Interval StepEnclosure::energy_slope(const Interval& S) const {
+  const Interval theta = forcing->Omega * (t + S) + forcing->phi;
+  const Interval g = forcing->phase == ForcingPhase::cosine ? Interval(cos(theta)) : Interval(sin(theta));
+  return p(S) * forcing->f * g;
+}
+
+Interval StepEnclosure::energy_range(const Interval& S) const {
+  const Interval m = point(midpoint(S));
+  return boost::multiprecision::intersect(energy_at(S), energy_at(m) + energy_slope(S) * (S - m));
+}
+
+ValidatedFlow::ValidatedFlow(const IntervalForcing& forcing, const LohnerSet& start, int order,
+                             const FlowSettings& settings)
+    : forcing_(forcing), set_(start), t_(0), order_(order), safety_(std::exp(-2.0 - 0.7 / (order - 1))),
+      settings_(settings) {
+  at_box_.resize(order_, true);
+  at_center_.resize(order_, false);
+}
+
+const StepEnclosure* ValidatedFlow::enclose(const Interval* end) {
+  const int n = order_;
+  step_.reset();
+  const IntervalVector2 box = set_.box();
+  at_box_.compute(forcing_, t_, box[0], box[1]);
+
+  // Step heuristic as in taylor_integrator.cpp (Jorba-Zou): only a trial value,
+  // the a priori enclosure decides.
+  double rho = std::numeric_limits<double>::infinity();
+  for (int j = n - 1; j <= n; ++j) {
+    const double m = std::max(std::abs(to_double(at_box_.q[static_cast<std::size_t>(j)])),
+                              std::abs(to_double(at_box_.p[static_cast<std::size_t>(j)])));
+    if (m > 0) rho = std::min(rho, std::pow(m, -1.0 / j));
+  }
+  // A double rounded to 24 bits: t stays exact while it is a sum of such steps.
+  Real h_trial = std::ldexp(std::floor(std::ldexp(std::min(rho * safety_ * settings_.step_factor, 1.0), 24)), -24);
+  if (h_trial <= 0) {
+    reason_ = "the Taylor series' radius of convergence collapsed";
+    return nullptr;
+  }
+  bool last = false;
+  if (end && hi(t_) + h_trial >= lo(*end)) {
+    // Reach the end from every time in t: h >= sup end - inf t (exactly end when both are exact).
+    mpfr_sub(h_trial.backend().data(), hi(*end).backend().data(), lo(t_).backend().data(), MPFR_RNDU);
+    last = true;
+  }
+  const auto apriori = a_priori_enclosure(forcing_, t_, at_box_, h_trial, settings_.mutation);
+  if (!apriori) {
+    reason_ = "no a priori enclosure (the high-order enclosure test failed down to tiny steps)";
+    return nullptr;
+  }
+  StepEnclosure step;
+  step.at_box = &at_box_;
+  step.apriori = *apriori;
+  step.forcing = &forcing_;
+  step.t = t_;
+  step.h = midpoint(apriori->h);  // a point
+  step.last = last && !(step.h < h_trial);
+  step_ = std::move(step);
+  return &*step_;
+}
+
+void ValidatedFlow::move() {
+  const int n = order_;
+  const AprioriEnclosure& apriori = step_->apriori;
+  at_center_.compute(forcing_, t_, set_.center[0], set_.center[1]);
+  const Interval hn = power(apriori.h, n);
+  const IntervalVector2 image{
+      evaluate_interval_polynomial(at_center_.q, n - 1, apriori.h) + apriori.remainder_coefficient[0] * hn,
+      evaluate_interval_polynomial(at_center_.p, n - 1, apriori.h) + apriori.remainder_coefficient[1] * hn};
+  const IntervalMatrix2 jacobian{evaluate_interval_polynomial(at_box_.u[0], n - 1, apriori.h),
+                                 evaluate_interval_polynomial(at_box_.u[1], n - 1, apriori.h),
+                                 evaluate_interval_polynomial(at_box_.v[0], n - 1, apriori.h),
+                                 evaluate_interval_polynomial(at_box_.v[1], n - 1, apriori.h)};
+  set_ = lohner_step(set_, image, jacobian);
+  t_ += apriori.h;
+  step_.reset();
+}
+
+namespace {
+
+struct EscapeScan {
+  const StepEnclosure& poly;
+  Interval edge;
+  int max_depth;
+  Interval crossing;  // sub-interval of [0, h] holding the first crossing
+  bool unique = false;
+
+  bool inside(const Interval& value) const { return hi(value) < lo(edge) && lo(value) > -lo(edge); }
+
+  ScanOutcome run(const Real& a, const Real& b, int depth) {
+    const Interval S = from_bounds(a, b);
+    if (inside(poly.q_range(S))) return ScanOutcome::inside;
+    // |q| < edge holds on [0, a]; if |q(b)| > edge for every solution, the
+    // first crossing lies in (a, b].
+    const Interval qb = poly.q(point(b));
+    const int side = lo(qb) > hi(edge) ? 1 : (hi(qb) < -hi(edge) ? -1 : 0);
+    // Newton needs q monotone on S (p without zero); otherwise subdivide further.
+    if (side != 0 && !boost::multiprecision::zero_in(poly.p(S))) {
+      newton(S, side);
+      return ScanOutcome::escaped;
+    }
+    if (depth >= max_depth) return ScanOutcome::unresolved;
+    const Real m = (a + b) / 2;
+    const ScanOutcome left = run(a, m, depth + 1);
+    if (left != ScanOutcome::inside) return left;
+    return run(m, b, depth + 1);
+  }
+
+  // Interval Newton for q(s) = side * edge on X: N = m - (q(m) - side edge) / p(X).
+  // Every solution's crossing in X lies in N; N inside X proves it unique.
+  void newton(Interval X, int side) {
+    const Interval target = side > 0 ? edge : Interval(-edge);
+    for (int iteration = 0; iteration < 60; ++iteration) {
+      const Interval slope = poly.p(X);
+      if (boost::multiprecision::zero_in(slope)) break;
+      const Interval m = point(midpoint(X));
+      const Interval N = m - (poly.q(m) - target) / slope;
+      if (mpfi_is_strictly_inside(N.backend().data(), X.backend().data()) > 0) unique = true;  // N in the interior of X
+      const Interval next = boost::multiprecision::intersect(N, X);
+      if (is_empty(next)) break;  // cannot happen for a true crossing; keep X
+      const bool shrinking = (hi(next) - lo(next)) < (hi(X) - lo(X)) * 0.75;
+      X = next;
+      if (!shrinking) break;
+    }
+    crossing = X;
+  }
+};
+
+}  // namespace
+
+EscapeScanResult scan_for_escape(const StepEnclosure& step, const Interval& edge, int max_depth) {
+  EscapeScan scan{step, edge, max_depth, Interval(0)};
+  EscapeScanResult out;
+  out.outcome = scan.run(Real(0), step.h, 0);
+  out.crossing = scan.crossing;
+  out.unique = scan.unique;
+  return out;
+}
+
+}  // namespace qwell

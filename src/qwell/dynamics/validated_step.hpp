@@ -1,0 +1,92 @@
+// The validated integrator of Eq. (2) split as CAPD splits it: the step map
+// (one step's Taylor enclosure with its a priori bound and remainder, and
+// the Jacobian of the flow over the set), the set that moves (LohnerSet,
+// lohner_enclosure.hpp), and whoever watches the trajectory (the escape
+// search below, the maxima in certified_escape.cpp, the samples of
+// trajectory_check.hpp), each looking at every step.
+//
+// Guarantee of a step: for every s in S, a sub-interval of [0, h], every
+// solution from the set satisfies q(t + s) in q(S) and p(t + s) in p(S),
+// where q(S) = sum_{k<n} q_k S^k + rc_q S^n (the coefficients about the set's
+// hull, rc_q from the validated a priori enclosure W, intersected with W).
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "qwell/dynamics/interval_taylor.hpp"
+#include "qwell/dynamics/lohner_enclosure.hpp"
+
+namespace qwell {
+
+// One step's enclosure of the solutions from the set at t over [t, t + h].
+struct StepEnclosure {
+  const IntervalSeries* at_box = nullptr;  // coefficients about (t, hull of the set)
+  AprioriEnclosure apriori;
+  const IntervalForcing* forcing = nullptr;
+  Interval t;   // the step's start (a point)
+  Real h;       // the step (a point)
+  bool last = false;  // the step reaches the end time asked for
+
+  // q(t + s), p(t + s) for every s in the interval s (inside [0, h]).
+  Interval q(const Interval& s) const;
+  Interval p(const Interval& s) const;
+  // Centered forms: q(S) in q(m) + p(S)(S - m); H0(S) in H0(m) + H0'(S)(S - m),
+  // H0' = p f g(Omega t + phi) along solutions of Eq. (2).
+  Interval q_range(const Interval& S) const;
+  Interval energy_at(const Interval& s) const;  // H0 = p^2/2 + q^4, Eq. (4)
+  Interval energy_slope(const Interval& S) const;
+  Interval energy_range(const Interval& S) const;
+
+ private:
+  Interval component(const std::vector<Interval>& c, std::size_t i, const Interval& s) const;
+};
+
+struct FlowSettings {
+  double step_factor = 1;  // scales the step heuristic (tests use > 1 to provoke the HOE test)
+  ProofMutation mutation;  // tests only
+};
+
+// The moving set and the step map. Not copyable (steps point into it).
+class ValidatedFlow {
+ public:
+  ValidatedFlow(const IntervalForcing& forcing, const LohnerSet& start, int order, const FlowSettings& settings);
+  ValidatedFlow(const ValidatedFlow&) = delete;
+  ValidatedFlow& operator=(const ValidatedFlow&) = delete;
+
+  // Encloses the next step from the current set; with `end`, the step stops
+  // at it (a step that reaches it is `last` and ends at end from every time
+  // in t). Nothing, with `reason` set, when no step can be validated.
+  const StepEnclosure* enclose(const Interval* end);
+  // Moves the set over the step last enclosed: T(c) + R and the Jacobian of
+  // the Taylor polynomial over the hull, into Lohner's form.
+  void move();
+
+  const LohnerSet& set() const { return set_; }
+  const Interval& time() const { return t_; }
+  const std::string& reason() const { return reason_; }
+
+ private:
+  IntervalForcing forcing_;
+  LohnerSet set_;
+  Interval t_;
+  int order_;
+  double safety_;
+  FlowSettings settings_;
+  IntervalSeries at_box_, at_center_;
+  std::optional<StepEnclosure> step_;
+  std::string reason_;
+};
+
+// The escape observer: the first crossing of |q| = edge inside one step.
+enum class ScanOutcome { inside, escaped, unresolved };
+struct EscapeScanResult {
+  ScanOutcome outcome = ScanOutcome::inside;
+  Interval crossing;    // escaped: a sub-interval of [0, h] holding the first crossing
+  bool unique = false;  // interval Newton proved a single crossing there
+};
+// inside: |q| < edge proved on [0, h]; escaped: |q| < edge before the crossing,
+// |q| = edge in it; unresolved: a grazing approach `max_depth` bisections did not settle.
+EscapeScanResult scan_for_escape(const StepEnclosure& step, const Interval& edge, int max_depth);
+
+}  // namespace qwell
