@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -40,7 +41,9 @@ std::vector<std::string> reference_rows(const std::string& Omega, const std::str
     q = run.q_end;
     p = run.p_end;
     // t = k dt exactly, as a decimal: dt has few digits.
-    rows.push_back(qwell::format_real(qwell::Real(h * k), 12) + "," + text(q) + "," + text(p));
+    char t[32];
+    std::snprintf(t, sizeof t, "%.10g", std::stod(dt) * k);
+    rows.push_back(std::string(t) + "," + text(q) + "," + text(p));
   }
   return rows;
 }

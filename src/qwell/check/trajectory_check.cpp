@@ -173,19 +173,22 @@ EscapeVerdict TrajectoryChecker::finish(const std::optional<EscapeClaim>& claim,
   // Cover the whole horizon (or up to the escape, or where the run stops).
   s.advance(s.horizon);
   EscapeVerdict out;
-  // What is proved: |q| < 1 on [0, covered).
-  Interval covered;
+  // What is proved: |q| < 1 on [0, horizon] (no escape), before the escape, or
+  // before the time the run stopped at.
   if (s.escape) {
     out.t_escape = rounded(*s.escape, 15);
     out.proved = "escape at t = " + out.t_escape + " (enclosure " + bounds(*s.escape, 20) + ")";
-    covered = point(lower(*s.escape));
   } else if (!s.stopped.empty()) {
     out.proved = "undecided: " + s.stopped_reason();
-    covered = s.stopped_at;
   } else {
     out.proved = "no escape up to t = " + s.setup.problem.T.text();
-    covered = s.horizon;
   }
+  // |q| < 1 proved at every time in the interval x.
+  auto inside_at = [&](const Interval& x) {
+    if (s.escape) return upper(x) < lower(*s.escape);
+    if (!s.stopped.empty()) return upper(x) < lower(s.stopped_at);
+    return upper(x) <= upper(s.horizon);  // the last step reaches sup horizon at least (ValidatedFlow::enclose)
+  };
   if (!claim) return out;
   out.stated = true;
   const Tolerance& tolerance = s.setup.tolerance;
@@ -196,7 +199,7 @@ EscapeVerdict TrajectoryChecker::finish(const std::optional<EscapeClaim>& claim,
       out.verdict = Verdict::fail;
       out.message = "your trajectory sees no escape up to t = " + last_sample_time +
                     ", which is wrong: the true orbit escapes at t = " + out.t_escape;
-    } else if (lower(covered) > upper(L) || (!s.escape && s.stopped.empty())) {
+    } else if (inside_at(L)) {
       out.verdict = Verdict::pass;
       out.message = "no escape up to t = " + last_sample_time + ", proved";
     } else {
@@ -225,10 +228,10 @@ EscapeVerdict TrajectoryChecker::finish(const std::optional<EscapeClaim>& claim,
       out.message = "your escape at t = " + at + " is wrong (" + std::to_string(out.correct_digits) +
                     " correct digits; " + d.reason + "): the true orbit escapes at " + out.t_escape;
     }
-  } else if (lower(covered) > upper(theirs.to_interval())) {
+  } else if (inside_at(theirs.to_interval())) {
     out.verdict = Verdict::fail;
     out.message = "your escape at t = " + at + " is wrong: the true orbit stays in the well up to t = " +
-                  (s.stopped.empty() ? s.setup.problem.T.text() : upper_string(covered, 10));
+                  (s.stopped.empty() ? s.setup.problem.T.text() : lower_string(s.stopped_at, 10) + " at least");
   } else {
     out.verdict = Verdict::uncertified;
     out.message = s.stopped_reason();
