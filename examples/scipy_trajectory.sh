@@ -37,7 +37,7 @@ if ! reason=$(python3 -c 'import scipy.integrate' 2>&1); then
 fi
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-for point in "1.115 0.219 13" "1.184 0.25 14"; do
+for point in "1.184 0.25 14" "1.115 0.219 13"; do
   set -- $point
   for method in DOP853 RK45; do
     for tol in default tight; do

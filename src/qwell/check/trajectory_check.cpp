@@ -230,8 +230,9 @@ EscapeVerdict TrajectoryChecker::finish(const std::optional<EscapeClaim>& claim,
     }
   } else if (inside_at(theirs.to_interval())) {
     out.verdict = Verdict::fail;
-    out.message = "your escape at t = " + at + " is wrong: the true orbit stays in the well up to t = " +
-                  (s.stopped.empty() ? s.setup.problem.T.text() : lower_string(s.stopped_at, 10) + " at least");
+    out.message = "your escape at t = " + at + " is wrong: the true orbit stays in the well through t = " +
+                  (s.stopped.empty() ? s.setup.problem.T.text() : lower_string(s.stopped_at, 10)) +
+                  " (proved; --horizon runs on to find its escape)";
   } else {
     out.verdict = Verdict::uncertified;
     out.message = s.stopped_reason();
