@@ -132,3 +132,7 @@ endif()
 qwell_test(test_trajectory_check test_trajectory_check.cpp)
 add_dependencies(test_trajectory_check qwell_cli)
 target_link_libraries(test_trajectory_check PRIVATE nlohmann_json::nlohmann_json)
+# The scipy example (issue 21) to T = 100: skipped, with its reason, when scipy cannot be had.
+add_test(NAME scipy_trajectory_example
+  COMMAND bash ${PROJECT_SOURCE_DIR}/examples/scipy_trajectory.sh $<TARGET_FILE:qwell_cli> 100)
+set_tests_properties(scipy_trajectory_example PROPERTIES SKIP_REGULAR_EXPRESSION "^skipped: " TIMEOUT 900)
