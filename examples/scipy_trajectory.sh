@@ -49,6 +49,10 @@ for point in "1.184 0.25 14" "1.115 0.219 13"; do
       status=0
       "$qwell" check-trajectory - --Omega "$1" --f "$2" --format json < "$work/run.csv" > "$work/report.json" \
         2> "$work/err.txt" || status=$?
+      if [ "$status" -gt 2 ]; then
+        echo "$name: qwell check-trajectory failed (exit $status): $(cat "$work/err.txt")" >&2
+        exit 1
+      fi
       python3 - "$name" "$status" "$work/report.json" "$work/err.txt" <<'PY'
 import json, sys
 name, status, report, err = sys.argv[1], int(sys.argv[2]), sys.argv[3], sys.argv[4]
