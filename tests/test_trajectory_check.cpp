@@ -48,6 +48,23 @@ std::vector<std::string> reference_rows(const std::string& Omega, const std::str
   return rows;
 }
 
+// The same with qwell's double-precision Taylor integrator (an estimate), q and p printed to 17 digits.
+std::vector<std::string> double_rows(double Omega, double f, double dt, int n) {
+  double q = 0, p = 0;
+  qwell::IntegrationOptions o;
+  std::vector<std::string> rows{"0,0,0"};
+  for (int k = 1; k <= n; ++k) {
+    const qwell::Forcing<double> forcing{Omega, f, Omega * dt * (k - 1), qwell::ForcingPhase::cosine};
+    const auto run = qwell::integrate_taylor<double>(forcing, q, p, dt, o);
+    q = run.q_end;
+    p = run.p_end;
+    char row[96];
+    std::snprintf(row, sizeof row, "%.10g,%.17g,%.17g", dt * k, q, p);
+    rows.push_back(row);
+  }
+  return rows;
+}
+
 std::string csv(const std::vector<std::string>& rows, const std::string& tail = "") {
   std::string out = "t,q,p\n";
   for (const auto& r : rows) out += r + "\n";
@@ -160,7 +177,7 @@ TEST_F(CheckTrajectory, StandardInputGivesTheFileReportByteForByte) {
 // A double-precision trajectory: its digits decay with time, and a
 // wrongly stated escape is caught.
 TEST_F(CheckTrajectory, ADoublePrecisionRunLosesDigitsAndAWrongEscapeIsWrong) {
-  const auto rows = reference_rows("1.115", "0.219", "2", 50, 16, 17);
+  const auto rows = double_rows(1.115, 0.219, 2, 50);
   const std::string file = write("double.csv", csv(rows, "escape,60\n"));
   const CommandResult r = run(file + " " + kFig13 + " --format json");
   EXPECT_EQ(r.exit_code, 1) << r.output << stderr_;
