@@ -19,7 +19,7 @@ best() {  # best CPU time (user + sys) of 3 runs of "$@"
   for _ in 1 2 3; do
     /usr/bin/time -f "%U %S" -o "$work/time" "$@" > /dev/null || true
     local t
-    t=$(awk '{print $1 + $2}' "$work/time")
+    t=$(tail -n 1 "$work/time" | awk '{print $1 + $2}')
     if [ -z "$b" ] || awk "BEGIN{exit !($t < $b)}"; then b=$t; fi
   done
   echo "$b"
