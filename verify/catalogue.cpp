@@ -57,7 +57,10 @@ const std::map<std::string, std::vector<Field>>& kinds() {
        {{"Omega", Type::decimal, false},
         {"f", Type::decimal, false},
         {"mechanism", Type::text, false, kMechanisms},
-        {"check", Type::text, false}}},
+        {"check", Type::text, false},
+        {"escape", Type::boolean, false},
+        {"robustness", Type::texts, false},
+        {"amplitudes", Type::decimals, false}}},
       {"citation",
        {{"operation", Type::text, true, {"substitute", "solve", "equate", "invert"}},
         {"cites", Type::texts, true},
@@ -208,6 +211,7 @@ Claim validated(const json& j, std::size_t index) {
   c.cites = texts(j, "cites");
   c.yields = text(j, "yields");
   c.signs = texts(j, "signs");
+  c.robustness = texts(j, "robustness");
   c.line = text(j, "line");
   c.amplitude = text(j, "amplitude");
   c.saddles = number(j, "saddles");

@@ -49,6 +49,10 @@ struct Claim {
   std::string mechanism;    // parameter_set / simulation / response_curve: MM0, SM or MMpi
   std::string coexistence;  // parameter_set: Omega_star or Omega_hat
   std::optional<bool> escape;
+  // simulation: the robustness set the verdict must survive (issue 24): "box" (the parameter box the printed
+  // digits allow), "phase" (Eq. (2) cos and Eq. (4) sin forcing), "thresholds" (each classifier threshold and
+  // tolerance a factor 2 each way), "horizons" (every committed terminal time).
+  std::vector<std::string> robustness;
 
   // citation: "<operation> cites[0] (into cites[1]) yields `yields`".
   std::string operation;  // substitute | solve | equate | invert
