@@ -67,6 +67,7 @@ add_library(qwell
   src/qwell/dynamics/interval_taylor.cpp
   src/qwell/dynamics/lohner_enclosure.cpp
   src/qwell/dynamics/certified_escape.cpp
+  src/qwell/dynamics/averaged_energy.cpp
   src/qwell/atlas/chunk_distribution.cpp
   src/qwell/atlas/atlas_grid.cpp
   src/qwell/atlas/atlas_layers.cpp
