@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "common.hpp"
+#include "qwell/dynamics/averaged_energy.hpp"
 #include "qwell/dynamics/slow_flow.hpp"
 #include "qwell/model/maximal_energy.hpp"
 #include "qwell/precision/interval_ops.hpp"
@@ -35,7 +36,7 @@ int run_simulate(const SimulateOptions& o) {
   const long samples = parse_digits(o.samples, "--samples");
   if (samples < 2) throw UsageError("--samples: expected at least 2, got '" + o.samples + "'");
 
-  double Omega = 0, f = 0, T = 0;
+  double Omega = 0, f = 0, T = 0, phi = 0;
   LptSlowFlow flow{};
   {
     PrecisionScope scope(bits_for_digits(30));
@@ -44,6 +45,7 @@ int run_simulate(const SimulateOptions& o) {
     Omega = to_double(W);
     f = to_double(F);
     T = to_double(problem.T.to_interval());
+    phi = to_double(problem.phi.to_interval());
     flow = LptSlowFlow{Omega, f, to_double(w.beta), to_double(w.alpha),
                        to_double(limiting_phase_trajectory_end(W, F, w).s)};
   }
@@ -74,6 +76,10 @@ int run_simulate(const SimulateOptions& o) {
     averaged[i] = sum / static_cast<double>(2 * half);
   }
   const std::vector<double> slow = lpt_energy_at(flow, h.t);
+  // H0 with its first-order fast part removed (dynamics/averaged_energy.hpp): like for like with xi.
+  const AveragedEnergyForcing forcing{Omega, f, phi, problem.phase, flow.beta};
+  std::vector<double> corrected(h.t.size());
+  for (std::size_t i = 0; i < h.t.size(); ++i) corrected[i] = averaged_energy(forcing, h.t[i], h.q[i], h.p[i]);
   auto cell = [](double x) { return std::isnan(x) ? std::string() : number_text(x); };
   if (format == Format::json) {
     nlohmann::ordered_json j;
@@ -83,19 +89,19 @@ int run_simulate(const SimulateOptions& o) {
     j["escaped"] = h.escaped;
     j["t_end"] = number_text(h.t_end);
     j["grade"] = grade;
-    j["columns"] = {"t", "q", "p", "H0", "H0_period_average", "xi_slow_flow"};
+    j["columns"] = {"t", "q", "p", "H0", "H0_period_average", "xi_slow_flow", "H0_averaged"};
     auto& rows = j["rows"] = nlohmann::ordered_json::array();
     for (std::size_t i = 0; i < h.t.size(); ++i)
       rows.push_back({number_text(h.t[i]), number_text(h.q[i]), number_text(h.p[i]), number_text(energy[i]),
-                      cell(averaged[i]), number_text(slow[i])});
+                      cell(averaged[i]), number_text(slow[i]), number_text(corrected[i])});
     std::cout << j.dump(1) << "\n";
   } else {
     std::string out = fmt::format("# Omega={} f={} T={} escaped={} t_end={} grade: {}\n", problem.Omega.text(), problem.f.text(),
                                   problem.T.text(), h.escaped ? "true" : "false", number_text(h.t_end), grade);
-    out += "t,q,p,H0,H0_period_average,xi_slow_flow\n";
+    out += "t,q,p,H0,H0_period_average,xi_slow_flow,H0_averaged\n";
     for (std::size_t i = 0; i < h.t.size(); ++i)
-      out += fmt::format("{},{},{},{},{},{}\n", number_text(h.t[i]), number_text(h.q[i]), number_text(h.p[i]),
-                         number_text(energy[i]), cell(averaged[i]), number_text(slow[i]));
+      out += fmt::format("{},{},{},{},{},{},{}\n", number_text(h.t[i]), number_text(h.q[i]), number_text(h.p[i]),
+                         number_text(energy[i]), cell(averaged[i]), number_text(slow[i]), number_text(corrected[i]));
     std::cout << out;
   }
   return kExitOk;

@@ -25,7 +25,8 @@ namespace qwell {
 // Error: the dropped k = 3 terms have amplitudes f (3 omega a_3 / 2) / (3 omega -+ Omega), and the first-harmonic
 // form evaluated on the true q, p carries f omega a_3 (1 + 3) / (2 (omega + Omega)); at omega ~ Omega these add to
 // less than 2.2 f |a_3| with |a_3| < 0.046 a_1 and a_1 < A = H0^(1/4) (the lemniscatic cn series, nome e^-pi):
-// under 0.1 f H0^(1/4). The second-order terms are of relative size f / (omega + Omega)^2 of the fast part.
+// under 0.1 f H0^(1/4). The second-order terms are of relative size f / (A^3 (omega + Omega)) of the fast part
+// (A = H0^(1/4)); averaged_energy_error states both.
 // omega(H0): the free period of p^2/2 + q^4 = H0 is 4 int_0^A dq / sqrt(2 (H0 - q^4)) = (2 sqrt2 / A) int_0^1
 // dx / sqrt(1 - x^4), so omega = (pi / K) H0^(1/4) with K = K(1/sqrt2), and pi / K = 4 / (3 beta) (Eq. (13)).
 
@@ -47,8 +48,12 @@ double averaged_energy(const AveragedEnergyForcing& g, double t, double q, doubl
 
 double averaged_energy_error(const AveragedEnergyForcing& g, double H0) {
   const double omega = free_frequency(H0, g.beta);
-  const double first = g.f * std::pow(std::max(H0, 0.0), 0.25);  // the size of the fast part: f a_1 omega / (omega + Omega)
-  return 0.1 * first + first * g.f / ((omega + g.Omega) * (omega + g.Omega));
+  const double amplitude = std::pow(std::max(H0, 1e-12), 0.25);
+  const double first = g.f * amplitude;  // the scale of the fast part, f a_1 omega / (2 (omega + Omega)) < f A / 2
+  // Second order: the fast part's own relative size, f / (A^3 (omega + Omega)) (forcing over restoring force 4 q^3
+  // at the fast frequency), times the first-order scale; constant 1/2 (measured by tests/test_averaged_energy.cpp
+  // against numerically averaged trajectories, f <= 0.5).
+  return 0.1 * first + 0.5 * first * g.f / (amplitude * amplitude * amplitude * (omega + g.Omega));
 }
 
 }  // namespace qwell

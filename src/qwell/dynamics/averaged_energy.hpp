@@ -23,7 +23,7 @@ double averaged_energy(const AveragedEnergyForcing& forcing, double t, double q,
 
 // The stated error of averaged_energy against the true slow energy: the dropped third-harmonic terms of the
 // free orbit (0.1 f H0^(1/4), with |a_3/a_1| = e^-pi (1 + e^-pi)/(1 + e^-3pi) < 0.046) and the second-order
-// terms (f^2 / (omega + Omega)^2), see averaged_energy.cpp.
+// terms (f^2 H0^(-1/2) / (2 (omega + Omega))), see averaged_energy.cpp.
 double averaged_energy_error(const AveragedEnergyForcing& forcing, double H0);
 
 }  // namespace qwell
