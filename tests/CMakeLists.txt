@@ -26,6 +26,8 @@ target_link_libraries(test_catalogue PRIVATE qwell::qwell qwell::catalogue GTest
 target_compile_options(test_catalogue PRIVATE ${QWELL_WARNINGS})
 gtest_discover_tests(test_catalogue DISCOVERY_TIMEOUT 60)
 qwell_test(test_dynamics test_dynamics.cpp)
+qwell_test(test_averaged_energy test_averaged_energy.cpp)
+qwell_test(test_simulation_verdicts test_simulation_verdicts.cpp)
 qwell_test(test_certified_escape test_certified_escape.cpp)
 qwell_test(test_dynamics_cli test_dynamics_cli.cpp)
 # A fixed subset of the committed reference runs, recomputed: rows must be byte-identical.
