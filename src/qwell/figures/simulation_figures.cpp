@@ -129,17 +129,26 @@ Figure simulation_envelope_figure(const FigureInputs& in) {
     envelope.rows.push_back({Omega, sample("f_esc(" + Omega + ")", 10)});
   }
 
-  // (b): the first-beat maximal energy by simulation beside xi_tilde.
+  // (b): both first-beat energies by simulation beside xi_tilde, like for like (issue 24): the instantaneous
+  // maximum of H0 and the maximum of the averaged energy (H0 with its first-order fast part removed).
   std::vector<DataBlock> response;
   for (const char* f : {"0.1", "0.25", "0.5"}) {
     const std::string name = std::string("fig15b_response_f") + f + ".csv";
-    DataBlock b{std::string("f = ") + f + ": Omega, first-beat maximal energy (simulation), xi_tilde (Eq. (28))", {}};
+    const std::string averaged_name = std::string("fig15b_averaged_f") + f + ".csv";
+    DataBlock b{std::string("f = ") + f + ": Omega, first-beat maximum of H0 (simulation), xi_tilde (Eq. (28)), "
+                "first-beat maximum of the averaged energy (simulation)", {}};
     if (in.simulation.count(name)) {
       const CsvTable s = simulation_table(in, name);
-      for (const auto& r : s.rows)
-        b.rows.push_back({r[s.column("Omega")], field(r[s.column("first_beat_max_energy")]), field(r[s.column("xi_tilde")])});
+      const bool averaged = in.simulation.count(averaged_name) > 0;
+      const CsvTable a = averaged ? simulation_table(in, averaged_name) : CsvTable{};
+      for (std::size_t i = 0; i < s.rows.size(); ++i) {
+        const auto& r = s.rows[i];
+        const bool matched = averaged && i < a.rows.size() && a.rows[i][a.column("Omega")] == r[s.column("Omega")];
+        b.rows.push_back({r[s.column("Omega")], field(r[s.column("first_beat_max_energy")]), field(r[s.column("xi_tilde")]),
+                          matched ? field(a.rows[i][a.column("first_beat_max_averaged_energy")]) : std::string("NaN")});
+      }
     }
-    if (b.rows.empty()) b.rows.push_back({"NaN", "NaN", "NaN"});
+    if (b.rows.empty()) b.rows.push_back({"NaN", "NaN", "NaN", "NaN"});
     response.push_back(std::move(b));
   }
 
@@ -159,9 +168,10 @@ Figure simulation_envelope_figure(const FigureInputs& in) {
   fig.data.push_back(data_file("fig15_envelope.dat", {"Fig. 15(a): the escape envelope f_esc(Omega) of Sec. 5"},
                                {"Omega", "f_esc"}, {envelope}));
   fig.data.push_back(data_file("fig15_response.dat",
-                               {"Fig. 15(b): first-beat maximal energy of the converged reference runs beside "
-                                "xi_tilde(Omega, f) (tables/simulation/fig15b_response_f*.csv)"},
-                               {"Omega", "first_beat_max_energy", "xi_tilde"}, response));
+                               {"Fig. 15(b): first-beat maxima of H0 and of the averaged energy (first-order fast "
+                                "part removed) of the converged reference runs beside xi_tilde(Omega, f) "
+                                "(tables/simulation/fig15b_response_f*.csv, fig15b_averaged_f*.csv)"},
+                               {"Omega", "first_beat_max_energy", "xi_tilde", "first_beat_max_averaged_energy"}, response));
 
   static const char* const kColours[] = {"#1a9a1a", "#d01010", "#1f4ebf"};
   fig.script = script_frame(fig, 1200, 560);
@@ -187,7 +197,9 @@ Figure simulation_envelope_figure(const FigureInputs& in) {
     fig.script += std::string(i ? "     " : "") + "\"fig15_response.dat\" index " + std::to_string(i) +
                   " using 1:3 with lines lw 2 lc rgb \"" + kColours[i] + "\" title \"ξ̃, f = " + amplitudes[i] +
                   "\", \\\n     \"fig15_response.dat\" index " + std::to_string(i) +
-                  " using 1:2 with points pt 7 ps 0.7 lc rgb \"" + kColours[i] + "\" title \"simulation, f = " +
+                  " using 1:2 with points pt 7 ps 0.7 lc rgb \"" + kColours[i] + "\" title \"max H_0, f = " +
+                  amplitudes[i] + "\", \\\n     \"fig15_response.dat\" index " + std::to_string(i) +
+                  " using 1:4 with points pt 6 ps 0.9 lc rgb \"" + kColours[i] + "\" title \"max averaged energy, f = " +
                   amplitudes[i] + "\"" + (i < 2 ? ", \\\n" : "\n");
   }
   fig.script += "unset multiplot\n";
