@@ -28,9 +28,12 @@ set ylabel "maximal energy"
 set yrange [0:1.1]
 set key right top font ",9"
 plot "fig15_response.dat" index 0 using 1:3 with lines lw 2 lc rgb "#1a9a1a" title "ξ̃, f = 0.1", \
-     "fig15_response.dat" index 0 using 1:2 with points pt 7 ps 0.7 lc rgb "#1a9a1a" title "simulation, f = 0.1", \
+     "fig15_response.dat" index 0 using 1:2 with points pt 7 ps 0.7 lc rgb "#1a9a1a" title "max H_0, f = 0.1", \
+     "fig15_response.dat" index 0 using 1:4 with points pt 6 ps 0.9 lc rgb "#1a9a1a" title "max averaged energy, f = 0.1", \
      "fig15_response.dat" index 1 using 1:3 with lines lw 2 lc rgb "#d01010" title "ξ̃, f = 0.25", \
-     "fig15_response.dat" index 1 using 1:2 with points pt 7 ps 0.7 lc rgb "#d01010" title "simulation, f = 0.25", \
+     "fig15_response.dat" index 1 using 1:2 with points pt 7 ps 0.7 lc rgb "#d01010" title "max H_0, f = 0.25", \
+     "fig15_response.dat" index 1 using 1:4 with points pt 6 ps 0.9 lc rgb "#d01010" title "max averaged energy, f = 0.25", \
      "fig15_response.dat" index 2 using 1:3 with lines lw 2 lc rgb "#1f4ebf" title "ξ̃, f = 0.5", \
-     "fig15_response.dat" index 2 using 1:2 with points pt 7 ps 0.7 lc rgb "#1f4ebf" title "simulation, f = 0.5"
+     "fig15_response.dat" index 2 using 1:2 with points pt 7 ps 0.7 lc rgb "#1f4ebf" title "max H_0, f = 0.5", \
+     "fig15_response.dat" index 2 using 1:4 with points pt 6 ps 0.9 lc rgb "#1f4ebf" title "max averaged energy, f = 0.5"
 unset multiplot
