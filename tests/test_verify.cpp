@@ -138,29 +138,33 @@ TEST(Checker, WholeCatalogueIsDecidedAndStableAcrossPrecisions) {
   EXPECT_NE(summary_line(low).find(std::to_string(low.size()) + " claims"), std::string::npos);
 }
 
-// Decided from the committed reference runs (tables/simulation), never left awaiting.
+// Decided from the committed reference runs (tables/simulation) over their robustness sets (issue 24): a final
+// verdict, undecided where the set flips it, never left awaiting.
 TEST(Checker, SimulationClaimsAreDecidedFromTheCommittedRuns) {
   for (const char* id : {"fig13-simulation", "fig14-simulation", "fig15-simulation"}) {
-    const Verdict v = check_claim(claim(id), kContext).verdict;
-    EXPECT_TRUE(v == Verdict::holds || v == Verdict::erratum) << id << ": " << verdict_name(v);
+    const ClaimResult r = check_claim(claim(id), kContext);
+    EXPECT_TRUE(r.verdict == Verdict::holds || r.verdict == Verdict::erratum || r.verdict == Verdict::undecided)
+        << id << ": " << verdict_name(r.verdict);
+    EXPECT_FALSE(r.perturbations.empty()) << id;
   }
 }
 
-// The abstract's and Sec. 8's summaries hold exactly when every Sec. 7
-// statement holds; the chaotic-saddle sentence is decided too.
+// The abstract's "complete" and Sec. 8's "good" agreement (separate records, not one slip) hold exactly when
+// every Sec. 7 prediction holds, are errata when one is, and are undecided otherwise; the chaotic-saddle
+// sentence gets a final verdict.
 TEST(Checker, SummaryAgreementFollowsTheSec7Verdicts) {
-  bool any_fails = false, any_open = false;
-  for (const Claim& c : claims()) {
-    if (c.kind != "simulation" || c.section != "Sec. 7") continue;
-    const Verdict v = check_claim(c, kContext).verdict;
-    any_fails = any_fails || v == Verdict::erratum || v == Verdict::unverified;
-    any_open = any_open || v == Verdict::awaiting;
+  bool any_fails = false, all_hold = true;
+  for (const char* id : {"fig13-simulation", "fig14-simulation", "fig15-simulation", "sec7-response-agreement"}) {
+    const Verdict v = check_claim(claim(id), kContext).verdict;
+    any_fails = any_fails || v == Verdict::erratum;
+    all_hold = all_hold && v == Verdict::holds;
   }
-  const Verdict expected = any_fails ? Verdict::erratum : any_open ? Verdict::awaiting : Verdict::holds;
+  const Verdict expected = all_hold ? Verdict::holds : any_fails ? Verdict::erratum : Verdict::undecided;
   for (const char* id : {"abstract-agreement", "sec8-agreement"})
     EXPECT_EQ(check_claim(claim(id), kContext).verdict, expected) << id;
+  EXPECT_TRUE(claim("sec8-agreement").same_as.empty());
   const Verdict chaotic = check_claim(claim("sec8-chaotic-saddle"), kContext).verdict;
-  EXPECT_TRUE(chaotic == Verdict::holds || chaotic == Verdict::erratum);
+  EXPECT_TRUE(chaotic == Verdict::holds || chaotic == Verdict::erratum || chaotic == Verdict::undecided);
 }
 
 namespace {
