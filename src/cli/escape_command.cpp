@@ -1,13 +1,16 @@
 #include "escape_command.hpp"
 
 #include <fmt/format.h>
+#include <gmp.h>
 
 #include <algorithm>
 #include <cmath>
 #include <utility>
 #include <cstdio>
+#include <stdexcept>
 #include <cstdlib>
 #include <iostream>
+#include <optional>
 #include <nlohmann/json.hpp>
 
 #include "common.hpp"
@@ -16,6 +19,7 @@
 #include "qwell/dynamics/slow_flow.hpp"
 #include "qwell/model/envelope.hpp"
 #include "qwell/model/maximal_energy.hpp"
+#include "qwell/precision/certify.hpp"
 #include "qwell/precision/decimal_output.hpp"
 #include "qwell/precision/interval_ops.hpp"
 #include "qwell/precision/working_precision.hpp"
@@ -64,7 +68,14 @@ DynamicsSettings parse_dynamics_settings(const DynamicsOptions& o) {
       known = true;
     }
   if (!known) throw UsageError("--integrator: expected reference, taylor-double, dopri5 or rkf78, got '" + o.integrator + "'");
-  if (o.precision != "auto") s.reference.start_digits = parse_digits(o.precision, "--precision");
+  s.reference.max_digits = parse_max_digits(o.max_digits, "--max-digits");
+  if (o.precision != "auto") {
+    s.reference.start_digits = parse_digits(o.precision, "--precision");
+    // The first run's digits are doubled for the second: above half the budget it could only end unresolved.
+    if (2 * s.reference.start_digits > s.reference.max_digits)
+      throw UsageError("--precision: expected at most half of --max-digits (" + std::to_string(s.reference.max_digits) +
+                       "), the second run's digits being twice the first's; got " + o.precision);
+  }
   const auto tol = ExactDecimal::parse(o.tolerance);
   if (!tol || tol->negative() || tol->is_zero() || tol->compare(1) >= 0)
     throw UsageError("--tolerance: expected a decimal in (0, 1) such as 1e-10, got '" + o.tolerance + "'");
@@ -72,29 +83,104 @@ DynamicsSettings parse_dynamics_settings(const DynamicsOptions& o) {
     PrecisionScope scope(bits_for_digits(20));
     s.reference.tolerance = to_double(tol->to_interval());
   }
-  s.reference.max_digits = parse_digits(o.max_digits, "--max-digits");
   return s;
 }
 
+long parse_max_digits(const std::string& text, const std::string& option) {
+  const long d = parse_digits(text, option);
+  if (d > kMaxReferenceDigits)
+    throw UsageError(option + ": expected at most " + std::to_string(kMaxReferenceDigits) +
+                     " digits (the limit of the reference mode's memory and time), got " + text);
+  return d;
+}
+
+long parse_certify_digits(const std::string& text, const std::string& option) {
+  if (text == "auto") return 0;
+  const long d = parse_digits(text, option);
+  if (d > kMaxCertifyDigits)
+    throw UsageError(option + ": expected auto or at most " + std::to_string(kMaxCertifyDigits) +
+                     " digits (the limit of the certified run's memory and time), got " + text);
+  return d;
+}
+
 namespace {
-std::string ten_digits(const Interval& x) {
-  if (auto r = round_to_digits(x, 10)) return *r;
-  return format_real(midpoint(x), 10);
+// Sign of |a| * |b| - limit, exactly (reduced fractions, GMP).
+int compare_product(const ExactDecimal& a, const ExactDecimal& b, long limit) {
+  mpq_t x, y, l;
+  mpq_inits(x, y, l, nullptr);
+  mpq_set_str(x, a.rational_string().c_str(), 10);
+  mpq_set_str(y, b.rational_string().c_str(), 10);
+  mpq_canonicalize(x);
+  mpq_canonicalize(y);
+  mpq_abs(x, x);
+  mpq_abs(y, y);
+  mpq_mul(x, x, y);
+  mpq_set_si(l, limit, 1);
+  const int sign = mpq_cmp(x, l);
+  mpq_clears(x, y, l, nullptr);
+  return sign;
 }
 }  // namespace
 
-AnalysisColumns analysis_at(const ExactDecimal& Omega, const ExactDecimal& f, const WellParameters& w) {
-  const Interval W = Omega.to_interval(), F = f.to_interval();
-  const MaximalEnergy m = maximal_transient_energy(W, F, w);
-  const EscapeThreshold t = escape_amplitude(W, w);
-  const LptEnd end = limiting_phase_trajectory_end(W, F, w);
+void check_forcing_phase(const EscapeProblem& p) {
+  // Exact: the products as rationals against the limits (no rounding decides them).
+  if (compare_product(p.phi, *ExactDecimal::parse("1"), kMaxPhaseOffset) > 0)
+    throw UsageError("--phi: expected |phi| <= " + std::to_string(kMaxPhaseOffset) +
+                     " (the forcing depends on phi modulo 2 pi; larger offsets cost their digits in every run), got " +
+                     p.phi.text());
+  if (compare_product(p.Omega, p.T, kMaxForcingPhase) > 0)
+    throw UsageError("--Omega, --T: expected Omega * T <= " + std::to_string(kMaxForcingPhase) +
+                     " (the forcing's phase bounds the integration's steps), got Omega = " + p.Omega.text() +
+                     ", T = " + p.T.text());
+}
+
+namespace {
+// A certified 10-digit column, or NOT CERTIFIED with the reason (never a
+// midpoint passed off as digits).
+std::string ten_digits(const CertifiedValue& v) {
+  return v.certified ? v.value : "NOT CERTIFIED (" + v.reason + ")";
+}
+}  // namespace
+
+AnalysisColumns analysis_at(const ExactDecimal& Omega, const ExactDecimal& f, const WellParameters&) {
+  // Each column through the certify loop: an evaluation that the first
+  // precision cannot decide (a root of Eq. (28) at 1e-40, f within rounding
+  // of f_s) is retried at higher precision, as `qwell eval` does, and past the
+  // budget is NOT CERTIFIED in its field, never an exception. The well's
+  // constants at each precision come from the constants cache (hence: serially).
   AnalysisColumns a;
-  a.xi_tilde = ten_digits(m.xi);
-  a.f_esc = ten_digits(t.f);
+  std::optional<MaximalEnergy> m;
+  const CertifiedValue xi = certify(
+      [&] {
+        m = maximal_transient_energy(Omega.to_interval(), f.to_interval(), well_parameters());
+        return m->xi;
+      },
+      10);
+  Mechanism threshold = Mechanism::none;
+  const CertifiedValue f_esc = certify(
+      [&] {
+        const EscapeThreshold t = escape_amplitude(Omega.to_interval(), well_parameters());
+        threshold = t.mechanism;
+        return t.f;
+      },
+      10);
+  a.xi_tilde = ten_digits(xi);
+  a.f_esc = ten_digits(f_esc);
+  a.certified = xi.certified && f_esc.certified;
+  if (!m || !f_esc.enclosed) {
+    a.mechanism = "NOT CERTIFIED";
+    a.first_beat_note = "not estimated: the end of the LPT (Eq. (28)) is not certified";
+    return a;
+  }
   // Beyond the envelope the escape is through the mechanism that sets it; below, the LPT's own branch.
-  a.mechanism = mechanism_name(m.escaped ? t.mechanism : m.mechanism);
-  const LptSlowFlow flow{to_double(W), to_double(F), to_double(w.beta), to_double(w.alpha), to_double(end.s)};
-  a.first_beat_end = lpt_first_beat_duration(flow);
+  a.mechanism = mechanism_name(m->escaped ? threshold : m->mechanism);
+  PrecisionScope scope(bits_for_digits(30));
+  const WellParameters w = well_parameters();
+  const LptSlowFlow flow{to_double(Omega.to_interval()), to_double(f.to_interval()), to_double(w.beta),
+                         to_double(w.alpha), to_double(m->s)};
+  const double beat = lpt_first_beat_duration(flow);
+  if (std::isfinite(beat) && beat >= 0) a.first_beat_end = beat;
+  else a.first_beat_note = "not estimated: the slow-flow quadrature has no finite value in double precision";
   return a;
 }
 
@@ -114,6 +200,27 @@ std::vector<std::string> escape_fields() {
           "xi_tilde", "f_esc",   "mechanism",   "integrator"};
 }
 
+namespace {
+// x to `digits` significant digits (%.Ng), except where that rounding would
+// contradict the verdict: a run that did not escape has max |q| < 1, so a
+// rounding up to 1 prints the truncation instead, 0.99...9 (`digits` nines;
+// the true value lies within 10^-digits of 1, so these digits are right).
+std::string max_abs_q_digits(const EscapeResult& r, int digits) {
+  const std::string rounded = fmt::format("{:.{}g}", r.max_abs_q, digits);
+  if (r.escaped || std::strtod(rounded.c_str(), nullptr) < 1) return rounded;
+  return "0." + std::string(static_cast<std::size_t>(digits), '9');
+}
+
+// The digits of a run's numbers that are right: for a converged reference
+// run, those its two runs agree on (at most the double's 15 kept in
+// EscapeResult); for an estimate or an unresolved run, the tables' 11.
+int right_digits(const EscapeResult& r) {
+  if (r.result_class != ResultClass::converged) return 11;
+  if (!(r.agreement > 0)) return static_cast<int>(kShownDigits);
+  return static_cast<int>(std::clamp(std::floor(-std::log10(r.agreement)), 1.0, static_cast<double>(kShownDigits)));
+}
+}  // namespace
+
 std::vector<std::string> escape_values(const EscapeProblem& p, const EscapeResult& r, const AnalysisColumns& a) {
   const std::string growth =
       r.log10_variational_growth > 0 ? fmt::format("1e{:.1f}", r.log10_variational_growth) : "";
@@ -124,7 +231,7 @@ std::vector<std::string> escape_values(const EscapeProblem& p, const EscapeResul
           r.escaped ? "true" : "false",
           r.escaped ? r.t_escape_text : "",
           r.escaped && r.t_escape_digits > 0 ? std::to_string(r.t_escape_digits) : "",
-          number_text(r.max_abs_q),
+          max_abs_q_digits(r, 11),  // number_text's %.11g, where that does not contradict the verdict
           number_text(r.max_energy),
           r.first_beat_max_energy >= 0 ? number_text(r.first_beat_max_energy) : "",
           result_class_name(r.result_class),
@@ -141,8 +248,9 @@ void setup_escape(CLI::App& app, EscapeOptions& o) {
   app.add_option("--f", o.f, "forcing amplitude, a positive decimal")->required();
   add_dynamics_options(app, o.dynamics);
   app.add_option("--format", o.format, "text or json (default text)");
-  app.add_flag("--certify", o.certify, "also prove the verdict by validated interval integration");
-  app.add_option("--certify-digits", o.certify_digits, "digits of the certified run (default auto)");
+  auto* certify = app.add_flag("--certify", o.certify, "also prove the verdict by validated interval integration");
+  app.add_option("--certify-digits", o.certify_digits, "digits of the certified run (default auto; needs --certify)")
+      ->needs(certify);
 }
 
 std::vector<std::string> certified_fields() {
@@ -153,9 +261,12 @@ std::vector<std::string> certified_fields() {
 
 std::vector<std::pair<std::string, std::string>> certified_columns(const EscapeProblem& problem, const EscapeResult& r,
                                                                    const std::string& digits_text) {
-  const long digits = digits_text == "auto"
-                          ? std::max(30L, 25 + static_cast<long>(std::ceil(r.log10_variational_growth)))
-                          : parse_digits(digits_text, "--certify-digits");
+  // auto: 25 + the reference run's decades of growth, within the limit (beyond it the run is undecided).
+  const long given = parse_certify_digits(digits_text);
+  const long digits =
+      given > 0 ? given
+                : std::clamp(25 + static_cast<long>(std::ceil(std::min(r.log10_variational_growth, 1e6))), 30L,
+                             kMaxCertifyDigits);
   PrecisionScope scope(bits_for_digits(digits));
   CertifiedEscapeOptions options;
   options.digits = digits;
@@ -178,12 +289,25 @@ std::vector<std::pair<std::string, std::string>> certified_columns(const EscapeP
   return out;
 }
 
+namespace {
+// "[a, b]" (certified_columns' form, as the CSV tables print it) as the JSON
+// array of its two decimal strings.
+nlohmann::ordered_json enclosure_json(const std::string& text) {
+  const auto comma = text.find(", ");
+  if (text.size() < 6 || text.front() != '[' || text.back() != ']' || comma == std::string::npos)
+    throw std::logic_error("escape: not an enclosure '[a, b]': " + text);
+  return nlohmann::ordered_json::array({text.substr(1, comma - 1), text.substr(comma + 2, text.size() - comma - 3)});
+}
+}  // namespace
+
 int run_escape(const EscapeOptions& o) {
   DynamicsSettings settings = parse_dynamics_settings(o.dynamics);
   const Format format = parse_format(o.format, {Format::text, Format::json});
   EscapeProblem problem = settings.base;
   problem.Omega = parse_positive_decimal(o.Omega, "--Omega");
   problem.f = parse_positive_decimal(o.f, "--f");
+  check_forcing_phase(problem);
+  if (o.certify) parse_certify_digits(o.certify_digits);
   AnalysisColumns analysis;
   {
     PrecisionScope scope(bits_for_digits(30));
@@ -194,7 +318,6 @@ int run_escape(const EscapeOptions& o) {
   auto fields = escape_fields();
   auto values = escape_values(problem, r, analysis);
   bool proved = true;
-  if (o.certify && o.certify_digits != "auto") parse_digits(o.certify_digits, "--certify-digits");
   if (o.certify) {
     for (const auto& [k, v] : certified_columns(problem, r, o.certify_digits)) {
       fields.push_back(k);
@@ -202,6 +325,18 @@ int run_escape(const EscapeOptions& o) {
       if (k == "certified") proved = v == "true";
     }
   }
+  // The first beat's end, an estimate; or why there is none.
+  const std::string first_beat_end =
+      analysis.first_beat_end >= 0 ? number_text(analysis.first_beat_end) : analysis.first_beat_note;
+  // first_beat_max_energy is the maximum over [0, min(T, t_escape, first_beat_end)]: say so when the run
+  // stopped at T before the first beat ended (an escape before it ends the beat too).
+  std::string truncated;
+  if (analysis.first_beat_end >= 0 && !r.escaped) {
+    PrecisionScope scope(bits_for_digits(30));
+    if (to_double(problem.T.to_interval()) < analysis.first_beat_end)
+      truncated = "over [0, T] only: T = " + problem.T.text() + " ends before first_beat_end";
+  }
+  const int digits = right_digits(r);
   if (format == Format::json) {
     nlohmann::ordered_json j;
     for (std::size_t i = 0; i < fields.size(); ++i) {
@@ -211,19 +346,30 @@ int run_escape(const EscapeOptions& o) {
       else if (k == "certified") j[k] = v == "true";
       else if (v.empty()) j[k] = nullptr;
       else if (k == "t_escape_digits" || k == "digits_used" || k == "certified_digits_used") j[k] = std::stol(v);
-      else if (k == "max_abs_q" || k == "max_energy" || k == "first_beat_max_energy") j[k] = std::strtod(v.c_str(), nullptr);
+      // Decimal strings with the digits that are right, never a double parsed back from text.
+      else if (k == "max_abs_q") j[k] = max_abs_q_digits(r, digits);
+      else if (k == "max_energy") j[k] = fmt::format("{:.{}g}", r.max_energy, digits);
+      else if (k == "first_beat_max_energy") j[k] = fmt::format("{:.{}g}", r.first_beat_max_energy, digits);
+      else if (k == "t_escape_enclosure" || k == "max_abs_q_enclosure" || k == "max_energy_enclosure")
+        j[k] = enclosure_json(v);
       else j[k] = v;
+      if (k == "first_beat_max_energy" && !truncated.empty()) j["first_beat_max_energy_note"] = truncated;
     }
-    j["first_beat_end"] = number_text(analysis.first_beat_end);
+    j["first_beat_end"] = first_beat_end;
     j["agreement"] = r.result_class == ResultClass::estimate ? nlohmann::ordered_json() : nlohmann::ordered_json(number_text(r.agreement));
     std::cout << j.dump(2) << "\n";
   } else {
-    for (std::size_t i = 0; i < fields.size(); ++i) std::cout << fmt::format("{:<22} {}\n", fields[i], values[i].empty() ? "-" : values[i]);
-    std::cout << fmt::format("{:<22} {}\n", "first_beat_end", number_text(analysis.first_beat_end));
+    for (std::size_t i = 0; i < fields.size(); ++i) {
+      std::cout << fmt::format("{:<22} {}\n", fields[i], values[i].empty() ? "-" : values[i]);
+      if (fields[i] == "first_beat_max_energy" && !truncated.empty())
+        std::cout << fmt::format("{:<22} {}\n", "first_beat_max_energy_note", truncated);
+    }
+    std::cout << fmt::format("{:<22} {}\n", "first_beat_end", first_beat_end);
     if (r.result_class != ResultClass::estimate)
       std::cout << fmt::format("{:<22} {}\n", "agreement", number_text(r.agreement));
   }
-  return r.result_class == ResultClass::unresolved || !proved ? kExitCheckFailed : kExitOk;
+  const bool failed = r.result_class == ResultClass::unresolved || !proved || !analysis.certified;
+  return failed ? kExitCheckFailed : kExitOk;
 }
 
 }  // namespace qwell::cli

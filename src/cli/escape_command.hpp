@@ -31,6 +31,29 @@ struct DynamicsSettings {
 };
 DynamicsSettings parse_dynamics_settings(const DynamicsOptions& options);  // throws UsageError
 
+// Limits of the work of one run, checked before it starts (exit 2 naming them).
+// The reference mode's higher run at D digits holds Taylor series of order
+// ~1.15 D of D-digit numbers (about 4 D^2 bytes: 64 MB at 4000) and costs
+// ~D^3 per step; the first run's --precision P is doubled, so 2P <= --max-digits.
+// The certified run at D digits holds interval series and a Lohner set (about
+// 1 GB at 20000 digits, growing): at most kMaxCertifyDigits.
+constexpr long kMaxReferenceDigits = 4000;
+constexpr long kMaxCertifyDigits = 2000;
+// The forcing's phase Omega T + phi: the Taylor steps are at most about one
+// radian of it (the forcing's series is entire but its coefficients grow like
+// Omega^k), so Omega T bounds the step count; past kMaxForcingPhase (about
+// 1.6 million forcing periods) a run is refused. |phi| is reduced in every
+// run at its own precision, which loses log10 |phi| digits: |phi| at most
+// kMaxPhaseOffset.
+constexpr long kMaxForcingPhase = 10000000;
+constexpr long kMaxPhaseOffset = 1000000;
+// --max-digits: a whole number from 1 to kMaxReferenceDigits.
+long parse_max_digits(const std::string& text, const std::string& option);
+// --certify-digits: "auto" (returns 0) or a whole number from 1 to kMaxCertifyDigits.
+long parse_certify_digits(const std::string& text, const std::string& option = "--certify-digits");
+// Omega T (and |phi|) within the limits above, or UsageError naming them.
+void check_forcing_phase(const EscapeProblem& problem);
+
 // A positive exact decimal, or UsageError naming the option.
 ExactDecimal parse_positive_decimal(const std::string& text, const std::string& option);
 // A horizon T: a positive decimal up to kMaxHorizon (past about T = 18000 the
@@ -39,12 +62,18 @@ ExactDecimal parse_positive_decimal(const std::string& text, const std::string& 
 constexpr long kMaxHorizon = 100000;
 ExactDecimal parse_horizon(const std::string& text, const std::string& option);
 
-// The analysis at one point (certified, printed to 10 digits), and the
-// first-beat duration of the LPT for first_beat_max_energy. Uses the
-// constants cache: call serially, never from worker threads.
+// The analysis at one point (certified, printed to 10 digits, each through the
+// certify loop: "NOT CERTIFIED (reason)" in its field past the precision
+// budget, never an exception), and the first-beat duration of the LPT for
+// first_beat_max_energy (an estimate; -1 with first_beat_note saying why
+// where none can be made). Uses the constants cache: call serially, never
+// from worker threads. The well's constants are taken at each precision the
+// certify loop tries; the argument is kept for the callers.
 struct AnalysisColumns {
   std::string xi_tilde, f_esc, mechanism;
   double first_beat_end = -1;
+  bool certified = true;        // xi_tilde and f_esc both certified (else the run exits 1)
+  std::string first_beat_note;  // why first_beat_end is not estimated, when it is not
 };
 AnalysisColumns analysis_at(const ExactDecimal& Omega, const ExactDecimal& f, const WellParameters& w);
 

@@ -9,11 +9,45 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <exception>
 
 namespace qwell {
 
 namespace {
-// d tau / ds on the rising half of the LPT (Eqs. (10), (17)).
+// d tau / ds on the rising half of the LPT (Eqs. (10), (17)) is
+// 6 beta s / (f alpha sqrt((1 - c)(1 + c))), with an inverse square root at
+// s_max = r, where |c| = 1. Evaluating 1 -+ c there cancels every digit (and
+// a double r can lie a rounding past the true root, where the gap is
+// negative), so the factor that vanishes is taken in closed form: with
+// q(s) = s^2 + (r - beta Omega) s + r (r - beta Omega), Eq. (28) gives
+//   1 + c = 2 (r - s) (-q(s)) / (f alpha)   (MMpi: r < beta Omega, c(r) = -1)
+//   1 - c = 2 (r - s) q(s) / (f alpha)      (MM0: r > beta Omega, c(r) = +1)
+// (polynomial division of s^3 - beta Omega s^2 -+ (alpha/2) f by s - r), and
+// s = r - u^2 removes the endpoint: d tau / du = 12 beta s / sqrt(2 f alpha
+// |q(s)| (2 - n(s))), n the vanishing factor, smooth on [0, sqrt(r)] unless
+// q(r) = 0 (f = f_s, the saddle: the beat is infinite).
+double dtau_du(const LptSlowFlow& w, double u) {
+  const double r = w.s_max, s = r - u * u;
+  const double fa = w.f * w.alpha;
+  const double q = std::abs(s * s + (r - w.beta * w.Omega) * s + r * (r - w.beta * w.Omega));
+  const double vanishing = 2 * u * u * q / fa;  // 1 -+ c, in [0, 2] on the LPT
+  const double other = std::max(2 - vanishing, 0.0);
+  return 12 * w.beta * s / std::sqrt(2 * fa * q * other);
+}
+
+bool usable(const LptSlowFlow& w) {
+  for (double x : {w.Omega, w.f, w.beta, w.alpha, w.s_max})
+    if (!std::isfinite(x) || !(x > 0)) return false;
+  return true;
+}
+}  // namespace
+
+namespace {
+// The untransformed integrand, as the committed atlas and time histories
+// record it: d tau / ds with 1 - c^2 evaluated directly (zero past the
+// rounded root). Its integral is accurate to about sqrt(eps) relative (the
+// singularity sits at the double-rounded root, a rounding from r: 3.7e-8 at
+// (1.184, 0.25)), and where tanh-sinh lands on the singular point Boost throws.
 double dtau_ds(const LptSlowFlow& w, double s) {
   const double c = 2 * s * s * (s - w.beta * w.Omega) / (w.f * w.alpha);
   const double gap = 1 - c * c;
@@ -23,8 +57,23 @@ double dtau_ds(const LptSlowFlow& w, double s) {
 
 double lpt_time_to(const LptSlowFlow& flow, double s) {
   if (s <= 0) return 0;
+  if (!usable(flow)) return std::nan("");
+  const double r = flow.s_max;
   boost::math::quadrature::tanh_sinh<double> integrator;
-  return integrator.integrate([&](double x) { return dtau_ds(flow, x); }, 0.0, std::min(s, flow.s_max));
+  // The committed tables' route first, where Boost evaluates it without meeting the singular point...
+  try {
+    const double t = integrator.integrate([&](double x) { return dtau_ds(flow, x); }, 0.0, std::min(s, r));
+    if (std::isfinite(t) && t >= 0) return t;
+  } catch (const std::exception&) {
+  }
+  // ... and otherwise the transformed integrand (smooth at the turning point, accurate to ~1e-12).
+  try {
+    const double low = s >= r ? 0 : std::sqrt(r - s);
+    const double t = integrator.integrate([&](double u) { return dtau_du(flow, u); }, low, std::sqrt(r));
+    return std::isfinite(t) && t >= 0 ? t : std::nan("");
+  } catch (const std::exception&) {
+    return std::nan("");  // Boost could not estimate it (an infinite or lost integrand): say so, never abort
+  }
 }
 
 double lpt_first_beat_duration(const LptSlowFlow& flow) { return 2 * lpt_time_to(flow, flow.s_max); }
@@ -33,6 +82,7 @@ std::vector<double> lpt_energy_at(const LptSlowFlow& flow, const std::vector<dou
   const double beat = lpt_first_beat_duration(flow);
   std::vector<double> out;
   out.reserve(times.size());
+  if (!std::isfinite(beat) || !(beat > 0)) return std::vector<double>(times.size(), std::nan(""));
   for (double t : times) {
     double phase = std::fmod(t, beat);
     if (phase > beat / 2) phase = beat - phase;  // the falling half mirrors the rising one

@@ -7,7 +7,10 @@
 // on the way up (the LPT leaves xi = 0 at nu = -pi/2). The energy rises until
 // |c| = 1, at the root s_max of Eq. (28), and by the symmetry nu -> -nu falls
 // back to 0 in the same time: the first beat lasts 2 * int_0^s_max ds / (ds/dtau).
-// These are estimates (double-precision tanh-sinh quadrature, Boost.Math).
+// These are estimates (double-precision tanh-sinh quadrature, Boost.Math, of
+// the integrand with its inverse-square-root endpoint transformed away; see
+// slow_flow.cpp). Where no estimate can be made (f = f_s, where the beat is
+// infinite; values outside double's range) the result is NaN, never a throw.
 #pragma once
 
 #include <vector>
@@ -19,14 +22,14 @@ struct LptSlowFlow {
   double s_max;  // the root of Eq. (28) where the LPT turns (unclipped)
 };
 
-// Time along the LPT from xi = 0 to xi = s^4 (s <= s_max).
+// Time along the LPT from xi = 0 to xi = s^4 (s <= s_max); NaN where it cannot be estimated.
 double lpt_time_to(const LptSlowFlow& flow, double s);
 
-// The first slow-flow period of the LPT: xi = 0 -> xi_tilde -> 0.
+// The first slow-flow period of the LPT: xi = 0 -> xi_tilde -> 0 (NaN: not estimated).
 double lpt_first_beat_duration(const LptSlowFlow& flow);
 
 // The averaged energy xi(tau) on the LPT at the given times (over repeated
-// beats), by inverting lpt_time_to.
+// beats), by inverting lpt_time_to; NaN at every time where the beat is not estimated.
 std::vector<double> lpt_energy_at(const LptSlowFlow& flow, const std::vector<double>& times);
 
 // Eq. (10) integrated as an ODE in (s, nu), s = xi^(1/4), from a point of the

@@ -15,6 +15,14 @@ namespace {
 
 double as_double(double x) { return x; }
 double as_double(const Real& x) { return x.convert_to<double>(); }
+// log |x|, also where x is beyond double's range (-inf at 0).
+double log_magnitude(double x) { return std::log(std::abs(x)); }
+double log_magnitude(const Real& x) {
+  if (mpfr_zero_p(x.backend().data())) return -std::numeric_limits<double>::infinity();
+  long exponent = 0;
+  const double mantissa = mpfr_get_d_2exp(&exponent, x.backend().data(), MPFR_RNDN);
+  return std::log(std::abs(mantissa)) + static_cast<double>(exponent) * std::log(2.0);
+}
 int root_bits(double) { return std::numeric_limits<double>::digits - 3; }
 int root_bits(const Real& x) { return static_cast<int>(mpfr_get_prec(x.backend().data())) - 4; }
 
@@ -87,7 +95,10 @@ Trajectory<S> integrate_taylor(const Forcing<S>& forcing, const S& q0, const S& 
     double rho = std::numeric_limits<double>::infinity();
     for (int j = order - 1; j <= order; ++j) {
       const double m = std::max(std::abs(as_double(series.q[j])), std::abs(as_double(series.p[j])));
-      if (m > 0) rho = std::min(rho, std::pow(m, -1.0 / j));
+      // A coefficient past double's range (high order, f or Omega large) would give rho = 0, a step that
+      // never advances t: take its magnitude through its binary exponent instead.
+      if (std::isinf(m)) rho = std::min(rho, std::exp(-std::max(log_magnitude(series.q[j]), log_magnitude(series.p[j])) / j));
+      else if (m > 0) rho = std::min(rho, std::pow(m, -1.0 / j));
     }
     S h = std::min(rho * safety, kMaxStep);
     if (t + h >= t_end) h = t_end - t;

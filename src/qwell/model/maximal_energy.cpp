@@ -65,6 +65,7 @@ MaximalEnergy maximal_transient_energy(const Interval& Omega, const Interval& f,
   LptEnd end = limiting_phase_trajectory_end(Omega, f, w);
   MaximalEnergy out;
   out.mechanism = end.mechanism;
+  out.s = end.s;
   if (end.mechanism == Mechanism::none) {
     out.xi = Interval(0);
     return out;

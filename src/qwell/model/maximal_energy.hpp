@@ -34,6 +34,7 @@ struct MaximalEnergy {
   Interval xi;  // in [0, 1]
   Mechanism mechanism = Mechanism::none;  // MMpi below f_s, MM0 above
   bool escaped = false;                   // the LPT reaches xi = 1
+  Interval s;                             // xi^(1/4) where the LPT ends, not clipped (LptEnd::s)
 };
 
 MaximalEnergy maximal_transient_energy(const Interval& Omega, const Interval& f, const WellParameters& w);

@@ -130,6 +130,16 @@ struct Search {
   // a sign and by bisection elsewhere. Every step keeps every root of x.
   Interval narrow(Interval x, int sign_lo) const {
     long zero_search = 1;
+    // Probes from 0 that land above the root: each such probe restarts the
+    // exponential search from the new upper end (hi / 4, hi / 16, ...), a
+    // search in steps of two bits. After kRestartedProbes of them the root is
+    // more than 2^64 below where the bracket began, and the search keeps
+    // doubling instead (2^-2, 2^-4, 2^-8, ... of the upper end), so a root
+    // 10^-50000 below its bracket's end is reached in tens of probes rather
+    // than hundreds of thousands. The committed tables' roots are all reached
+    // before that point, by the same steps as ever.
+    constexpr long kRestartedProbes = 32;
+    long restarts = 0;
     for (int iteration = 0; iteration < 20000; ++iteration) {
       const long before = relative_width_exponent(x);
       if (before < 8 - bits) return x;  // at the working precision
@@ -149,7 +159,7 @@ struct Search {
       const int s = sign_at(m);
       if (s == 0) return x;  // m is a root to within rounding: the proof decides
       x = s == sign_lo ? from_bounds(m, endpoint(hi_of(x))) : from_bounds(endpoint(lo_of(x)), m);
-      if (s != sign_lo) zero_search = 1;
+      if (s != sign_lo && ++restarts <= kRestartedProbes) zero_search = 1;
     }
     return x;
   }
