@@ -128,3 +128,13 @@ if(QWELL_MPI)
     set_tests_properties(mpi_atlas_${scenario} PROPERTIES LABELS mpi TIMEOUT 300)
   endforeach()
 endif()
+
+# Issue 18, the numerics of escape: every numeric field at grazing points against its verdict, the
+# first-beat quadrature near Omega*, tiny f and huge Omega, and the work limits checked first.
+qwell_test(test_escape_numbers test_escape_numbers.cpp)
+add_dependencies(test_escape_numbers qwell_cli)
+target_link_libraries(test_escape_numbers PRIVATE nlohmann_json::nlohmann_json)
+# A seeded sweep of valid points at short T, every integrator: never exit 2 or 3, max |q| never beside
+# a contradicting verdict (scripts/adversarial.sh numerics; 10^4 points without the count).
+add_test(NAME adversarial_numerics_sweep
+  COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/adversarial.sh $<TARGET_FILE:qwell_cli> numerics 240 18)

@@ -122,12 +122,18 @@ int compare_product(const ExactDecimal& a, const ExactDecimal& b, long limit) {
 }
 }  // namespace
 
-void check_forcing_phase(const EscapeProblem& p) {
+void check_work_limits(const EscapeProblem& p) {
   // Exact: the products as rationals against the limits (no rounding decides them).
   if (compare_product(p.phi, *ExactDecimal::parse("1"), kMaxPhaseOffset) > 0)
     throw UsageError("--phi: expected |phi| <= " + std::to_string(kMaxPhaseOffset) +
                      " (the forcing depends on phi modulo 2 pi; larger offsets cost their digits in every run), got " +
                      p.phi.text());
+  if (compare_product(p.Omega, *ExactDecimal::parse("1"), kMaxFrequency) > 0)
+    throw UsageError("--Omega: expected at most " + std::to_string(kMaxFrequency) +
+                     " (beyond it the double-precision runs overflow their Taylor coefficients), got " + p.Omega.text());
+  if (p.f.compare_exact(*ExactDecimal::parse(kMaxAmplitude)) > 0)
+    throw UsageError(std::string("--f: expected at most ") + kMaxAmplitude +
+                     " (beyond it the double-precision runs overflow their Taylor coefficients), got " + p.f.text());
   if (compare_product(p.Omega, p.T, kMaxForcingPhase) > 0)
     throw UsageError("--Omega, --T: expected Omega * T <= " + std::to_string(kMaxForcingPhase) +
                      " (the forcing's phase bounds the integration's steps), got Omega = " + p.Omega.text() +
@@ -306,7 +312,7 @@ int run_escape(const EscapeOptions& o) {
   EscapeProblem problem = settings.base;
   problem.Omega = parse_positive_decimal(o.Omega, "--Omega");
   problem.f = parse_positive_decimal(o.f, "--f");
-  check_forcing_phase(problem);
+  check_work_limits(problem);
   if (o.certify) parse_certify_digits(o.certify_digits);
   AnalysisColumns analysis;
   {

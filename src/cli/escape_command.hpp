@@ -40,19 +40,26 @@ DynamicsSettings parse_dynamics_settings(const DynamicsOptions& options);  // th
 constexpr long kMaxReferenceDigits = 4000;
 constexpr long kMaxCertifyDigits = 2000;
 // The forcing's phase Omega T + phi: the Taylor steps are at most about one
-// radian of it (the forcing's series is entire but its coefficients grow like
-// Omega^k), so Omega T bounds the step count; past kMaxForcingPhase (about
-// 1.6 million forcing periods) a run is refused. |phi| is reduced in every
-// run at its own precision, which loses log10 |phi| digits: |phi| at most
-// kMaxPhaseOffset.
-constexpr long kMaxForcingPhase = 10000000;
+// radian of it (the forcing's coefficients grow like Omega^k / k!), so Omega T
+// bounds the step count (about 0.8 Omega T; the reference pair at Omega T =
+// 1e5 takes a minute); past kMaxForcingPhase (about 160000 forcing periods) a
+// run is refused. Beyond Omega = kMaxFrequency or f = kMaxAmplitude the
+// double-precision runs (the reference mode's pilot, taylor-double) overflow
+// their Taylor coefficients and answer wrongly (f = 1e45: "no escape"), and
+// such an f leaves the well within 1e-15 anyway. |phi| is used modulo 2 pi by
+// the forcing but not by the arithmetic: a run at D digits keeps about
+// D - log10 |phi| of the phase, so |phi| is at most kMaxPhaseOffset (reduce it
+// modulo 2 pi first).
+constexpr long kMaxForcingPhase = 1000000;
+constexpr long kMaxFrequency = 1000000;
+constexpr const char* kMaxAmplitude = "1e30";
 constexpr long kMaxPhaseOffset = 1000000;
 // --max-digits: a whole number from 1 to kMaxReferenceDigits.
 long parse_max_digits(const std::string& text, const std::string& option);
 // --certify-digits: "auto" (returns 0) or a whole number from 1 to kMaxCertifyDigits.
 long parse_certify_digits(const std::string& text, const std::string& option = "--certify-digits");
-// Omega T (and |phi|) within the limits above, or UsageError naming them.
-void check_forcing_phase(const EscapeProblem& problem);
+// Omega, f, Omega T and |phi| within the limits above, or UsageError naming them.
+void check_work_limits(const EscapeProblem& problem);
 
 // A positive exact decimal, or UsageError naming the option.
 ExactDecimal parse_positive_decimal(const std::string& text, const std::string& option);

@@ -150,6 +150,12 @@ int run_escape_scan(const EscapeScanOptions& o) {
   const long begin = (shard.index - 1) * total / shard.count, end = shard.index * total / shard.count;
   const long count = end - begin;
 
+  {  // The work limits at the grid's largest point (grids increase), before any point's work.
+    EscapeProblem largest = settings.base;
+    largest.Omega = Omegas.back();
+    largest.f = fs.back();
+    check_work_limits(largest);
+  }
   // Serially: the constants cache is not for worker threads. Workers get plain data.
   std::vector<EscapeProblem> problems(static_cast<std::size_t>(count));
   std::vector<AnalysisColumns> analysis(static_cast<std::size_t>(count));
@@ -168,7 +174,7 @@ int run_escape_scan(const EscapeScanOptions& o) {
   }
 
   std::vector<EscapeResult> results(static_cast<std::size_t>(count));
-  if (o.certify && o.certify_digits != "auto") parse_digits(o.certify_digits, "--certify-digits");
+  if (o.certify) parse_certify_digits(o.certify_digits);
   std::vector<std::vector<std::pair<std::string, std::string>>> certified(static_cast<std::size_t>(o.certify ? count : 0));
   const bool progress = !o.quiet && isatty(STDERR_FILENO);
   const auto start = std::chrono::steady_clock::now();

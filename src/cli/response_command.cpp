@@ -26,6 +26,12 @@ int run_response(const ResponseOptions& o) {
   const auto Omegas = parse_grid(o.Omega, "--Omega");
   const int threads = parse_threads(o.threads, omp_get_max_threads());
   const auto n = static_cast<long>(Omegas.size());
+  {  // The work limits at the largest Omega (grids increase), before any work.
+    EscapeProblem largest = settings.base;
+    largest.Omega = Omegas.back();
+    largest.f = f;
+    check_work_limits(largest);
+  }
   std::vector<EscapeProblem> problems(Omegas.size());
   std::vector<AnalysisColumns> analysis(Omegas.size());
   {

@@ -142,7 +142,10 @@ struct Search {
     long restarts = 0;
     for (int iteration = 0; iteration < 20000; ++iteration) {
       const long before = relative_width_exponent(x);
-      if (before < 8 - bits) return x;  // at the working precision
+      // At the working precision; never while x still reaches 0, where the
+      // width is absolute (mpfi_diam) and says nothing of a root 10^-3000
+      // below x's upper end: stopping there left [0, 1e-1952] to the proof.
+      if (before < 8 - bits && mpfr_sgn(lo_of(x)) * mpfr_sgn(hi_of(x)) > 0) return x;
       const Interval slope = slope_of(x);
       if (strict_sign(slope) != 0) {
         const Real m = midpoint(x);
