@@ -161,12 +161,18 @@ int run_escape_scan(const EscapeScanOptions& o) {
     throw UsageError(fmt::format("--Omega, --f: {} points in this run (a {} x {} grid, shard {}/{}), above the limit of "
                                  "{} points per run; split the grid with --shard K/N",
                                  count, Omegas.size(), fs.size(), shard.index, shard.count, kMaxScanPoints));
-  if (o.certify && o.certify_digits != "auto") parse_digits(o.certify_digits, "--certify-digits");
+  if (o.certify) parse_certify_digits(o.certify_digits);
   // Unusable output paths are refused before any work.
   if (!o.out.empty()) require_output_file(o.out, "--out");
   if (!o.summary.empty()) require_output_file(o.summary, "--summary");
   require_distinct_outputs(o.out, "--out", o.summary, "--summary");
 
+  {  // The work limits at the grid's largest point (grids increase), before any point's work.
+    EscapeProblem largest = settings.base;
+    largest.Omega = Omegas.back();
+    largest.f = fs.back();
+    check_work_limits(largest);
+  }
   // Serially: the constants cache is not for worker threads. Workers get plain data.
   std::vector<EscapeProblem> problems(static_cast<std::size_t>(count));
   std::vector<AnalysisColumns> analysis(static_cast<std::size_t>(count));
