@@ -97,20 +97,24 @@ std::string certified_evidence(const std::string& Omega, const std::string& f, c
     const std::string verdict = j.value("certified_verdict", "");
     const long digits = j.value("certified_digits_used", 0L);
     if (verdict == "escape") {
-      const std::string e = j.at("t_escape_enclosure").get<std::string>();
+      // Enclosures are arrays of two decimal strings, [lower, upper].
+      const auto& enclosure = j.at("t_escape_enclosure");
+      const std::string lower = enclosure.at(0).get<std::string>(), upper = enclosure.at(1).get<std::string>();
+      const std::string e = "[" + lower + ", " + upper + "]";
       std::string check;
       if (!reference_t_escape.empty()) {
-        const auto comma = e.find(',');
-        const double lo = std::stod(e.substr(1, comma - 1)), hi = std::stod(e.substr(comma + 1));
+        const double lo = std::stod(lower), hi = std::stod(upper);
         const double t = std::stod(reference_t_escape), slack = 1e-12 * std::abs(t);
         check = t >= lo - slack && t <= hi + slack ? ", holding the reference time"
                                                    : ", NOT holding the reference time (inconsistent)";
       }
       return fmt::format("escape proved: t in {} ({} digits, {}{})", e, digits, source, check);
     }
-    if (verdict == "no-escape")
-      return fmt::format("no escape proved on [0, {}], max |q| in {} ({} digits, {})", T,
-                         j.at("max_abs_q_enclosure").get<std::string>(), digits, source);
+    if (verdict == "no-escape") {
+      const auto& max_abs_q = j.at("max_abs_q_enclosure");
+      return fmt::format("no escape proved on [0, {}], max |q| in [{}, {}] ({} digits, {})", T,
+                         max_abs_q.at(0).get<std::string>(), max_abs_q.at(1).get<std::string>(), digits, source);
+    }
     return fmt::format("certified run undecided at {} digits: {} ({})", digits, j.value("undecided_reason", ""), source);
   }
   return "";
