@@ -126,15 +126,25 @@ class CheckReport:
 
     Attributes: passed (True when every row passes), rows (one dict per row, exactly the
     JSON report's row: line, expr, column, value, reference, reference_radius,
-    absolute_error, relative_error, supplied_digits, correct_digits, reference_digits,
-    verdict ('pass', 'fail', 'uncertified'), pass, reason), summary (rows, passed, failed,
-    uncertified), tolerance (its description). to_json() gives the JSON document.
+    absolute_error, relative_error, supplied_digits, correct_digits, ulps (the error in
+    ulps of ulps_format, a certified upper bound, 3 significant digits), correctly_rounded,
+    faithful (in that format; None where undecided), reference_digits, verdict ('pass',
+    'fail', 'uncertified'), pass, reason), functions (per function: rows, max_ulps and
+    max_ulps_line, how many rows are correctly_rounded and faithful, and how many of each
+    are undecided), ulps_format ('binary64' or 'binary32'), hint (the command line's note
+    when the decimal default fails values that are faithful doubles, else None), summary
+    (rows, passed, failed, uncertified), tolerance (its description). to_json() gives the
+    JSON document.
     """
 
     def __init__(self, raw):
         self.tolerance = raw["tolerance"]
+        self.ulps_format = raw["ulps_format"]
         self._row_text = list(raw["rows"])
+        self._functions_text = raw["functions"]
         self.rows = [_json.loads(r) for r in self._row_text]
+        self.functions = _json.loads(self._functions_text)
+        self.hint = raw["hint"] or None
         self.summary = {"rows": len(self.rows), "passed": raw["passed"], "failed": raw["failed"],
                         "uncertified": raw["uncertified"], "complete": True}
         self.passed = raw["failed"] == 0 and raw["uncertified"] == 0
@@ -150,10 +160,13 @@ class CheckReport:
         """The document `qwell check FILE --format json` prints for the same rows."""
         s = self.summary
         body = ",\n".join("    " + r for r in self._row_text)
+        hint = "  \"hint\": " + _json.dumps(self.hint) + ",\n" if self.hint else ""
         return ("{\n  \"file\": " + _json.dumps(file) + ",\n  \"tolerance\": " + _json.dumps(self.tolerance) +
-                ",\n  \"rows\": [\n" + body + ("\n" if body else "") + "  ],\n  \"summary\": {\"rows\": " +
-                str(s["rows"]) + ", \"passed\": " + str(s["passed"]) + ", \"failed\": " + str(s["failed"]) +
-                ", \"uncertified\": " + str(s["uncertified"]) + ", \"complete\": true}\n}\n")
+                ",\n  \"ulps_format\": " + _json.dumps(self.ulps_format) + ",\n  \"rows\": [\n" + body +
+                ("\n" if body else "") + "  ],\n  \"functions\": " + self._functions_text + ",\n" + hint +
+                "  \"summary\": {\"rows\": " + str(s["rows"]) + ", \"passed\": " + str(s["passed"]) +
+                ", \"failed\": " + str(s["failed"]) + ", \"uncertified\": " + str(s["uncertified"]) +
+                ", \"complete\": true}\n}\n")
 
     def __repr__(self):
         s = self.summary
@@ -161,21 +174,48 @@ class CheckReport:
                 f"{s['failed']} failed, {s['uncertified']} uncertified)")
 
 
-def check(rows, tolerance=None, digits=None, rel_tol=None, abs_tol=None):
+def _bound_text(x, name):
+    """A tolerance's bound as the exact decimal the command line would be given."""
+    if x is None or isinstance(x, str):
+        return x
+    if isinstance(x, bool) or not isinstance(x, _numbers.Real):
+        raise ValueError(f"{name}: expected a non-negative decimal such as 1e-12, got {x!r}")
+    return str(x) if isinstance(x, _numbers.Integral) else repr(float(x))
+
+
+def _flag(x, name):
+    if not isinstance(x, bool):
+        raise ValueError(f"{name}: expected True or False, got {x!r}")
+    return x
+
+
+def check(rows, tolerance=None, digits=None, rel_tol=None, abs_tol=None, ulps=None, faithful_binary64=False,
+          faithful_binary32=False, format_bits=None):
     """Another implementation's values against the certified references, as `qwell check`.
 
     rows: (expr, value) pairs, a list of dicts with "expr" and "value", or a pandas
     DataFrame with those columns. expr is anything qwell.names() lists ("f_s(1.184)"); a
     value given as a string is that exact decimal, an int its digits, a float its repr()
     (the shortest decimal that reads back as that double).
-    Tolerance (at most one): None or "faithful" (default: within one unit of the value's own
-    last digit), digits=D (at least D correct significant digits), rel_tol="1e-12",
-    abs_tol="1e-12" (decimal strings or numbers).
+    Tolerance (at most one), the options of `qwell check` with their names:
+    faithful_binary64=True (--faithful-binary64: the value read as the nearest double is one
+    of the two doubles that bracket the true value; what a double-precision implementation
+    should meet), ulps=N (--ulps N: within N ulps of the true value, the ulp Harrison's,
+    taken at the true value; 0.5 is correct rounding), faithful_binary32=True
+    (--faithful-binary32, for float implementations), None or "faithful" (default: within
+    one unit of the value's own last decimal digit), digits=D (at least D correct
+    significant digits), rel_tol="1e-12", abs_tol="1e-12" (decimal strings or numbers).
+    format_bits=64 or 32 (--format-bits): the binary format of ulps= and of every row's ulp
+    figures (default 64; faithful_binary32 implies 32).
 
-    Returns a CheckReport whose rows are exactly `qwell check --format json`'s rows for the
-    JSON input [{"expr": ..., "value": ...}] with row i on line i + 1. Raises ValueError
-    ("rows:LINE: ...") for a row that cannot be checked; a row whose reference cannot be
-    certified is 'uncertified', never an exception.
+    Returns a CheckReport whose rows and per-function summary are exactly
+    `qwell check --format json`'s for the JSON input [{"expr": ..., "value": ...}] with row
+    i on line i + 1. Raises ValueError ("rows:LINE: ...") for a row that cannot be checked,
+    and with the command line's message for contradictory or bad tolerances; a row whose
+    reference cannot be certified is 'uncertified', never an exception.
+
+    >>> qwell.check([("K_inv_sqrt2", 1.8540746773013717)], faithful_binary64=True).passed
+    True
     """
     if hasattr(rows, "to_dict") and hasattr(rows, "columns"):
         rows = rows.to_dict("records")
@@ -196,11 +236,15 @@ def check(rows, tolerance=None, digits=None, rel_tol=None, abs_tol=None):
         if not isinstance(expr, str):
             raise ValueError(f"{where}: \"expr\" must be a string")
         pairs.append((expr, _value_text(value, where)))
-    bound = lambda x: None if x is None else (x if isinstance(x, str) else repr(float(x)))  # noqa: E731
     if digits is not None and (isinstance(digits, bool) or not isinstance(digits, _numbers.Integral)):
         raise ValueError(f"digits: expected a whole number from 1 to 1000000, got {digits!r}")
-    return CheckReport(_qwell._check(pairs, tolerance, None if digits is None else int(digits), bound(rel_tol),
-                                     bound(abs_tol)))
+    if format_bits is not None and (isinstance(format_bits, bool) or not isinstance(format_bits, _numbers.Integral)):
+        raise ValueError(f"format_bits: expected 64 or 32, got {format_bits!r}")
+    return CheckReport(_qwell._check(pairs, tolerance, None if digits is None else int(digits),
+                                     _bound_text(rel_tol, "rel_tol"), _bound_text(abs_tol, "abs_tol"),
+                                     _bound_text(ulps, "ulps"), _flag(faithful_binary64, "faithful_binary64"),
+                                     _flag(faithful_binary32, "faithful_binary32"),
+                                     None if format_bits is None else int(format_bits)))
 
 
 def _decimal_text(x, name):

@@ -11,11 +11,20 @@
 
 namespace qwell::python {
 
+// qwell.check's tolerance keyword arguments, as given (None: not given).
+struct TolerancePicks {
+  std::optional<std::string> tolerance;  // None or "faithful"
+  std::optional<long> digits;
+  std::optional<std::string> rel_tol, abs_tol, ulps;  // decimal strings
+  bool faithful_binary64 = false, faithful_binary32 = false;
+  std::optional<long> format_bits;  // 64 or 32: of ulps and of every row's ulp figures
+};
+
 // The tolerance from the keyword arguments, one small function so that new
-// modes of the check library (for example ulps) are added here only.
+// modes of the check library are added here only; the same rules and
+// messages as `qwell check`'s options, with the keywords' names.
 // Throws std::invalid_argument (ValueError) for more than one, or a bad value.
-Tolerance tolerance_from(const std::optional<std::string>& tolerance, const std::optional<long>& digits,
-                         const std::optional<std::string>& rel_tol, const std::optional<std::string>& abs_tol);
+Tolerance tolerance_from(const TolerancePicks& picks);
 
 struct CheckRow {
   std::string expr, value;  // as the JSON input of `qwell check` has them
@@ -23,7 +32,10 @@ struct CheckRow {
 
 struct CheckReport {
   std::string tolerance;          // Tolerance::describe()
+  std::string ulps_format;        // "binary64" or "binary32": the format of every row's ulps
   std::vector<std::string> rows;  // each row exactly as the CLI's JSON report prints it
+  std::string functions;          // the JSON report's "functions": per function, the errors in ulps
+  std::string hint;               // its "hint" ('' when it has none)
   long passed = 0, failed = 0, uncertified = 0;
 };
 

@@ -142,10 +142,8 @@ py::tuple evaluate_decimals(const std::string& name, const std::vector<std::vect
   return py::make_tuple(out, status);
 }
 
-py::dict check(const std::vector<std::pair<std::string, std::string>>& rows, const std::optional<std::string>& tolerance,
-               const std::optional<long>& digits, const std::optional<std::string>& rel_tol,
-               const std::optional<std::string>& abs_tol) {
-  const Tolerance t = tolerance_from(tolerance, digits, rel_tol, abs_tol);
+py::dict check(const std::vector<std::pair<std::string, std::string>>& rows, const TolerancePicks& picks) {
+  const Tolerance t = tolerance_from(picks);
   std::vector<CheckRow> input;
   for (const auto& [expr, value] : rows) input.push_back({expr, value});
   CheckReport report;
@@ -155,7 +153,10 @@ py::dict check(const std::vector<std::pair<std::string, std::string>>& rows, con
   }
   py::dict d;
   d["tolerance"] = report.tolerance;
+  d["ulps_format"] = report.ulps_format;
   d["rows"] = report.rows;
+  d["functions"] = report.functions;
+  d["hint"] = report.hint;
   d["passed"] = report.passed;
   d["failed"] = report.failed;
   d["uncertified"] = report.uncertified;
@@ -291,7 +292,16 @@ floats (estimates), the analysis and the proof's enclosures Certified.)doc")
         "arguments. A Certified; NOT CERTIFIED is its status (certified False, reason), never an exception.");
   m.def("_evaluate_doubles", &evaluate_doubles, py::arg("name"), py::arg("arrays"), py::arg("threads"));
   m.def("_evaluate_decimals", &evaluate_decimals, py::arg("name"), py::arg("texts"), py::arg("threads"));
-  m.def("_check", &check, py::arg("rows"), py::arg("tolerance"), py::arg("digits"), py::arg("rel_tol"), py::arg("abs_tol"));
+  m.def(
+      "_check",
+      [](const std::vector<std::pair<std::string, std::string>>& rows, const std::optional<std::string>& tolerance,
+         const std::optional<long>& digits, const std::optional<std::string>& rel_tol,
+         const std::optional<std::string>& abs_tol, const std::optional<std::string>& ulps, bool faithful_binary64,
+         bool faithful_binary32, const std::optional<long>& format_bits) {
+        return check(rows, {tolerance, digits, rel_tol, abs_tol, ulps, faithful_binary64, faithful_binary32, format_bits});
+      },
+      py::arg("rows"), py::arg("tolerance"), py::arg("digits"), py::arg("rel_tol"), py::arg("abs_tol"), py::arg("ulps"),
+      py::arg("faithful_binary64"), py::arg("faithful_binary32"), py::arg("format_bits"));
   m.def("_escape", &escape, py::arg("Omega"), py::arg("f"), py::arg("T"), py::arg("phase"), py::arg("phi"),
         py::arg("integrator"), py::arg("certify"), py::arg("certify_digits"));
   m.attr("__version__") = QWELL_VERSION;

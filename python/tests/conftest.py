@@ -12,8 +12,8 @@ def cli():
     if not path or not os.path.exists(path):
         pytest.skip("QWELL_CLI is not set to the qwell executable (ctest sets it)")
 
-    def run(*args, expect=(0, 1)):
-        p = subprocess.run([path, *args], capture_output=True, text=True)
+    def run(*args, expect=(0, 1), input=None):
+        p = subprocess.run([path, *args], capture_output=True, text=True, input=input)
         assert p.returncode in expect, (args, p.returncode, p.stderr)
         return p
 
