@@ -108,15 +108,17 @@ def test_ulp_figures_and_the_per_function_summary():
 
 
 def test_the_hint_names_faithful_binary64(cli, tmp_path):
-    # The decimal default judges a 17-digit repr by its 17th digit; where that fails a faithful
-    # double, the report (as the command line's) says which mode judges it as a double.
-    nearest, other = bracketing_doubles("K_inv_sqrt2")
-    rows = [("K_inv_sqrt2", nearest), ("K_inv_sqrt2", other)]
+    # The decimal default judges a 17-digit repr by its 17th digit, so it fails some of the
+    # bracketing doubles of the constants; the report (as the command line's) says they are
+    # faithful doubles and names the mode that judges them as such.
+    constants = [s["name"] for s in qwell.names() if not s["params"] and qwell.constant(s["name"], 40).certified]
+    rows = [(name, d) for name in constants for d in bracketing_doubles(name)]
     report = qwell.check(rows)
     expected, _ = cli_report(cli, tmp_path, rows)
-    assert report.hint == expected.get("hint")
-    if not report.passed:
-        assert report.hint and "--faithful-binary64" in report.hint
+    assert report.summary["failed"] > 0 and report.hint == expected["hint"]
+    assert report.hint.startswith(f"{report.summary['failed']} failed rows have 16 or 17 significant digits")
+    assert "--faithful-binary64" in report.hint
+    assert qwell.check(rows, faithful_binary64=True).passed and qwell.check(rows, faithful_binary64=True).hint is None
 
 
 def python_spelling(message):
