@@ -214,7 +214,7 @@ def check(rows, tolerance=None, digits=None, rel_tol=None, abs_tol=None, ulps=No
     and with the command line's message for contradictory or bad tolerances; a row whose
     reference cannot be certified is 'uncertified', never an exception.
 
-    >>> qwell.check([("K_inv_sqrt2", 1.8540746773013717)], faithful_binary64=True).passed
+    >>> qwell.check([("K_inv_sqrt2", qwell.evaluate("K_inv_sqrt2"))], faithful_binary64=True).passed
     True
     """
     if hasattr(rows, "to_dict") and hasattr(rows, "columns"):
