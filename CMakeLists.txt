@@ -155,6 +155,7 @@ add_library(qwell_verify
   verify/check_support.cpp
   verify/checker.cpp
   verify/independent_routes.cpp
+  verify/mutations.cpp
   verify/printed_numbers.cpp
   verify/report.cpp
   verify/simulation_claims.cpp

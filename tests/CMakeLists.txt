@@ -38,11 +38,19 @@ add_dependencies(test_cli qwell_cli)
 
 # The committed tables must be exactly what the committed code generates.
 add_test(NAME tables_regenerate_identically
-  COMMAND bash -c "out=$(mktemp -d) && $<TARGET_FILE:qwell_cli> tables --out $out && diff -r --exclude=verification-report.md --exclude=figures --exclude=simulation --exclude=certified --exclude=atlas ${PROJECT_SOURCE_DIR}/tables $out && rm -rf $out")
+  COMMAND bash -c "out=$(mktemp -d) && $<TARGET_FILE:qwell_cli> tables --out $out && diff -r --exclude=verification-report.md --exclude=verification-mutations.md --exclude=figures --exclude=simulation --exclude=certified --exclude=atlas ${PROJECT_SOURCE_DIR}/tables $out && rm -rf $out")
 
 # The committed verification report must be what the committed code reports.
 add_test(NAME verification_report_regenerates_identically
   COMMAND bash -c "$<TARGET_FILE:qwell_cli> verify --format markdown | diff ${PROJECT_SOURCE_DIR}/tables/verification-report.md -")
+
+# qwell verify --mutations, fast subset: the records whose checks were once
+# vacuous (issue 24) each have a perturbation that flips them.
+add_test(NAME verification_mutations_subset
+  COMMAND bash -c "$<TARGET_FILE:qwell_cli> verify --mutations --only sec43-fig8-dividing-curve sec6-response-branches sec8-three-mechanisms eq28-minus-one-root sec6-left-horizontal fig11-segments abstract-three-mechanisms sec52-mmpi-beyond-Omega-hat sec41-independent-of-xi sec53-dip-right-shift sec42-no-saddle-on-nu0 eq12-beta eq13-omega-coef eq8-hamilton-equations A7-first-coefficient A6-first-term A7-first-harmonic eq5-action-angle | grep -x '18 records, 0 vacuous (holds or erratum that no perturbation flips)'")
+# The committed mutation table must be what the committed code reports.
+add_test(NAME verification_mutations_regenerate_identically
+  COMMAND bash -c "$<TARGET_FILE:qwell_cli> verify --mutations --format markdown | diff ${PROJECT_SOURCE_DIR}/tables/verification-mutations.md -")
 
 # Another project can find_package(qwell) from an installed tree.
 add_test(NAME installed_package_is_usable

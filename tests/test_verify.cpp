@@ -7,6 +7,7 @@
 
 #include "catalogue.hpp"
 #include "checker.hpp"
+#include "mutations.hpp"
 #include "printed_numbers.hpp"
 #include "qwell/model/function_catalogue.hpp"
 #include "qwell/precision/exact_decimal.hpp"
@@ -22,7 +23,7 @@ Claim claim(const std::string& id) {
   EXPECT_NE(it, all.end()) << id;
   return *it;
 }
-const CheckContext kContext{50};
+const CheckContext kContext{50, ""};
 }  // namespace
 
 TEST(Checker, TrueClaimsHold) {
@@ -175,18 +176,23 @@ Verdict verdict_of(const Claim& c) {
 TEST(ProseChecks, StationaryPointCountsAreCounted) {
   // On nu = pi at f = f_s the stationary condition is, in t = xi^(1/4)/(beta
   // Omega), t^3 - (3/4) t^2 + 1/27 = (t - 2/3)(t^2 - t/12 - 1/18): two
-  // positive roots, so a "single" point is wrong and one centre plus one
-  // saddle is right.
+  // positive roots: one centre plus one saddle. "The single stationary point"
+  // of system (19), the saddle the LPT passes, is unique: wording, not wrong.
   Claim c = claim("sec41-single-stationary-point");
-  EXPECT_EQ(verdict_of(c), Verdict::erratum);
+  const ClaimResult single = check_claim(c, kContext);
+  EXPECT_EQ(single.verdict, Verdict::wording) << single.evidence;
+  EXPECT_EQ(single.erratum_class, "wording");
+  EXPECT_FALSE(single.correction.empty());
   c.centres = 1;
   EXPECT_EQ(verdict_of(c), Verdict::holds);
   c.saddles = 2;  // a wrong count
   EXPECT_EQ(verdict_of(c), Verdict::erratum);
+  // Sec. 4.2's sentence: the LPT reaches nu = 0 without passing the saddle.
   Claim zero = claim("sec42-no-saddle-on-nu0");
   EXPECT_EQ(verdict_of(zero), Verdict::holds);
-  zero.saddles = 1;
-  EXPECT_EQ(verdict_of(zero), Verdict::erratum);
+  CheckContext below = kContext;
+  below.rule = "amplitudes below f_s (0.99 f_s)";
+  EXPECT_EQ(check_claim(zero, below).verdict, Verdict::erratum);
 }
 
 TEST(ProseChecks, RootStatementsOfEq28) {
@@ -216,8 +222,13 @@ TEST(ProseChecks, CitationsAreRederivedFromExactlyTheCitedEquations) {
   Claim miscited = claim("sec41-eq22-citation");
   miscited.cites = {"eq21-Omega-hat", "eq19-saddle-system"};  // a wrong citation
   EXPECT_EQ(verdict_of(miscited), Verdict::erratum);
-  // Solving Eq. (24) gives Eq. (25); Eq. (27) comes from Eq. (26).
-  EXPECT_EQ(verdict_of(claim("sec42-eq25-citation")), Verdict::holds);
+  // Both printed lines of Eq. (24) fix a point (the saddle energy), not
+  // Eq. (25): the citation holds only after eq24's correction, one slip with it.
+  const ClaimResult eq25 = check_claim(claim("sec42-eq25-citation"), kContext);
+  EXPECT_EQ(eq25.verdict, Verdict::erratum) << eq25.evidence;
+  EXPECT_NE(eq25.evidence.find("only after the correction of eq24-mm0-conditions"), std::string::npos) << eq25.evidence;
+  EXPECT_EQ(claim("sec42-eq25-citation").same_as, "eq24-mm0-conditions");
+  // Eq. (27) comes from Eq. (26).
   Claim eq27 = claim("sec43-eq27-citation");
   EXPECT_EQ(verdict_of(eq27), Verdict::erratum);
   eq27.cites = {"eq26-mmpi-conditions"};
@@ -237,13 +248,14 @@ TEST(ProseChecks, MonotonicityAndRegions) {
   EXPECT_EQ(verdict_of(descending), Verdict::holds);
   descending.of = "eq27-mmpi-amplitude";
   EXPECT_EQ(verdict_of(descending), Verdict::erratum);
-  // Yellow is the escape region in Sec. 4.3; Sec. 5 gives it to the safe basin.
+  // Yellow is the escape region in Sec. 4.3; Sec. 5 gives it to the safe
+  // basin. Judged symmetrically: neither sentence wins by catalogue order.
   Claim yellow = claim("sec43-fig8-yellow");
-  EXPECT_EQ(verdict_of(yellow), Verdict::holds);
+  EXPECT_EQ(verdict_of(yellow), Verdict::undecided);
   yellow.region = "safe";  // a swapped region
   EXPECT_EQ(verdict_of(yellow), Verdict::erratum);
   Claim safe = claim("sec5-safe-basin-yellow");
-  EXPECT_EQ(verdict_of(safe), Verdict::erratum);
+  EXPECT_EQ(verdict_of(safe), Verdict::undecided);
   safe.colour = "blue";
   EXPECT_EQ(verdict_of(safe), Verdict::holds);
   safe.energy = "1";
@@ -254,8 +266,12 @@ TEST(ProseChecks, ResponseCurveIntersections) {
   // f* = 0.2217...: for f above it the jump at Omega_jump leaves the well
   // (type I through the SM), below it the jump stays inside (type II).
   EXPECT_EQ(verdict_of(claim("sec6-left-horizontal")), Verdict::holds);
+  // An escape labelled type II: Secs. 1 and 4 define type I as its
+  // particular case xi_tilde = 1, so the label is terminology, not an erratum.
   Claim jump = claim("sec6-vertical-jump");
-  EXPECT_EQ(verdict_of(jump), Verdict::erratum);
+  const ClaimResult label = check_claim(jump, kContext);
+  EXPECT_EQ(label.verdict, Verdict::wording) << label.evidence;
+  EXPECT_EQ(label.erratum_class, "terminology");
   jump.amplitudes = {"0.1"};
   EXPECT_EQ(verdict_of(jump), Verdict::holds);
   jump.amplitudes = {"0.25", "0.5"};
@@ -335,6 +351,95 @@ TEST(ProseChecks, EveryErratumHasAClassAndAReplacementAndEvidenceIsItsOwn) {
   const auto counts = count_verdicts(results);
   EXPECT_LT(distinct_errata(results), counts.at(Verdict::erratum));
   EXPECT_NE(summary_line(results).find(std::to_string(distinct_errata(results)) + " distinct errata"), std::string::npos);
+}
+
+TEST(ProseChecks, AnApproximationIntroducedAsSuchIsNotAnErratum) {
+  // (A.7) is introduced as "the first order approximation of the displacement":
+  // its '=' is read with that qualification.
+  Claim harmonic = claim("A7-first-harmonic");
+  EXPECT_EQ(verdict_of(harmonic), Verdict::holds);
+  harmonic.context.clear();  // the same sentence out of its paragraph
+  const ClaimResult bare = check_claim(harmonic, kContext);
+  EXPECT_EQ(bare.verdict, Verdict::erratum);
+  EXPECT_EQ(bare.erratum_class, "approximation stated as equality");
+  // Equating the approximation with the full series is a notational slip.
+  const ClaimResult series = check_claim(claim("A7-series-equality"), kContext);
+  EXPECT_EQ(series.verdict, Verdict::wording) << series.evidence;
+  // A '~' holds only if the neglected part is the O(eta^2) next term.
+  CheckContext wrong_order = kContext;
+  wrong_order.rule = "neglected term eta^4 instead of eta^2";
+  EXPECT_EQ(check_claim(claim("A6-first-term"), wrong_order).verdict, Verdict::erratum);
+}
+
+TEST(Mutations, LastUnitArithmetic) {
+  EXPECT_EQ(add_last_unit("0.2509", 1), "0.2510");
+  EXPECT_EQ(add_last_unit("0.2509", -1), "0.2508");
+  EXPECT_EQ(add_last_unit("1.000", -1), "0.999");
+  EXPECT_EQ(add_last_unit("9.99", 1), "10.00");
+  EXPECT_EQ(add_last_unit("1", 1), "2");
+  EXPECT_EQ(add_last_unit("0", -1), "0");  // would change sign: not a perturbation
+}
+
+TEST(Mutations, PerturbationsFlipWhatTheyShould) {
+  std::vector<Claim> records = {claim("eq21-Omega-hat-printed"), claim("eq22-saddle-amplitude"),
+                                claim("sec43-fig8-dividing-curve"), claim("eq28-minus-one-root"),
+                                claim("eq12-beta")};
+  auto results = run_checks(records, kContext);
+  const auto rows = run_mutations(results, kContext);
+  ASSERT_EQ(rows.size(), records.size());
+  for (const auto& row : rows) {
+    EXPECT_GT(row.flips, 0) << row.claim->id;
+    EXPECT_TRUE(row.vacuous.empty()) << row.claim->id << ": " << row.vacuous;
+  }
+  auto flipped = [&](std::size_t i, const std::string& what) {
+    for (const auto& p : rows[i].perturbations)
+      if (p.what.find(what) != std::string::npos) return p.verdict != rows[i].verdict && p.verdict != Verdict::unverified;
+    ADD_FAILURE() << rows[i].claim->id << " has no perturbation '" << what << "'";
+    return false;
+  };
+  EXPECT_TRUE(flipped(0, "printed "));                     // a printed digit
+  EXPECT_TRUE(flipped(1, "closed form: 8 -> 9"));           // a coefficient
+  EXPECT_TRUE(flipped(2, "rule: dividing curve 1.01 f_s")); // a moved boundary
+  EXPECT_TRUE(flipped(2, "rule: MMpi above the curve"));    // a swapped branch rule
+  EXPECT_TRUE(flipped(3, "count 1 -> 2"));                  // the other root count
+  EXPECT_TRUE(flipped(4, "shifted by 1e-20"));              // the paper's formula moved
+}
+
+TEST(Mutations, EachVacuityClassIsCaught) {
+  // A check that reads nothing of its record: nothing to perturb.
+  Claim reads_nothing = claim("eq11-first-integral");
+  // A record with a field its check ignores: perturbed, never flipped.
+  Claim ignores = claim("eq11-first-integral");
+  ignores.Omega = "1";
+  std::vector<Claim> records = {reads_nothing, ignores};
+  auto results = run_checks(records, kContext);
+  ASSERT_EQ(results[0].verdict, Verdict::holds);
+  const auto rows = run_mutations(results, kContext);
+  EXPECT_NE(rows[0].vacuous.find("nothing the record states enters its check"), std::string::npos) << rows[0].vacuous;
+  EXPECT_NE(rows[1].vacuous.find("none of its 2 perturbations"), std::string::npos) << rows[1].vacuous;
+  EXPECT_EQ(results[0].verdict, Verdict::vacuous);
+  EXPECT_EQ(results[1].verdict, Verdict::vacuous);
+  EXPECT_EQ(count_verdicts(results).at(Verdict::holds), 0);
+  // A "by every route" record whose certified routes reduce to the paper's
+  // formula is decided by the independent route, and says which is which.
+  const ClaimResult beta = check_claim(claim("eq12-beta"), kContext);
+  EXPECT_NE(beta.evidence.find("4 sqrt2 K(i) / (3 pi) [reduces to it]"), std::string::npos) << beta.evidence;
+  EXPECT_NE(beta.evidence.find("[independent of it] (estimate)"), std::string::npos) << beta.evidence;
+}
+
+TEST(Mutations, ModelRulesAreDecidedByTheTracedLpt) {
+  // positive_roots once returned 1 for the minus sign unconditionally; the
+  // count now comes from certified isolation, so a wrong count is caught.
+  Claim minus = claim("eq28-minus-one-root");
+  minus.count = 2;
+  EXPECT_EQ(verdict_of(minus), Verdict::erratum);
+  CheckContext moved = kContext;
+  moved.rule = "cutoff moved to 1.7";
+  EXPECT_EQ(check_claim(claim("sec52-mmpi-beyond-Omega-hat"), moved).verdict, Verdict::erratum);
+  moved.rule = "stated: one maximum mechanism and a saddle mechanism";
+  EXPECT_EQ(check_claim(claim("abstract-three-mechanisms"), moved).verdict, Verdict::erratum);
+  moved.rule = "jump frequency moved by +0.05";
+  EXPECT_EQ(check_claim(claim("sec6-response-branches"), moved).verdict, Verdict::erratum);
 }
 
 }  // namespace qwell::verify

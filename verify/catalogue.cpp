@@ -28,7 +28,8 @@ struct Field {
 const std::vector<Field>& common_fields() {
   static const std::vector<Field> f = {{"id", Type::text, true},        {"source", Type::text, true},
                                        {"section", Type::text, true},   {"kind", Type::text, true},
-                                       {"statement", Type::text, true}, {"same_as", Type::text, false}};
+                                       {"statement", Type::text, true}, {"same_as", Type::text, false},
+                                       {"context", Type::text, false},  {"role", Type::text, false, {"definition"}}};
   return f;
 }
 
@@ -97,7 +98,10 @@ const std::map<std::string, std::vector<Field>>& kinds() {
         {"amplitudes", Type::decimals, true}}},
       {"envelope_segments",
        {{"segments", Type::texts, true}, {"colours", Type::colours, true}, {"circles", Type::circles, true}}},
-      {"equality", {{"relation", Type::text, true, {"=", "~"}}, {"terms", Type::count, true}}},
+      {"equality",
+       {{"relation", Type::text, true, {"=", "~"}},
+        {"terms", Type::count, true},
+        {"equates", Type::text, false, {"displacement", "series"}}}},
   };
   return k;
 }
@@ -190,6 +194,8 @@ Claim validated(const json& j, std::size_t index) {
   c.kind = kind;
   c.statement = text(j, "statement");
   c.same_as = text(j, "same_as");
+  c.context = text(j, "context");
+  c.role = text(j, "role");
   c.check = text(j, "check");
   c.closed_form = text(j, "closed_form");
   c.condition = text(j, "condition");
@@ -233,6 +239,7 @@ Claim validated(const json& j, std::size_t index) {
   if (auto it = j.find("circles"); it != j.end())
     for (const auto& x : *it) c.circles.push_back({x["colour"].get<std::string>(), x["joins"].get<std::vector<std::string>>()});
   c.relation = text(j, "relation");
+  c.equates = text(j, "equates");
   c.terms = number(j, "terms");
 
   // Rules across fields of one record.

@@ -32,6 +32,9 @@ struct Claim {
   std::string kind;       // see kKinds in catalogue.cpp
   std::string statement;  // what the paper says
   std::string same_as;    // an erratum that is the same slip as this one's (earlier record)
+  // The qualifications of the sentence's paragraph, quoted: the record is judged with them.
+  std::string context;
+  std::string role;       // "definition": the paper defines it (verdict `definition`), "" otherwise
 
   // derivation: the route that decides it, and printed forms in GiNaC syntax
   // (xi, beta, alpha, Omega, f, K, nu, sigma, Pi).
@@ -88,6 +91,7 @@ struct Claim {
   // equality: "=" or "~" as printed, and how many harmonics the right side keeps.
   std::string relation;
   std::optional<long> terms;
+  std::string equates;  // "displacement" (q = its first harmonic) or "series" (the first harmonic = the full series)
 };
 
 // A record that breaks its kind's schema; the message names the record.

@@ -16,11 +16,19 @@ std::string verdict_name(Verdict v) {
   switch (v) {
     case Verdict::holds: return "holds";
     case Verdict::erratum: return "erratum";
+    case Verdict::wording: return "wording";
+    case Verdict::definition: return "definition";
     case Verdict::undecided: return "undecided";
+    case Verdict::vacuous: return "vacuous";
     case Verdict::awaiting: return "awaiting";
     case Verdict::unverified: return "unverified";
   }
   return "unverified";
+}
+
+RulePerturbations& rule_perturbations() {
+  static RulePerturbations table;
+  return table;
 }
 
 ClaimResult holds(std::string evidence, long digits) {
@@ -39,6 +47,33 @@ ClaimResult erratum(std::string evidence, std::string correction, std::string er
   r.evidence = std::move(evidence);
   r.correction = std::move(correction);
   r.erratum_class = std::move(erratum_class);
+  r.digits = digits;
+  return r;
+}
+
+ClaimResult wording(std::string evidence, std::string replacement, std::string wording_class, long digits) {
+  if (std::find(kWordingClasses.begin(), kWordingClasses.end(), wording_class) == kWordingClasses.end())
+    throw std::logic_error("wording class '" + wording_class + "' is not one of kWordingClasses");
+  ClaimResult r;
+  r.verdict = Verdict::wording;
+  r.evidence = std::move(evidence);
+  r.correction = std::move(replacement);
+  r.erratum_class = std::move(wording_class);
+  r.digits = digits;
+  return r;
+}
+
+ClaimResult definition(std::string evidence) {
+  ClaimResult r;
+  r.verdict = Verdict::definition;
+  r.evidence = std::move(evidence);
+  return r;
+}
+
+ClaimResult undecided(std::string evidence, long digits) {
+  ClaimResult r;
+  r.verdict = Verdict::undecided;
+  r.evidence = std::move(evidence);
   r.digits = digits;
   return r;
 }
@@ -171,6 +206,13 @@ GiNaC::ex simplify_positive_powers(const GiNaC::ex& e) {
     }
   } walk;
   return walk(e);
+}
+
+std::string asserted_agreement(long agree, long tolerance, const std::string& what) {
+  if (agree < tolerance)
+    throw std::runtime_error(what + " agree to " + std::to_string(agree) + " digits, below the tolerance of " +
+                             std::to_string(tolerance));
+  return std::to_string(agree) + " digits (tolerance " + std::to_string(tolerance) + ")";
 }
 
 std::string show(const Interval& x, long digits) { return format_real(midpoint(x), digits); }

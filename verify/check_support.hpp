@@ -16,10 +16,21 @@ namespace qwell::verify {
 
 using Check = std::function<ClaimResult(const Claim&, const CheckContext&)>;
 using CheckTable = std::map<std::string, Check>;
+// Per check name, the rule perturbations it understands (CheckContext::rule):
+// what the record tests, moved (swap a branch rule, move a cutoff, the other root count).
+using RulePerturbations = std::map<std::string, std::vector<std::string>>;
+RulePerturbations& rule_perturbations();
 
 ClaimResult holds(std::string evidence, long digits = 0);
 // `erratum_class` is one of kErratumClasses.
 ClaimResult erratum(std::string evidence, std::string correction, std::string erratum_class, long digits = 0);
+// Right in substance, inconsistent in wording or terminology: `replacement`
+// is the text that would be consistent; `wording_class` one of kWordingClasses.
+ClaimResult wording(std::string evidence, std::string replacement, std::string wording_class, long digits = 0);
+// The paper defines something: checked only for consistency, not a claim.
+ClaimResult definition(std::string evidence);
+// The evidence names what flipped it and what would decide it.
+ClaimResult undecided(std::string evidence, long digits = 0);
 ClaimResult awaiting(std::string evidence);
 
 // True when normal(expand(e)) is exactly 0.
@@ -67,6 +78,11 @@ std::vector<Interval> range_grid(const Claim& claim, const std::vector<std::stri
 // (x^a)^b = x^(a b) and (x y)^b = x^b y^b for the paper's positive symbols,
 // which GiNaC leaves alone: needed to take xi^(1/4) of a printed xi.
 GiNaC::ex simplify_positive_powers(const GiNaC::ex& e);
+
+// An agreement quoted in evidence, asserted: "N digits (tolerance T)"; throws
+// std::runtime_error naming `what` when N < T (the record is then unverified,
+// never holds on an agreement that did not happen).
+std::string asserted_agreement(long agree, long tolerance, const std::string& what);
 
 // A short decimal of an enclosure's midpoint, for evidence.
 std::string show(const Interval& x, long digits = 8);

@@ -20,6 +20,14 @@ namespace qwell::verify {
 
 namespace {
 
+// The rule perturbation of a constant record: the paper's formula (or, with
+// no paper route, the first route) shifted by 10^-kShiftDigits relative. A
+// route that agrees with the true value to d digits agrees with the shifted
+// one to min(d, kShiftDigits): the comparison below sees the shift exactly
+// when its tolerance is finer than it.
+constexpr long kShiftDigits = 20;
+const char* const kShiftedFormula = "the compared formula shifted by 1e-20 (relative)";
+
 const CheckTable& derivation_checks() {
   static const CheckTable table = [] {
     CheckTable t;
@@ -37,6 +45,7 @@ const CheckTable& derivation_checks() {
     add_figure_region_checks(t);
     add_response_curve_checks(t);
     add_abstract_conclusion_checks(t);
+    rule_perturbations()["kind:constant"] = {kShiftedFormula};
     return t;
   }();
   return table;
@@ -77,35 +86,67 @@ ClaimResult printed_claim(const Claim& c, const CheckContext& context) {
   return r;
 }
 
+// A route is independent of the paper's formula when it does not evaluate a
+// closed form of the constants engine: an estimate (its own quadrature,
+// integrator or library) or a certified root of the constant's defining
+// equation. Computed from the route's kind and what it computes; the other
+// certified routes evaluate closed forms that may reduce to the paper's
+// through identities the engine uses (4 sqrt2 K(i)/(3 pi) is beta_from_k of
+// sqrt2 K(i) = K(1/sqrt2); 4/(3 beta) = pi/K), so they decide nothing here.
+bool independent_of_paper(const RouteSpec& r, const std::string& paper_route) {
+  if (r.id == paper_route) return false;
+  if (paper_route.empty()) return true;
+  return r.kind == RouteKind::estimate || r.formula.rfind("certified root", 0) == 0;
+}
+
 ClaimResult constant_claim(const Claim& c, const CheckContext& context) {
   const ConstantSpec* spec = find_constant(c.constant);
   if (!spec) throw std::runtime_error("unknown constant " + c.constant);
   ConstantEngine& engine = shared_engine(context.digits);
   ConstantReport report = engine.evaluate(*spec);
-  // Routes by what they compute; the paper's own formula is named as such,
-  // so a reader sees which agreements are independent of it.
   if (!c.paper_route.empty() &&
       std::none_of(spec->routes.begin(), spec->routes.end(), [&](const RouteSpec& r) { return r.id == c.paper_route; }))
     throw std::runtime_error("record " + c.id + ": " + c.constant + " has no route '" + c.paper_route + "'");
+  const bool shifted = context.rule == kShiftedFormula;
+  const std::string compared = c.paper_route.empty() ? report.routes.front().spec->id : c.paper_route;
+  // Each route: what it computes, whether it is independent of the paper's
+  // formula (computed), and its agreement with the compared formula against
+  // a stated tolerance.
   std::string routes;
+  long deciding = 0, agreeing = 0;
   for (const auto& r : report.routes) {
     if (!r.ran) continue;
     const bool paper = r.spec->id == c.paper_route;
-    routes += (routes.empty() ? "" : "; ") + r.spec->formula + (paper ? " [the paper's formula]" : "") +
-              (r.spec->kind == RouteKind::estimate ? " (estimate) agrees to " : ": ") + std::to_string(r.digits);
+    const bool independent = !paper && r.spec->id != compared && independent_of_paper(*r.spec, c.paper_route);
+    const bool estimate = r.spec->kind == RouteKind::estimate;
+    const long tolerance = estimate ? std::min(context.digits, r.spec->estimate_digits) - 3 : context.digits - 2;
+    const long agree = shifted && r.spec->id != compared ? std::min(r.digits, kShiftDigits) : r.digits;
+    std::string label = paper ? " [the paper's formula]" : independent ? " [independent of it]" : c.paper_route.empty() ? "" : " [reduces to it]";
+    routes += (routes.empty() ? "" : "; ") + r.spec->formula + label + (estimate ? " (estimate)" : "") + ": " +
+              std::to_string(agree) + " digits (tolerance " + std::to_string(tolerance) + ")";
+    if (independent) {
+      ++deciding;
+      agreeing += agree >= tolerance;
+    }
   }
   const std::string evidence = c.constant + " = " + brief(report.value.enclosure, 20) + "... certified to " +
                                std::to_string(context.digits) + " digits by " +
-                               std::to_string(report.certified_routes_run) + " certified routes" +
-                               (c.paper_route.empty() ? "" : "; the other routes do not use the paper's formula") +
-                               "; digits per route: " + routes;
+                               std::to_string(report.certified_routes_run) + " certified routes; " +
+                               std::to_string(deciding) + " route(s) independent of " +
+                               (c.paper_route.empty() ? "the first" : "the paper's formula") + " decide: " + routes;
   if (!report.value.certified || report.certified_routes_run < 2) {
     ClaimResult r;
     r.verdict = Verdict::unverified;
     r.evidence = evidence;
     return r;
   }
-  if (!report.consistent) return erratum("routes disagree: " + evidence, "", "wrong claim", context.digits);
+  if (!report.consistent || agreeing < deciding)
+    return erratum("routes disagree: " + evidence, "", "wrong claim", context.digits);
+  if (deciding == 0)
+    return undecided("no route independent of the paper's formula ran, so its agreements decide nothing: " + evidence +
+                         "; an independent route (a quadrature, an integrated orbit, a root of the defining equation) "
+                         "would decide it",
+                     context.digits);
   return holds(evidence, context.digits);
 }
 
@@ -199,23 +240,31 @@ ClaimResult check_claim(const Claim& claim, const CheckContext& context) {
     r.verdict = Verdict::unverified;
     r.evidence = std::string("the checker failed: ") + e.what();
   }
+  // A definition checked consistent is not a claim of the paper's: counted as neither holds nor erratum.
+  if (claim.role == "definition" && r.verdict == Verdict::holds) {
+    r.verdict = Verdict::definition;
+    r.evidence = "a definition, consistent: " + r.evidence;
+  }
   r.claim = &claim;
   return r;
 }
 
 std::vector<ClaimResult> run_checks(const std::vector<Claim>& claims, const CheckContext& context,
                                     const std::vector<std::string>& only) {
+  derivation_checks();  // registers the rule perturbations too
   std::vector<ClaimResult> out;
   for (const auto& c : claims) {
     if (!only.empty() && std::find(only.begin(), only.end(), c.id) == only.end()) continue;
     out.push_back(check_claim(c, context));
   }
-  // A same_as link says two records are one slip: both must be errata.
+  // A same_as link says two records are one slip counted twice: both must be
+  // errata, or both the same wording slip.
   for (auto& r : out) {
     if (r.claim->same_as.empty()) continue;
     auto target = std::find_if(out.begin(), out.end(), [&](const ClaimResult& x) { return x.claim->id == r.claim->same_as; });
     const Verdict other = target != out.end() ? target->verdict : check_claim(referenced(*r.claim, r.claim->same_as), context).verdict;
-    if (r.verdict != Verdict::erratum || other != Verdict::erratum) {
+    const bool slip = r.verdict == Verdict::erratum || r.verdict == Verdict::wording;
+    if (!slip || other != r.verdict) {
       r.evidence = "the catalogue links this record to " + r.claim->same_as + " as one slip, but the verdicts are " +
                    verdict_name(r.verdict) + " and " + verdict_name(other) + "; " + r.evidence;
       r.verdict = Verdict::unverified;
@@ -235,7 +284,8 @@ long distinct_errata(const std::vector<ClaimResult>& results) {
 }
 
 std::map<Verdict, long> count_verdicts(const std::vector<ClaimResult>& results) {
-  std::map<Verdict, long> counts{{Verdict::holds, 0}, {Verdict::erratum, 0}, {Verdict::undecided, 0}, {Verdict::awaiting, 0}, {Verdict::unverified, 0}};
+  std::map<Verdict, long> counts;
+  for (Verdict v : kVerdicts) counts[v] = 0;
   for (const auto& r : results) ++counts[r.verdict];
   return counts;
 }

@@ -20,9 +20,12 @@ std::string cell(std::string s) {
 
 std::string summary_line(const std::vector<ClaimResult>& results) {
   const auto counts = count_verdicts(results);
-  return fmt::format("{} claims: {} holds, {} erratum ({} distinct errata), {} undecided, {} awaiting, {} unverified",
-                     results.size(), counts.at(Verdict::holds), counts.at(Verdict::erratum), distinct_errata(results),
-                     counts.at(Verdict::undecided), counts.at(Verdict::awaiting), counts.at(Verdict::unverified));
+  std::string out = fmt::format("{} claims: {} holds, {} erratum ({} distinct errata)", results.size(),
+                                counts.at(Verdict::holds), counts.at(Verdict::erratum), distinct_errata(results));
+  for (Verdict v : kVerdicts)
+    if (v != Verdict::holds && v != Verdict::erratum && (counts.at(v) > 0 || v == Verdict::undecided || v == Verdict::awaiting || v == Verdict::unverified))
+      out += fmt::format(", {} {}", counts.at(v), verdict_name(v));
+  return out;
 }
 
 std::string report_text(const std::vector<ClaimResult>& results) {
@@ -30,8 +33,8 @@ std::string report_text(const std::vector<ClaimResult>& results) {
   for (const auto& r : results) {
     out += fmt::format("{:<30} {:<11} {:<10} {}\n", r.claim->id, r.claim->source, verdict_name(r.verdict),
                        shorten(r.evidence, 140));
-    if (r.verdict == Verdict::erratum && !r.correction.empty())
-      out += fmt::format("{:<53} holds: {}\n", "", shorten(r.correction, 140));
+    if ((r.verdict == Verdict::erratum || r.verdict == Verdict::wording) && !r.correction.empty())
+      out += fmt::format("{:<53} {}: {}\n", "", r.verdict == Verdict::erratum ? "holds" : "reads", shorten(r.correction, 140));
   }
   return out + summary_line(results) + "\n";
 }
@@ -41,8 +44,7 @@ std::string report_json(const std::vector<ClaimResult>& results, long digits) {
   doc["digits"] = digits;
   const auto counts = count_verdicts(results);
   nlohmann::ordered_json summary;
-  for (Verdict v : {Verdict::holds, Verdict::erratum, Verdict::undecided, Verdict::awaiting, Verdict::unverified})
-    summary[verdict_name(v)] = counts.at(v);
+  for (Verdict v : kVerdicts) summary[verdict_name(v)] = counts.at(v);
   summary["distinct_errata"] = distinct_errata(results);
   doc["summary"] = summary;
   doc["claims"] = nlohmann::ordered_json::array();
@@ -53,6 +55,7 @@ std::string report_json(const std::vector<ClaimResult>& results, long digits) {
     j["section"] = r.claim->section;
     j["kind"] = r.claim->kind;
     j["statement"] = r.claim->statement;
+    if (!r.claim->context.empty()) j["context"] = r.claim->context;
     if (!r.claim->printed.empty()) j["printed"] = r.claim->printed;
     j["verdict"] = verdict_name(r.verdict);
     j["evidence"] = r.evidence;
@@ -73,7 +76,12 @@ std::string report_markdown(const std::vector<ClaimResult>& results, long digits
         "enclosures at " + std::to_string(digits) + " digits.\n\n";
   md += "**" + summary_line(results) + "**\n\n";
   md += "Verdicts: `holds`; `erratum` (the paper's statement is wrong or inconsistent: the statement that holds is "
-        "given); `undecided` (a final verdict: the evidence does not force either reading -- it changes inside the record's robustness set -- and the evidence says what would decide it); `awaiting` (needs integrating Eq. (2), not built yet); `unverified` (the checker could not "
+        "given); `wording` (right in substance, but its wording or terminology is inconsistent with the paper's own: the "
+        "replacement text is given; not counted among the errata); `definition` (the paper defines something: "
+        "checked for consistency only, counted as neither holds nor erratum); `undecided` (a final verdict: the "
+        "evidence does not force either reading -- it changes inside the record's robustness set -- and the evidence "
+        "says what would decide it); `vacuous` (only with --mutations: no perturbation of what the record decides "
+        "from flips its verdict); `awaiting` (needs integrating Eq. (2), not built yet); `unverified` (the checker could not "
         "decide). Digits of agreement are capped at the run's digits, except where a route runs at its own fixed "
         "precision (the integrated free orbit, 60 digits; quadrature, up to 90): the evidence says so.\n";
   std::string section;
@@ -82,7 +90,9 @@ std::string report_markdown(const std::vector<ClaimResult>& results, long digits
       section = r.claim->section;
       md += "\n## " + section + "\n\n| id | where | the paper states | verdict | evidence |\n|---|---|---|---|---|\n";
     }
-    md += "| `" + r.claim->id + "` | " + r.claim->source + " | " + cell(r.claim->statement) + " | **" +
+    const std::string statement =
+        r.claim->context.empty() ? r.claim->statement : r.claim->statement + " (in its paragraph: " + r.claim->context + ")";
+    md += "| `" + r.claim->id + "` | " + r.claim->source + " | " + cell(statement) + " | **" +
           verdict_name(r.verdict) + "** | " + cell(r.evidence) + " |\n";
   }
   md += "\n## Errata\n\nOne line per distinct slip, with its class and the statement that holds; records that are the "
@@ -95,6 +105,16 @@ std::string report_markdown(const std::vector<ClaimResult>& results, long digits
     for (const auto& linked : results)
       if (linked.verdict == Verdict::erratum && linked.claim->same_as == r.claim->id)
         md += "  - the same slip in **" + linked.claim->source + "** (`" + linked.claim->id + "`)\n";
+  }
+  bool any_wording = false;
+  for (const auto& r : results) any_wording = any_wording || r.verdict == Verdict::wording;
+  if (any_wording) {
+    md += "\n## Wording and terminology\n\nRight in substance; the wording is inconsistent with the paper's own. Not "
+          "counted among the errata.\n\n";
+    for (const auto& r : results)
+      if (r.verdict == Verdict::wording)
+        md += "- **" + r.claim->source + "** (`" + r.claim->id + "`) - " + r.erratum_class + ": reads better as: " +
+              r.correction + "\n";
   }
   return md;
 }

@@ -8,6 +8,7 @@
 #include "checker.hpp"
 #include "common.hpp"
 #include "qwell/model/function_catalogue.hpp"
+#include "mutations.hpp"
 #include "report.hpp"
 
 namespace qwell::cli {
@@ -16,6 +17,9 @@ void setup_verify(CLI::App& app, VerifyOptions& options) {
   app.add_option("--digits", options.digits, "digits of the numeric verification (default 50)");
   app.add_option("--format", options.format, "text, json or markdown (default text)");
   app.add_option("--only", options.only, "claim ids to check (default: all)");
+  app.add_flag("--mutations", options.mutations,
+               "re-decide every record under perturbations of what it decides from; print the table of which flip "
+               "it; a holds or erratum nothing flips is vacuous");
   app.add_flag("--strict", options.strict, "also fail (exit 1) when a claim is an erratum");
 }
 
@@ -29,8 +33,17 @@ int run_verify(const VerifyOptions& options) {
     if (std::find(known.begin(), known.end(), id) == known.end())
       throw UsageError(fmt::format("--only: unknown claim id '{}'; closest: {}", id,
                                    fmt::join(closest_names(id, known, 3), ", ")));
-  const auto results = verify::run_checks(all, {digits}, options.only);
-  if (format == Format::json) {
+  auto results = verify::run_checks(all, verify::CheckContext{digits, ""}, options.only);
+  if (options.mutations) {
+    const auto rows = verify::run_mutations(results, verify::CheckContext{digits, ""});
+    if (format == Format::json) {
+      std::cout << verify::report_json(results, digits);
+    } else if (format == Format::markdown) {
+      std::cout << verify::mutations_markdown(rows, digits);
+    } else {
+      std::cout << verify::mutations_text(rows) << verify::summary_line(results) << "\n";
+    }
+  } else if (format == Format::json) {
     std::cout << verify::report_json(results, digits);
   } else if (format == Format::markdown) {
     std::cout << verify::report_markdown(results, digits);

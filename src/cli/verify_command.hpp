@@ -13,6 +13,7 @@ struct VerifyOptions {
   std::string format = "text";
   std::vector<std::string> only;
   bool strict = false;
+  bool mutations = false;
 };
 
 void setup_verify(CLI::App& app, VerifyOptions& options);

@@ -1,6 +1,7 @@
 // The abstract and Sec. 8: the mechanisms' character (gradual against
 // abrupt) and that they are three distinct geometries of the LPT.
 #include "check_support.hpp"
+#include "independent_routes.hpp"
 #include "qwell/model/maximal_energy.hpp"
 #include "qwell/model/mechanisms.hpp"
 #include "qwell/model/well_parameters.hpp"
@@ -40,23 +41,31 @@ ClaimResult gradual_and_abrupt(const Claim& c, const CheckContext& context) {
                context.digits);
 }
 
-// Sec. 8: the three mechanisms are three geometries of the LPT's end.
+// Sec. 8: the three mechanisms are three geometries of the LPT's end, read
+// from the LPT traced along C = 0 (not from the model's choice of root).
 ClaimResult three_distinct_geometries(const Claim&, const CheckContext& context) {
   PrecisionScope scope(bits_for_digits(context.digits));
   const WellParameters w = well_parameters();
   const Interval Omega(1);
   const Interval f_s = critical_amplitude_saddle(Omega, w.beta, w.alpha);
   const Interval s_c = 2 * w.beta * Omega / 3;
-  const LptEnd low = limiting_phase_trajectory_end(Omega, f_s / 2, w);
-  const LptEnd high = limiting_phase_trajectory_end(Omega, 2 * f_s, w);
-  const bool distinct = low.mechanism == Mechanism::maximum_pi && high.mechanism == Mechanism::maximum_zero &&
+  const bool exchanged = context.rule == "f_s/2 and 2 f_s exchanged";
+  const LptTurn low = lpt_first_turn(Omega, exchanged ? 2 * f_s : f_s / 2, w);
+  const LptTurn high = lpt_first_turn(Omega, exchanged ? f_s / 2 : 2 * f_s, w);
+  // Through the saddle: just below f_s the turn is on nu = pi next to it, just above it is on nu = 0 far above it.
+  const LptTurn before = lpt_first_turn(Omega, f_s * rational(999999, 1000000), w);
+  const LptTurn after = lpt_first_turn(Omega, f_s * rational(1000001, 1000000), w);
+  const bool distinct = !low.at_zero && high.at_zero && !before.at_zero && after.at_zero &&
                         certified_compare(low.s, s_c, "MMpi end against the saddle") < 0 &&
-                        certified_compare(high.s, s_c, "MM0 end against the saddle") > 0;
-  if (!distinct) return erratum("the LPT ends do not separate into the three geometries", "", "wrong claim", context.digits);
-  return holds("at Omega = 1: for f = f_s/2 the LPT ends on nu = pi below the saddle (s = " + show(low.s, 6) +
-                   " < 2 beta/3 = " + show(s_c, 6) + ", MMpi); at f = f_s it passes through the saddle (SM, the double "
-                   "root of fig5-lpt-through-saddle); for f = 2 f_s it ends on nu = 0 above it (s = " + show(high.s, 6) +
-                   ", MM0): three distinct geometries",
+                        certified_compare(high.s, s_c, "MM0 end against the saddle") > 0 &&
+                        certified_compare(abs(before.s - s_c), rational(1, 100), "the turn next to the saddle") < 0 &&
+                        certified_compare(after.s, s_c + rational(1, 10), "the turn after the jump") > 0;
+  if (!distinct) return erratum("the traced LPT ends do not separate into the three geometries", "", "wrong claim", context.digits);
+  return holds("at Omega = 1, the LPT traced along C = 0: for f = f_s/2 it turns on nu = pi below the saddle (s = " +
+                   show(low.s, 6) + " < 2 beta/3 = " + show(s_c, 6) + ", MMpi); across f = f_s it passes the saddle "
+                   "(at (1 - 1e-6) f_s it turns on nu = pi at s = " + show(before.s, 6) + ", at (1 + 1e-6) f_s on nu = 0 "
+                   "at s = " + show(after.s, 6) + ": SM); for f = 2 f_s it turns on nu = 0 above it (s = " +
+                   show(high.s, 6) + ", MM0): three distinct geometries",
                context.digits);
 }
 
@@ -65,6 +74,7 @@ ClaimResult three_distinct_geometries(const Claim&, const CheckContext& context)
 void add_abstract_conclusion_checks(CheckTable& table) {
   table["gradual_and_abrupt"] = gradual_and_abrupt;
   table["three_distinct_geometries"] = three_distinct_geometries;
+  rule_perturbations()["three_distinct_geometries"] = {"f_s/2 and 2 f_s exchanged"};
 }
 
 }  // namespace qwell::verify

@@ -25,9 +25,14 @@ std::pair<long, long> action_quadrature_agreement(const CheckContext& context) {
 
 ClaimResult action_definition(const Claim&, const CheckContext& context) {
   const auto [agree, digits] = action_quadrature_agreement(context);
+  if (agree < digits - 3)
+    return erratum("tanh-sinh quadrature of (A.1) at E = 1 agrees with the certified beta to only " + std::to_string(agree) +
+                       " digits (tolerance " + std::to_string(digits - 3) + ")",
+                   "", "wrong claim", digits);
   return holds("over the closed orbit p = +-sqrt(2(E - q^4)) is symmetric in q and p, so (1/2pi) of the closed "
                "integral is 4/(2pi) times the quarter from 0 to E^(1/4), as (A.1) writes; that quadrature at E = 1 "
-               "agrees with the certified beta to " + std::to_string(agree) + " digits; theta = dS/dI is (A.2)",
+               "agrees with the certified beta to " + std::to_string(agree) + " digits (tolerance " +
+                   std::to_string(digits - 3) + "); theta = dS/dI is (A.2)",
                digits);
 }
 
@@ -46,7 +51,7 @@ ClaimResult action_law(const Claim& c, const CheckContext& context) {
                              "GiNaC: with q = E^(1/4) u, I(E) = (2 sqrt2/pi) E^(3/4) int_0^1 sqrt(1-u^4) du = "
                              "4K/(3 pi) E^(3/4) using int_0^1 sqrt(1-u^4) du = sqrt2 K(1/sqrt2)/3, the printed "
                              "Eq. (12) exactly; tanh-sinh quadrature of (A.1) agrees with 4 K(1/sqrt2)/(3 pi) to " +
-                                 std::to_string(agree) + " digits",
+                                 asserted_agreement(agree, digits - 3, "the quadrature of (A.1) and beta"),
                              digits);
 }
 

@@ -63,7 +63,8 @@ ClaimResult appendix_angle_elliptic(const Claim&, const CheckContext& context) {
   const long agree = agreement_digits(quarter_period_integral_estimate(), constant_value(Constant::K_i), digits);
   return holds("GiNaC: x = E^(1/4) u turns the prefactor into (omega/sqrt2) E^(-1/4); F(x, i) is the integral in "
                "Jacobi's form (upper limit x = sin(phi)); at x = 1 it is K(i): tanh-sinh quadrature of "
-               "int_0^1 du/sqrt(1-u^4) agrees with the certified K(i) to " + std::to_string(agree) + " digits",
+               "int_0^1 du/sqrt(1-u^4) agrees with the certified K(i) to " +
+                   asserted_agreement(agree, digits - 3, "the quadrature and K(i)"),
                digits);
 }
 
@@ -119,17 +120,26 @@ ClaimResult appendix_nome_series(const Claim&, const CheckContext& context) {
                context.digits);
 }
 
+// (A.7): gamma(E) = 2 pi eta / (K(i)(1 + eta^2)) E^(1/4) with eta = sqrt(|Q(i)|)
+// = e^(-pi/2): the printed coefficient, evaluated here from eta and K(i),
+// against the first coefficient b_1 of the sd series (A.5) and eta's two forms,
+// each agreement asserted to within two digits of the run's.
 ClaimResult appendix_first_coefficient(const Claim&, const CheckContext& context) {
   PrecisionScope scope(bits_for_digits(context.digits));
   ConstantEngine& engine = shared_engine(context.digits);
-  const long eta_agree =
-      agreement_digits(engine.route(Route::eta_real_nome), engine.route(Route::eta_exp), context.digits);
-  const long alpha_agree =
-      agreement_digits(engine.route(Route::alpha_sd_series), engine.route(Route::alpha_eq16), context.digits);
-  return holds("sqrt(|Q(i)|) from the elliptic nome and exp(-pi/2) agree to " + std::to_string(eta_agree) +
-                   " digits; the series coefficient b_1 and 2 pi eta/(K(i)(1+eta^2)) agree to " +
-                   std::to_string(alpha_agree) + " digits",
-               context.digits);
+  const long tolerance = context.digits - 2;
+  const Interval eta = engine.route(Route::eta_real_nome);
+  const long eta_agree = agreement_digits(eta, engine.route(Route::eta_exp), context.digits);
+  const Interval eta2 = eta * eta;
+  const Interval denominator = context.rule == "(1 + eta^2) -> (1 - eta^2)" ? 1 - eta2 : 1 + eta2;
+  const Interval printed = 2 * pi_interval() * eta / (engine.value(Constant::K_i) * denominator);
+  const long alpha_agree = agreement_digits(engine.route(Route::alpha_sd_series), printed, context.digits);
+  const std::string evidence = "sqrt(|Q(i)|) from the elliptic nome and exp(-pi/2) agree to " + std::to_string(eta_agree) +
+                               " digits; the sd series coefficient b_1 and the printed 2 pi eta/(K(i)(1+eta^2)) agree "
+                               "to " + std::to_string(alpha_agree) + " digits (tolerance " + std::to_string(tolerance) +
+                               " each)";
+  if (eta_agree >= tolerance && alpha_agree >= tolerance) return holds(evidence, context.digits);
+  return erratum(evidence, "", "wrong claim", context.digits);
 }
 
 ClaimResult appendix_projection(const Claim&, const CheckContext&) {
@@ -153,18 +163,40 @@ ClaimResult harmonic_truncation(const Claim& c, const CheckContext& context) {
   // Closed form of the first neglected ratio from the sd series:
   // b_3/b_1 = -eta^2 (1 + eta^2)/(1 + eta^6), eta = e^(-pi/2).
   const Interval eta2 = constant_value(Constant::eta) * constant_value(Constant::eta);
-  const Interval closed = -eta2 * (1 + eta2) / (1 + eta2 * eta2 * eta2);
+  const Interval closed = context.rule == "neglected term eta^4 instead of eta^2"
+                              ? -eta2 * eta2 * (1 + eta2) / (1 + eta2 * eta2 * eta2)
+                              : -eta2 * (1 + eta2) / (1 + eta2 * eta2 * eta2);
   const long agree = agreement_digits(closed, b3 / b1, context.digits);
   // At theta = pi/2 the orbit is at its turning point, q = E^(1/4) exactly
   // (sn(K, i) = 1), while the first harmonic gives b_1 E^(1/4).
   const Interval gap = 1 - b1;
   const std::string size = "the first neglected harmonic is a_3 = " + show(b3 / b1, 6) + " a_1 (closed form -eta^2(1 + "
                            "eta^2)/(1 + eta^6) from the sd series, agreeing with the certified coefficient to " +
-                           std::to_string(agree) + " digits), the next a_5 = " + show(b5 / b1, 6) +
+                           asserted_agreement(agree, context.digits - 5, "the neglected-term closed form and b_3/b_1") +
+                           "), the next a_5 = " + show(b5 / b1, 6) +
                            " a_1; at theta = pi/2 the orbit is at its turning point q = E^(1/4) exactly while the first "
                            "harmonic gives alpha E^(1/4) = " + show(b1, 6) + " E^(1/4), short by " + show(gap, 4) +
                            " E^(1/4)";
-  if (c.relation == "~") return holds("'" + c.statement + "' is printed as an approximation, and it is one: " + size, context.digits);
+  // The first neglected harmonic must be the next term of the series,
+  // O(eta^2) relative: that is what "first term" / "first order" means here.
+  const bool first_order = agree >= context.digits - 5;
+  if (!first_order)
+    return erratum("'" + c.statement + "': the neglected part is not the O(eta^2) next term of the series: " + size, "",
+                   "wrong claim", context.digits);
+  if (c.relation == "~") return holds("'" + c.statement + "' is printed as an approximation, and it is the first order "
+                                      "one: " + size, context.digits);
+  // "=" in a paragraph that introduces the form as an approximation is read
+  // with that qualification (the record quotes it).
+  const bool introduced_as_approximation = c.context.find("approximation") != std::string::npos;
+  if (introduced_as_approximation && c.equates != "series")
+    return holds("'" + c.statement + "' is printed with '=', in a paragraph that introduces it as '" + c.context +
+                     "': read so, it is the first order approximation, and it is one: " + size,
+                 context.digits);
+  if (introduced_as_approximation)
+    return wording("'" + c.statement + "' equates the first order approximation with the full series (the paragraph "
+                   "introduces it as '" + c.context + "'): the '=' to the series is a notational slip, " + size,
+                   "q(E, theta) = sum_n a_n sin(n theta), whose first order approximation is gamma(E) sin(theta)",
+                   "wording", context.digits);
   return erratum("'" + c.statement + "' is printed with '=', but the orbit has nonzero higher harmonics: " + size,
                  "q(E, theta) ~ gamma(E) sin(theta), the first harmonic of q = sum over odd n of a_n sin(n theta), "
                  "with relative error about " + show(gap, 2) + " at the turning point",
@@ -182,6 +214,8 @@ void add_appendix_checks(CheckTable& table) {
   table["appendix_nome_series"] = appendix_nome_series;
   table["appendix_first_coefficient"] = appendix_first_coefficient;
   table["appendix_projection"] = appendix_projection;
+  rule_perturbations()["appendix_first_coefficient"] = {"(1 + eta^2) -> (1 - eta^2)"};
+  rule_perturbations()["kind:equality"] = {"neglected term eta^4 instead of eta^2"};
 }
 
 }  // namespace qwell::verify

@@ -89,15 +89,37 @@ ClaimResult citation_check(const Claim& c, const CheckContext&) {
                    "wrong citation");
   }
   if (c.operation == "solve") {
+    // The cited system is the printed condition C = 0 and, as the paper
+    // prints it on the second line, dC/dxi = 0. Solving it means both lines.
     const Claim& a = *cited[0];
     const ex solved = given_value(a, y);
-    const std::string what = "GiNaC: solving the printed " + cite(a) + ", " + a.condition + " = 0, for " + a.defines +
-                             " gives " + to_string(solved);
-    if (same(solved, given_value(yields, y)))
-      return holds(what + ", exactly " + cite(yields) + " (the first condition of the system; its second is judged in " +
-                   a.id + ")");
+    const ex tangency = normal(y.d_dxi(printed_condition(a, y)).subs(defined_symbol(a, y) == solved));
+    const bool first_gives = same(solved, given_value(yields, y));
+    std::string system = "the first line alone, " + a.condition + " = 0, solved for " + a.defines + " gives " +
+                         to_string(solved);
+    std::string pinned;
+    if (!tangency.is_zero()) {
+      // The second line on the first's solution: a condition on xi alone,
+      // so the system fixes a point, not a function f(Omega | xi).
+      const ex numerator = expand(numer(tangency));
+      if (numerator.degree(y.s) == 1) {
+        const ex s_point = lsolve(numerator == 0, y.s);
+        pinned = "; with the second line, dC/dxi = " + to_string(tangency) + " on it, the system holds only at s = xi^(1/4) = " +
+                 to_string(s_point) + ", where f = " + to_string(normal(solved.subs(y.s == s_point)));
+      } else {
+        pinned = "; with the second line, dC/dxi = " + to_string(tangency) + " on it: the system fixes isolated xi, not a function of xi";
+      }
+    }
+    if (first_gives && tangency.is_zero())
+      return holds("GiNaC: " + system + ", exactly " + cite(yields) + ", and the second line holds on it identically");
+    if (first_gives)
+      return erratum("GiNaC: solving the printed " + cite(a) + " (both lines) does not give " + cite(yields) + ": " + system +
+                         ", which is " + cite(yields) + pinned + "; the citation holds only after the correction of " +
+                         a.id + " (drop the second line)",
+                     cite(yields) + " follows by solving the first line of " + cite(a) + ", C = 0, the condition that "
+                     "remains after " + a.id + "'s correction", "wrong citation");
     const std::string right = conditions_giving(yields, y);
-    return erratum(what + ", not " + cite(yields) + " = " + to_string(given_value(yields, y)),
+    return erratum("GiNaC: " + system + pinned + "; neither is " + cite(yields) + " = " + to_string(given_value(yields, y)),
                    right.empty() ? "no printed condition of the catalogue solves to " + cite(yields)
                                  : cite(yields) + " follows by solving " + right,
                    "wrong citation");

@@ -60,8 +60,7 @@ ClaimResult coexistence_cardano(const Claim& record, const CheckContext& context
                ", strictly increasing (one real root); the printed Cardano value, with "
                "c = cbrt(1+sqrt2) and sqrt2 = c^3 - 1, makes it " + to_string(normal(in_c)) +
                ", which reduces to 0 modulo the minimal polynomial c^6 - 2c^3 - 1; the "
-               "certified Cardano value and the certified root of f_m0 = f_s agree to " + std::to_string(agree) +
-               " digits",
+               "certified Cardano value and the certified root of f_m0 = f_s agree to " + asserted_agreement(agree, context.digits - 2, "the Cardano value and the root"),
                context.digits);
 }
 

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "check_support.hpp"
+#include "independent_routes.hpp"
 #include "qwell/model/constants.hpp"
 #include "qwell/model/envelope.hpp"
 #include "qwell/model/frequency_response.hpp"
@@ -66,24 +67,26 @@ ClaimResult envelope_minimum(const Claim&, const CheckContext& context) {
                context.digits);
 }
 
+// Sec. 6: the branches on either side of the jump, by the traced LPT (the
+// line it turns on), not by the model's branch rule.
 ClaimResult response_branches(const Claim& c, const CheckContext& context) {
   PrecisionScope scope(bits_for_digits(context.digits));
   const WellParameters w = well_parameters();
   std::string evidence;
   for (const std::string& amplitude : c.amplitudes) {
     const Interval f = decimal_interval(c, amplitude);
-    const Interval jump = saddle_jump_frequency(f, w);
+    Interval jump = saddle_jump_frequency(f, w);
+    if (context.rule == "jump frequency moved by +0.05") jump = jump + rational(5, 100);
     const Interval d = dec("0.01");
-    const Mechanism below = maximal_transient_energy(jump - d, f, w).mechanism;
-    const Mechanism above = maximal_transient_energy(jump + d, f, w).mechanism;
-    if (below != Mechanism::maximum_zero || above != Mechanism::maximum_pi)
-      return erratum("at f = " + amplitude + " the branches are " + mechanism_name(below) + " / " +
-                         mechanism_name(above),
-                     "", "wrong claim");
-    evidence += std::string(evidence.empty() ? "" : "; ") + "f = " + amplitude + ": MM0 below, MMpi above Omega_jump = " +
-                show(jump);
+    const LptTurn below = lpt_first_turn(jump - d, f, w), above = lpt_first_turn(jump + d, f, w);
+    if (!below.at_zero || above.at_zero)
+      return erratum("at f = " + amplitude + " the traced LPT turns on nu = " + (below.at_zero ? "0" : "pi") +
+                         " at Omega_jump - 0.01 and on nu = " + (above.at_zero ? "0" : "pi") + " at Omega_jump + 0.01",
+                     "", "wrong claim", context.digits);
+    evidence += std::string(evidence.empty() ? "" : "; ") + "f = " + amplitude + ": the LPT traced along C = 0 turns on "
+                "nu = 0 (MM0) at Omega_jump - 0.01 and on nu = pi (MMpi) at Omega_jump + 0.01, Omega_jump = " + show(jump);
   }
-  return holds(evidence, context.digits);
+  return holds(evidence + " (certified root isolation of cos nu = +-1 along the level set)", context.digits);
 }
 
 Mechanism mechanism_named(const std::string& name) {
@@ -111,7 +114,11 @@ ClaimResult envelope_segments(const Claim& c, const CheckContext& context) {
     std::string seen;
     for (int j = 1; j <= 3; ++j) {
       const Interval Omega = lo + (hi - lo) * j / 4;
-      const Mechanism m = escape_amplitude(Omega, w).mechanism;
+      // The threshold is the model's; the mechanism is read from the traced
+      // LPT on both sides of it (which also checks that it is the threshold).
+      const auto traced = traced_escape_mechanism(Omega, escape_amplitude(Omega, w).f, w);
+      if (!traced) throw std::runtime_error("the model's escape threshold at Omega = " + show(Omega, 5) + " is not where the traced LPT starts to escape");
+      const Mechanism m = *traced;
       seen += (seen.empty() ? "" : ", ") + mechanism_name(m);
       if (m != stated) wrong += (wrong.empty() ? "" : "; ") + std::string("at Omega = ") + show(Omega, 5) + " the envelope is " +
                                 mechanism_name(m) + ", not " + c.segments[2 * k];
@@ -129,24 +136,35 @@ ClaimResult envelope_segments(const Claim& c, const CheckContext& context) {
     if (!adjacent) wrong += (wrong.empty() ? "" : "; ") + std::string("the ") + circle.colour + " circle joins " +
                             circle.joins[0] + " and " + circle.joins[1] + ", which do not meet on the envelope";
   }
-  evidence = "certified escape thresholds at three frequencies inside each stretch: " + evidence;
+  evidence = "at three frequencies inside each stretch, the mechanism of the escape threshold read from the LPT traced "
+             "along C = 0 just below and above it: " + evidence;
   if (wrong.empty()) return holds(evidence + "; each circle sits where its two mechanisms meet", context.digits);
   return erratum(evidence, wrong, "wrong claim", context.digits);
 }
 
 // Abstract: three mechanisms, two of them maximum mechanisms, set the envelope.
+// The mechanisms are read from the traced LPT at each threshold; the stated
+// set (two maximum mechanisms and a saddle mechanism) is compared with them.
 ClaimResult three_mechanisms(const Claim&, const CheckContext& context) {
   PrecisionScope scope(bits_for_digits(context.digits));
   const WellParameters w = well_parameters();
   long zero = 0, saddle = 0, pi = 0;
   for (int k = 1; k <= 29; ++k) {
-    const Mechanism m = escape_amplitude(rational(k, 10), w).mechanism;
-    ++(m == Mechanism::maximum_zero ? zero : m == Mechanism::saddle ? saddle : pi);
+    const Interval Omega = rational(k, 10);
+    const auto m = traced_escape_mechanism(Omega, escape_amplitude(Omega, w).f, w);
+    if (!m) return erratum("at Omega = " + show(Omega, 3) + " the traced LPT does not start to escape at the threshold",
+                           "", "wrong claim", context.digits);
+    ++(*m == Mechanism::maximum_zero ? zero : *m == Mechanism::saddle ? saddle : pi);
   }
-  const std::string evidence = "at the 29 frequencies Omega = 0.1, 0.2, ..., 2.9 the escape threshold is set by MM0 at " +
+  // The statement: two maximum mechanisms and one saddle mechanism.
+  const long stated_maximum = context.rule == "stated: one maximum mechanism and a saddle mechanism" ? 1 : 2;
+  const long found_maximum = (zero > 0) + (pi > 0);
+  const std::string evidence = "at the 29 frequencies Omega = 0.1, 0.2, ..., 2.9 the mechanism of the escape threshold, "
+                               "read from the LPT traced along C = 0 just below and above it, is MM0 at " +
                                std::to_string(zero) + ", SM at " + std::to_string(saddle) + ", MMpi at " +
-                               std::to_string(pi) + ": three distinct mechanisms, two of them maximum mechanisms";
-  if (zero > 0 && saddle > 0 && pi > 0) return holds(evidence, context.digits);
+                               std::to_string(pi) + ": " + std::to_string(found_maximum) +
+                               " maximum mechanism(s) and " + (saddle > 0 ? "a" : "no") + " saddle mechanism";
+  if (found_maximum == stated_maximum && saddle > 0) return holds(evidence, context.digits);
   return erratum(evidence, "", "wrong claim", context.digits);
 }
 
@@ -167,15 +185,25 @@ ClaimResult envelope_corner(const Claim&, const CheckContext& context) {
                context.digits);
 }
 
-// Sec. 5.3: the dip lies to the right of Omega = 1.
-ClaimResult dip_right_of_unity(const Claim&, const CheckContext& context) {
+// Sec. 5.3: the dip lies to the right of Omega = 1 (the record's Omega), and
+// hardening puts it there: the free frequency omega(xi) = (pi/K) xi^(1/4) of
+// Eq. (13) grows with the energy, from 1 at xi = (K/pi)^4 to pi/K at the edge,
+// and the dip Omega* lies between.
+ClaimResult dip_right_of_unity(const Claim& c, const CheckContext& context) {
   PrecisionScope scope(bits_for_digits(context.digits));
   const Interval star = constant_value(Constant::Omega_star);
-  if (certified_compare(star, Interval(1), "Omega* against 1") <= 0)
-    return erratum("Omega* <= 1", "", "wrong claim", context.digits);
-  return holds("certified Omega* = " + show(star, 10) + " > 1, the frequency the isolated-resonance analysis is built "
-               "around (Omega ~ 1); that hardening causes the shift is an interpretation, not computed",
-               context.digits);
+  const Interval reference = decimal_interval(c, c.Omega);
+  const Interval omega_edge = constant_value(Constant::omega_coef);  // omega(1)
+  const bool right = certified_compare(star, reference, "Omega* against the reference frequency") > 0;
+  const bool hardening = certified_compare(star, omega_edge, "Omega* against omega(1)") < 0;
+  const std::string evidence = "certified Omega* = " + show(star, 10) + (right ? " > " : " <= ") + c.Omega +
+                               "; the free frequency omega(xi) rises with the energy to omega(1) = pi/K = " +
+                               show(omega_edge, 8) + (hardening ? " > Omega*" : " <= Omega*");
+  if (right && hardening)
+    return holds(evidence + ": the dip lies among the frequencies of the orbits the particle passes on its way to the "
+                            "edge, right of 1 because they are higher than 1 (hardening)",
+                 context.digits);
+  return erratum(evidence, "", "wrong claim", context.digits);
 }
 
 }  // namespace
@@ -188,6 +216,8 @@ void add_envelope_checks(CheckTable& table) {
   table["envelope_max_formula"] = envelope_max_formula;
   table["envelope_minimum"] = envelope_minimum;
   table["response_branches"] = response_branches;
+  rule_perturbations()["response_branches"] = {"jump frequency moved by +0.05"};
+  rule_perturbations()["three_mechanisms"] = {"stated: one maximum mechanism and a saddle mechanism"};
 }
 
 }  // namespace qwell::verify

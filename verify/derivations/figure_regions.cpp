@@ -7,6 +7,7 @@
 #include <cstdio>
 
 #include "check_support.hpp"
+#include "independent_routes.hpp"
 #include "qwell/model/constants.hpp"
 #include "qwell/model/envelope.hpp"
 #include "qwell/model/maximal_energy.hpp"
@@ -53,52 +54,47 @@ ClaimResult region_statement(const Claim& c, const CheckContext& context) {
                        std::to_string(in_region) + " points of the " + c.region + " basin",
                    std::string("the escape basin (above the envelope) has xi_tilde = 1, the safe basin xi_tilde < 1"),
                    "wrong claim", context.digits);
+  // Contradictory sentences are judged symmetrically: any other record (before
+  // or after this one) giving the same colour to the other, disjoint, region.
   for (const Claim& other : claims()) {
-    if (other.id == c.id) break;  // earlier records only
+    if (other.id == c.id) continue;
     if (other.kind != "region" || other.figure != c.figure || other.colour != c.colour || other.region == c.region) continue;
-    return erratum(other.section + " (" + other.id + ") gives the " + c.colour + " of " + c.figure + " to the " +
-                       other.region + " region; " + grid + ", disjoint, with " + energy_text + " throughout the " +
-                       c.region + " basin, so one colour cannot mark both (the text contradicts itself; which colour "
-                       "the figure shows cannot be read from the text)",
-                   "the " + c.region + " basin (" + energy_text + ") is the complement of the " + c.colour + " " +
-                       other.region + " region of " + other.figure + " as " + other.section + " describes it",
-                   "wrong claim", context.digits);
+    return undecided(other.section + " (" + other.id + ") gives the " + c.colour + " of " + c.figure + " to the " +
+                         other.region + " region; " + grid + ", disjoint, with " + energy_text + " throughout the " +
+                         c.region + " basin, so one colour cannot mark both: the text contradicts itself, and which "
+                         "sentence is right cannot be read from the text; the figure's colour map would decide it",
+                     context.digits);
   }
   return holds(grid + "; " + energy_text + " at every point of the " + c.region + " basin, as the text gives for the " +
                    c.colour + " region",
                context.digits);
 }
 
-std::string fmt_ratio(double x) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.2f", x);
-  return buffer;
-}
 
-// Fig. 8: f_s(Omega) divides the plane into the MM0 and MMpi regions, with
-// a jump of xi_tilde across it.
+// Fig. 8: f_s(Omega) divides the plane into the MM0 and MMpi regions. The
+// line the LPT turns on is read from its traced level set (certified root
+// isolation of cos nu = +-1 along C = 0), not from the model's f < f_s rule;
+// the curve under test is f_s, or a moved one (rule perturbations).
 ClaimResult mechanism_boundary(const Claim&, const CheckContext& context) {
   PrecisionScope scope(bits_for_digits(context.digits));
   const WellParameters w = well_parameters();
-  double smallest = 0, largest = 0;
+  const Interval moved = context.rule == "dividing curve 1.01 f_s"   ? rational(101, 100)
+                         : context.rule == "dividing curve 0.99 f_s" ? rational(99, 100)
+                                                                       : Interval(1);
+  const bool swapped = context.rule == "MMpi above the curve, MM0 below";
   for (int k = 1; k <= 8; ++k) {
     const Interval Omega = rational(k, 5);  // 0.2 ... 1.6
-    const Interval f_s = critical_amplitude_saddle(Omega, w.beta, w.alpha);
-    const MaximalEnergy above = maximal_transient_energy(Omega, f_s * rational(1001, 1000), w);
-    const MaximalEnergy below = maximal_transient_energy(Omega, f_s * rational(999, 1000), w);
-    if (above.mechanism != Mechanism::maximum_zero || below.mechanism != Mechanism::maximum_pi)
-      return erratum("at Omega = " + show(Omega, 3) + " the mechanisms across f_s are " + mechanism_name(below.mechanism) +
-                         " / " + mechanism_name(above.mechanism),
+    const Interval curve = critical_amplitude_saddle(Omega, w.beta, w.alpha) * moved;
+    const LptTurn above = lpt_first_turn(Omega, curve * rational(1001, 1000), w);
+    const LptTurn below = lpt_first_turn(Omega, curve * rational(999, 1000), w);
+    if (above.at_zero == swapped || below.at_zero != swapped)
+      return erratum("at Omega = " + show(Omega, 3) + " the traced LPT turns on nu = " + (below.at_zero ? "0" : "pi") +
+                         " at 0.999 and on nu = " + (above.at_zero ? "0" : "pi") + " at 1.001 times the curve",
                      "", "wrong claim", context.digits);
-    // For display only: the ratio is the same wherever both ends are inside
-    // the well (Eq. (28) scales with beta Omega), so it is not compared.
-    const double ratio = to_double(above.xi / below.xi);
-    smallest = k == 1 ? ratio : std::min(smallest, ratio);
-    largest = k == 1 ? ratio : std::max(largest, ratio);
   }
-  return holds("at Omega = 0.2, 0.4, ..., 1.6 the certified xi_tilde is on the MM0 branch at 1.001 f_s(Omega) and on "
-               "the MMpi branch at 0.999 f_s(Omega), xi_tilde jumping across f_s by a factor between " +
-                   fmt_ratio(smallest) + " and " + fmt_ratio(largest) + ": f_s is the dividing curve",
+  return holds("at Omega = 0.2, 0.4, ..., 1.6 the LPT traced along C = 0 (certified isolation of the first s where "
+               "cos nu = +-1) turns on nu = 0 (MM0) at 1.001 f_s(Omega) and on nu = pi (MMpi) at 0.999 f_s(Omega): "
+               "f_s is the dividing curve",
                context.digits);
 }
 
@@ -127,7 +123,8 @@ ClaimResult isoline_minimum_shift(const Claim&, const CheckContext& context) {
                    " = 0 for every xi, so the corner of the iso-energy line xi (descending f_m0 to its left, the "
                    "increasing f_s to its right) is at Omega_min(xi) = xi^(1/4)/(t beta), t = " + show(tt, 10) +
                    ": it moves right as xi grows; at xi = 1 it is 1/(t beta) = " + show(at_one, 10) +
-                   ", agreeing with the certified Omega* to " + std::to_string(agree) + " digits",
+                   ", agreeing with the certified Omega* to " +
+                   asserted_agreement(agree, context.digits - 2, "1/(t beta) and Omega*"),
                context.digits);
 }
 
@@ -157,6 +154,8 @@ ClaimResult escape_level_line(const Claim&, const CheckContext& context) {
 void add_figure_region_checks(CheckTable& table) {
   table["kind:region"] = region_statement;
   table["mechanism_boundary"] = mechanism_boundary;
+  rule_perturbations()["mechanism_boundary"] = {"dividing curve 1.01 f_s", "dividing curve 0.99 f_s",
+                                                "MMpi above the curve, MM0 below"};
   table["isoline_minimum_shift"] = isoline_minimum_shift;
   table["escape_level_line"] = escape_level_line;
 }

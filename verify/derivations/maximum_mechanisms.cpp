@@ -2,6 +2,9 @@
 #include <ginac/ginac.h>
 
 #include "check_support.hpp"
+#include "independent_routes.hpp"
+#include "qwell/model/constants.hpp"
+#include "qwell/model/envelope.hpp"
 #include "qwell/model/maximal_energy.hpp"
 #include "qwell/model/mechanisms.hpp"
 #include "qwell/model/well_parameters.hpp"
@@ -119,16 +122,53 @@ ClaimResult maximal_energy_roots(const Claim& c, const CheckContext& context) {
                context.digits);
 }
 
-ClaimResult mmpi_region(const Claim&, const CheckContext&) {
-  Symbols y;
-  realsymbol x("x");  // x = beta Omega
-  const ex difference = 8 * pow(x, 3) / (27 * y.alpha) + 2 / y.alpha * (1 - x);  // f_s - f_mpi
-  const ex factored = factor(normal(difference * 27 * y.alpha / 2));
-  if (!symbolically_zero(factored - pow(2 * x - 3, 2) * (x + 3)))
-    return erratum("GiNaC: (27 alpha/2)(f_s - f_mpi) = " + to_string(factored), "", "wrong claim");
-  return holds("GiNaC: (27 alpha/2)(f_s - f_mpi) = (2 beta Omega - 3)^2 (beta Omega + 3) >= 0, zero only at "
-               "Omega_hat: MMpi escape (f = f_mpi < f_s) needs the MMpi root to reach xi = 1, which lies below the "
-               "saddle only when the saddle is outside the well, Omega > Omega_hat");
+// Sec. 4.2: for f > f_s the LPT reaches xi_tilde at nu = 0 "without passing
+// through the saddle point at nu = pi". Traced: it turns on nu = 0, and the
+// saddle (nu = pi, xi_s of Eq. (20)) is not on its level, C(pi, xi_s) > 0.
+ClaimResult lpt_avoids_saddle(const Claim&, const CheckContext& context) {
+  PrecisionScope scope(bits_for_digits(context.digits));
+  const WellParameters w = well_parameters();
+  const Interval factor_of = context.rule == "amplitudes below f_s (0.99 f_s)" ? rational(99, 100) : Interval(1);
+  long n = 0;
+  for (const auto& [p, q] : std::vector<std::pair<long, long>>{{6, 10}, {1, 1}, {14, 10}, {18, 10}})
+    for (const auto& [a, b] : std::vector<std::pair<long, long>>{{101, 100}, {3, 2}, {3, 1}}) {
+      const Interval Omega = rational(p, q);
+      const Interval f = critical_amplitude_saddle(Omega, w.beta, w.alpha) * rational(a, b) * factor_of;
+      const Interval s_c = 2 * w.beta * Omega / 3;
+      const Interval C_at_saddle = s_c * s_c * s_c * s_c + f / 2 * w.alpha * s_c - Omega * w.beta * s_c * s_c * s_c;
+      const LptTurn turn = lpt_first_turn(Omega, f, w);
+      if (!turn.at_zero || certified_compare(C_at_saddle, Interval(0), "C at the saddle") <= 0)
+        return erratum("at Omega = " + show(Omega, 3) + ", f = " + show(f, 6) + " the traced LPT turns on nu = " +
+                           (turn.at_zero ? "0" : "pi") + " and C(pi, xi_s) = " + show(C_at_saddle, 4),
+                       "", "wrong claim", context.digits);
+      ++n;
+    }
+  return holds("at " + std::to_string(n) + " points (Omega = 0.6, 1, 1.4, 1.8; f = 1.01, 1.5, 3 f_s(Omega)) the LPT "
+               "traced along C = 0 turns on nu = 0, and C(pi, xi_s) > 0 there: the saddle is not on the LPT's level, "
+               "so the LPT reaches its maximum without passing it",
+               context.digits);
+}
+
+// Sec. 5.2: the MMpi sets the escape threshold exactly beyond Omega_hat. The
+// mechanism at each threshold is read from the traced LPT on both sides of it;
+// the cutoff under test is Omega_hat (or a moved one, rule perturbations).
+ClaimResult mmpi_region(const Claim&, const CheckContext& context) {
+  PrecisionScope scope(bits_for_digits(context.digits));
+  const WellParameters w = well_parameters();
+  const Interval Omega_hat = context.rule == "cutoff moved to 1.7" ? rational(17, 10) : constant_value(Constant::Omega_hat);
+  std::string seen, wrong;
+  for (const auto& [p, q] : std::vector<std::pair<long, long>>{{3, 2}, {18, 10}, {19, 10}, {192, 100}, {22, 10}, {25, 10}}) {
+    const Interval Omega = rational(p, q);
+    const auto m = traced_escape_mechanism(Omega, escape_amplitude(Omega, w).f, w);
+    if (!m) throw std::runtime_error("the escape threshold at Omega = " + show(Omega, 4) + " is not where the traced LPT escapes");
+    const bool beyond = certified_compare(Omega, Omega_hat, "Omega against the cutoff") > 0;
+    seen += (seen.empty() ? "" : ", ") + show(Omega, 4) + ": " + mechanism_name(*m);
+    if ((*m == Mechanism::maximum_pi) != beyond) wrong += (wrong.empty() ? "" : "; ") + show(Omega, 4);
+  }
+  const std::string evidence = "the mechanism of the escape threshold read from the LPT traced along C = 0 just below "
+                               "and above it, at Omega = " + seen + "; the cutoff Omega_hat = " + show(Omega_hat, 8);
+  if (wrong.empty()) return holds(evidence + ": MMpi exactly beyond it", context.digits);
+  return erratum(evidence + "; not MMpi exactly beyond the cutoff at " + wrong, "", "wrong claim", context.digits);
 }
 
 }  // namespace
@@ -143,6 +183,9 @@ void add_maximum_mechanism_checks(CheckTable& table) {
   table["fig7_below_saddle"] = fig7_below_saddle;
   table["maximal_energy_roots"] = maximal_energy_roots;
   table["mmpi_region"] = mmpi_region;
+  table["lpt_avoids_saddle"] = lpt_avoids_saddle;
+  rule_perturbations()["lpt_avoids_saddle"] = {"amplitudes below f_s (0.99 f_s)"};
+  rule_perturbations()["mmpi_region"] = {"cutoff moved to 1.7"};
 }
 
 }  // namespace qwell::verify

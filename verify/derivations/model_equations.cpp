@@ -32,7 +32,9 @@ ClaimResult eom_from_hamiltonian(const Claim&, const CheckContext&) {
   return erratum("GiNaC: the Hamiltonian (4) gives q'' + 4q^3 = -dH/dq + 4q^3 = " + to_string(forcing) +
                      ", not f cos(Omega tau); at tau = 0 they differ by f",
                  fixed ? "Eq. (2) follows from H = p^2/2 + q^4 - f q cos(Omega tau); with sin, the forcing is "
-                         "f sin(Omega tau) (a time shift of pi/(2 Omega), immaterial for the escape thresholds)"
+                         "f sin(Omega tau): the same forcing shifted in time by pi/(2 Omega), so from rest a different "
+                         "initial phase and a different trajectory; escape from rest at given (Omega, f) may differ "
+                         "between the two (compare qwell escape --phase cos and --phase sin)"
                        : "", "typo");
 }
 
@@ -124,13 +126,15 @@ ClaimResult energy_of_action(const Claim&, const CheckContext&) {
   return holds("GiNaC: inverting Eq. (12), H0 = E = (I/beta)^(4/3) depends on I alone, so H = H0(I) - f q sin(Omega tau)");
 }
 
-ClaimResult angle_frequency(const Claim&, const CheckContext&) {
+// Eq. (8): theta' = dH0/dI, against the printed omega(xi) of Eq. (13) (the
+// record's closed form), with beta written out as 4K/(3 pi) (Eq. (12)).
+ClaimResult angle_frequency(const Claim& c, const CheckContext&) {
   Symbols y;
   // With E = s^4: I = beta s^3 and H0 = s^4, so dH0/dI = (dH0/ds)/(dI/ds).
-  const ex dH0_dI = diff(y.xi(), y.s) / diff(y.J(), y.s);
-  if (!symbolically_zero(dH0_dI - 4 * y.s / (3 * y.beta)))
-    return erratum("GiNaC: dH0/dI = " + to_string(dH0_dI), "", "wrong claim");
-  return holds("GiNaC: theta' = dH0/dI = 4 xi^(1/4)/(3 beta) = omega(xi) of Eq. (13), the frequency of the free orbit");
+  const ex dH0_dI = normal((diff(y.xi(), y.s) / diff(y.J(), y.s)).subs(y.beta == 4 * y.K / (3 * Pi)));
+  return compare_closed_form(c, y, dH0_dI,
+                             "GiNaC: theta' = dH0/dI = (d xi/ds)/(d(beta s^3)/ds) = 4 xi^(1/4)/(3 beta) = (pi/K) "
+                             "xi^(1/4) with beta = 4K/(3 pi): the printed omega(xi) of Eq. (13), the free orbit's frequency");
 }
 
 // Eq. (9) from the corrected Eq. (7) for a two-term orbit q = u(I) e^{i theta}

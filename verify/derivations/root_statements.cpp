@@ -3,6 +3,7 @@
 #include <ginac/ginac.h>
 
 #include "check_support.hpp"
+#include "independent_routes.hpp"
 #include "qwell/model/constants.hpp"
 #include "qwell/model/envelope.hpp"
 #include "qwell/model/maximal_energy.hpp"
@@ -17,15 +18,13 @@ using namespace GiNaC;
 
 namespace {
 
-// Eq. (28) in s = xi^(1/4): p(s) = s^3 - beta Omega s^2 + sign (alpha/2) f.
-// p decreases on (0, 2 beta Omega / 3) and increases after, with p(0) =
-// sign alpha f / 2; so with the minus sign there is exactly one positive root,
-// and with the plus sign two (p(2 beta Omega/3) < 0) or none (> 0).
+// Eq. (28) in s = xi^(1/4): p(s) = s^3 - beta Omega s^2 + sign (alpha/2) f,
+// its positive roots counted by certified isolation (no sign rule, no
+// discriminant): every root lies below Cauchy's bound 1 + beta Omega + alpha f/2.
 long positive_roots(int sign, const Interval& Omega, const Interval& f, const WellParameters& w) {
-  if (sign < 0) return 1;
-  const Interval s_c = 2 * w.beta * Omega / 3;
-  const Interval p = s_c * s_c * (s_c - w.beta * Omega) + w.alpha * f / 2;
-  return certified_compare(p, Interval(0), "the sign of Eq. (28) at its critical point") < 0 ? 2 : 0;
+  const Interval d = sign * w.alpha * f / 2;
+  return static_cast<long>(
+      isolate_positive_cubic_roots(-w.beta * Omega, d, 1 + w.beta * Omega + w.alpha * f / 2).size());
 }
 
 ClaimResult root_statement(const Claim& c, const CheckContext& context) {
@@ -56,7 +55,7 @@ ClaimResult root_statement(const Claim& c, const CheckContext& context) {
   const std::string equation = std::string("s^3 - beta Omega s^2 ") + (sign > 0 ? "+" : "-") + " (alpha/2) f";
   const std::string what = c.count ? std::to_string(*c.count) + " positive root(s)" : "its " + c.root + " positive root";
   std::string evidence = "GiNaC: " + equation + " (s = xi^(1/4)) has discriminant " + to_string(discriminant) +
-                         "; certified sign at the critical point s = 2 beta Omega/3 on an 8 x 8 grid of Omega in [" +
+                         "; positive roots counted by certified isolation on an 8 x 8 grid of Omega in [" +
                          c.Omega_range[0] + ", " + c.Omega_range[1] + "], f in [" + c.f_range[0] + ", " + c.f_range[1] +
                          "]: " + what + " at " + std::to_string(matches) + " of the " + std::to_string(in_region) +
                          " points with " + c.region;

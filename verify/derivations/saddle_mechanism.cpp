@@ -43,7 +43,7 @@ ClaimResult saddle_energy_check(const Claim& c, const CheckContext& context) {
                              "GiNaC: eliminating f (linear) from (19) leaves a numerator of degree 1 in "
                                  "s = xi^(1/4), whose only root is s = " + to_string(root) +
                                  ", i.e. xi_s = (2 beta/3)^4 Omega^4; at Omega = " + c.Omega + " a certified root of (19) agrees with Eq. (20) to " +
-                                 std::to_string(agree) + " digits",
+                                 asserted_agreement(agree, context.digits - 2, "the root of (19) and Eq. (20)"),
                              context.digits);
 }
 
@@ -104,7 +104,7 @@ ClaimResult saddle_amplitude(const Claim& c, const CheckContext& context) {
   return compare_closed_form(c, y, f_at,
                              "GiNaC: (2/a_1(xi_s))(Omega J(xi_s) - xi_s) = 8 beta^3 Omega^3/(27 alpha) exactly; at "
                              "Omega = " + c.Omega + " the certified root of (19) agrees with Eq. (22) to " +
-                                 std::to_string(agree) + " digits",
+                                 asserted_agreement(agree, context.digits - 2, "the root of (19) and Eq. (22)"),
                              context.digits);
 }
 
@@ -116,13 +116,39 @@ ClaimResult saddle_vanishing_amplitude(const Claim& c, const CheckContext&) {
                              "GiNaC: f_s(3/(2 beta)) = 1/alpha exactly");
 }
 
-ClaimResult saddle_independent_of_energy(const Claim&, const CheckContext&) {
-  System19 sys;
-  const ex f_at = normal(sys.f_solved.subs(sys.y.s == 2 * sys.y.beta * sys.y.Omega / 3));
-  possymbol xi_tilde("xi_tilde");
-  if (f_at.has(xi_tilde) || f_at.has(sys.y.s)) return erratum("f_s depends on the energy level", "", "wrong claim");
-  return holds("GiNaC: f_s = " + to_string(f_at) + " involves Omega, beta and alpha only: system (19) fixes the "
-               "saddle's energy, so no xi_tilde enters");
+// Sec. 4.1: the critical amplitude of the SM does not depend on the level
+// xi_tilde it is the threshold for. Traced: across f_s the LPT's turn jumps
+// from next to the saddle to far above it, so every level strictly between is
+// first reached at f_s itself. Two levels in that gap are tested.
+ClaimResult saddle_independent_of_energy(const Claim&, const CheckContext& context) {
+  PrecisionScope scope(bits_for_digits(context.digits));
+  const WellParameters w = well_parameters();
+  std::string evidence;
+  for (const auto& [p, q] : std::vector<std::pair<long, long>>{{9, 10}, {1, 1}, {11, 10}}) {
+    const Interval Omega = rational(p, q);
+    const Interval f_s = critical_amplitude_saddle(Omega, w.beta, w.alpha);
+    const LptTurn before = lpt_first_turn(Omega, f_s * rational(999999, 1000000), w);
+    const LptTurn after = lpt_first_turn(Omega, f_s * rational(1000001, 1000000), w);
+    const Interval gap = after.s - before.s;
+    Interval s1 = before.s + gap / 4, s2 = before.s + gap * 3 / 4;
+    if (context.rule == "second level above the jump's top") s2 = after.s + rational(1, 20);
+    const bool both = !before.at_zero && certified_compare(before.s, s1, "the turn below f_s against level 1") < 0 &&
+                      certified_compare(after.s, s2, "the turn above f_s against level 2") > 0;
+    const std::string line = "Omega = " + show(Omega, 3) + ": the turn is at xi = " +
+                             show(before.s * before.s * before.s * before.s, 5) + " at (1 - 1e-6) f_s and xi = " +
+                             show(after.s * after.s * after.s * after.s, 5) + " at (1 + 1e-6) f_s, so the levels xi = " +
+                             show(s1 * s1 * s1 * s1, 4) + " and " + show(s2 * s2 * s2 * s2, 4) +
+                             " are both first reached at f_s";
+    if (!both)
+      return erratum("traced along C = 0: " + line.substr(0, line.find(", so")) + ": the level xi = " +
+                         show(s2 * s2 * s2 * s2, 4) + " is not reached at f_s",
+                     "", "wrong claim", context.digits);
+    evidence += (evidence.empty() ? "" : "; ") + line;
+  }
+  return holds("the LPT traced along C = 0 (certified root isolation): " + evidence +
+                   ": the SM's critical amplitude is f_s whatever the level xi_tilde between the saddle and the top "
+                   "of the jump",
+               context.digits);
 }
 
 }  // namespace
@@ -135,6 +161,7 @@ void add_saddle_mechanism_checks(CheckTable& table) {
   table["saddle_amplitude"] = saddle_amplitude;
   table["saddle_vanishing_amplitude"] = saddle_vanishing_amplitude;
   table["saddle_independent_of_energy"] = saddle_independent_of_energy;
+  rule_perturbations()["saddle_independent_of_energy"] = {"second level above the jump's top"};
 }
 
 }  // namespace qwell::verify

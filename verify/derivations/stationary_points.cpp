@@ -5,6 +5,7 @@
 #include <map>
 
 #include "check_support.hpp"
+#include "independent_routes.hpp"
 #include "qwell/model/mechanisms.hpp"
 #include "qwell/model/resonance_manifold.hpp"
 #include "qwell/model/well_parameters.hpp"
@@ -64,7 +65,7 @@ ClaimResult stationary_point_counts(const Claim& c, const CheckContext& context)
   // The certified stationary points inside the well (model layer, typed by
   // the sign of the Hessian determinant), on a grid of the record's range.
   std::map<std::pair<long, long>, long> seen;  // (centres, saddles) -> points
-  long points = 0, mismatches = 0;
+  long points = 0, mismatches = 0, saddle_mismatches = 0;
   const auto Omegas = range_grid(c, c.Omega_range, c.amplitude == "f_s" ? 12 : 8);
   for (const Interval& Omega : Omegas) {
     std::vector<Interval> amplitudes;
@@ -79,6 +80,7 @@ ClaimResult stationary_point_counts(const Claim& c, const CheckContext& context)
       ++seen[{centres, saddles}];
       ++points;
       if ((c.saddles && *c.saddles != saddles) || (c.centres && *c.centres != centres)) ++mismatches;
+      if (c.saddles && *c.saddles != saddles) ++saddle_mismatches;
     }
   }
   std::string observed;
@@ -95,6 +97,18 @@ ClaimResult stationary_point_counts(const Claim& c, const CheckContext& context)
   if (c.centres) stated += std::to_string(*c.centres) + " centre(s)";
   if (c.saddles) stated += std::string(stated.empty() ? "" : ", ") + std::to_string(*c.saddles) + " saddle(s)";
   if (mismatches == 0) return holds(evidence, context.digits);
+  // "The single stationary point" of system (19): its solution, the point the
+  // LPT passes, is unique (a certified root of (19), independent_routes); only
+  // the centre off the LPT is left out. Wording, not a wrong claim.
+  if (at_pi && c.amplitude == "f_s" && saddle_mismatches == 0 && c.saddles == 1) {
+    const auto [xi_s, f_s] = saddle_by_root_of_system19(Interval(1), w);
+    return wording("the text states " + stated + " on nu = " + c.line + "; " + evidence +
+                       "; system (19) has the unique certified solution xi_s = " + show(xi_s, 8) + ", f_s = " +
+                       show(f_s, 8) + " at Omega = 1: the saddle the LPT passes is single, the centre is off the LPT",
+                   "at f = f_s(Omega) the single stationary point of the RM on nu = pi that the LPT passes (the "
+                   "solution of system (19)) is a saddle; nu = pi also carries a centre at xi = ((1 + sqrt33)/16)^4 xi_s",
+                   "wording", context.digits);
+  }
   return erratum("the text states " + stated + " on nu = " + c.line + "; " + evidence,
                  "on nu = " + c.line + (c.amplitude == "f_s" ? " at f = f_s(Omega)" : "") + " the RM has " + observed +
                      " of the " + std::to_string(points) + " parameter points" +
