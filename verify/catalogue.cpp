@@ -46,7 +46,8 @@ const std::map<std::string, std::vector<Field>>& kinds() {
         {"Omega", Type::decimal, false},
         {"f", Type::decimal, false},
         {"amplitudes", Type::decimals, false}}},
-      {"constant", {{"constant", Type::text, true}, {"paper_route", Type::text, false}}},
+      {"constant",
+       {{"constant", Type::text, true}, {"paper_route", Type::text, false}, {"reduces_to_paper", Type::texts, false}}},
       {"printed", {{"quantity", Type::text, true}, {"printed", Type::decimal, true}}},
       {"parameter_set",
        {{"Omega", Type::decimal, true},
@@ -203,6 +204,7 @@ Claim validated(const json& j, std::size_t index) {
   c.amplitudes = texts(j, "amplitudes");
   c.constant = text(j, "constant");
   c.paper_route = text(j, "paper_route");
+  c.reduces_to_paper = texts(j, "reduces_to_paper");
   c.quantity = text(j, "quantity");
   c.printed = text(j, "printed");
   c.Omega = text(j, "Omega");

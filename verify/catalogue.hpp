@@ -46,6 +46,7 @@ struct Claim {
 
   std::string constant;     // constant: its name in the constants catalogue
   std::string paper_route;  // constant: the route that is the paper's own formula
+  std::vector<std::string> reduces_to_paper;  // constant: routes that are the paper's formula through the engine's identities
   std::string quantity;     // printed: the qwell eval expression the number claims
   std::string printed;      // printed: the decimal exactly as printed
   std::string Omega, f;     // parameter_set / simulation / derivation: exact decimals as printed

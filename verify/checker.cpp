@@ -86,17 +86,14 @@ ClaimResult printed_claim(const Claim& c, const CheckContext& context) {
   return r;
 }
 
-// A route is independent of the paper's formula when it does not evaluate a
-// closed form of the constants engine: an estimate (its own quadrature,
-// integrator or library) or a certified root of the constant's defining
-// equation. Computed from the route's kind and what it computes; the other
-// certified routes evaluate closed forms that may reduce to the paper's
-// through identities the engine uses (4 sqrt2 K(i)/(3 pi) is beta_from_k of
-// sqrt2 K(i) = K(1/sqrt2); 4/(3 beta) = pi/K), so they decide nothing here.
-bool independent_of_paper(const RouteSpec& r, const std::string& paper_route) {
-  if (r.id == paper_route) return false;
-  if (paper_route.empty()) return true;
-  return r.kind == RouteKind::estimate || r.formula.rfind("certified root", 0) == 0;
+// A route is independent of the paper's formula unless the record names it
+// among the routes that reduce to it through identities the engine's code
+// uses (`reduces_to_paper`: 4 sqrt2 K(i)/(3 pi) is beta_from_k of sqrt2 K(i)
+// = K(1/sqrt2); 4/(3 beta) = pi/K); those agree by construction and decide
+// nothing.
+bool independent_of_paper(const RouteSpec& r, const Claim& c) {
+  if (r.id == c.paper_route) return false;
+  return std::find(c.reduces_to_paper.begin(), c.reduces_to_paper.end(), r.id) == c.reduces_to_paper.end();
 }
 
 ClaimResult constant_claim(const Claim& c, const CheckContext& context) {
@@ -104,6 +101,9 @@ ClaimResult constant_claim(const Claim& c, const CheckContext& context) {
   if (!spec) throw std::runtime_error("unknown constant " + c.constant);
   ConstantEngine& engine = shared_engine(context.digits);
   ConstantReport report = engine.evaluate(*spec);
+  for (const std::string& id : c.reduces_to_paper)
+    if (std::none_of(spec->routes.begin(), spec->routes.end(), [&](const RouteSpec& r) { return r.id == id; }))
+      throw std::runtime_error("record " + c.id + ": " + c.constant + " has no route '" + id + "'");
   if (!c.paper_route.empty() &&
       std::none_of(spec->routes.begin(), spec->routes.end(), [&](const RouteSpec& r) { return r.id == c.paper_route; }))
     throw std::runtime_error("record " + c.id + ": " + c.constant + " has no route '" + c.paper_route + "'");
@@ -117,7 +117,7 @@ ClaimResult constant_claim(const Claim& c, const CheckContext& context) {
   for (const auto& r : report.routes) {
     if (!r.ran) continue;
     const bool paper = r.spec->id == c.paper_route;
-    const bool independent = !paper && r.spec->id != compared && independent_of_paper(*r.spec, c.paper_route);
+    const bool independent = !paper && r.spec->id != compared && independent_of_paper(*r.spec, c);
     const bool estimate = r.spec->kind == RouteKind::estimate;
     const long tolerance = estimate ? std::min(context.digits, r.spec->estimate_digits) - 3 : context.digits - 2;
     const long agree = shifted && r.spec->id != compared ? std::min(r.digits, kShiftDigits) : r.digits;

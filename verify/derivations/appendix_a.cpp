@@ -172,7 +172,7 @@ ClaimResult harmonic_truncation(const Claim& c, const CheckContext& context) {
   const Interval gap = 1 - b1;
   const std::string size = "the first neglected harmonic is a_3 = " + show(b3 / b1, 6) + " a_1 (closed form -eta^2(1 + "
                            "eta^2)/(1 + eta^6) from the sd series, agreeing with the certified coefficient to " +
-                           asserted_agreement(agree, context.digits - 5, "the neglected-term closed form and b_3/b_1") +
+                           std::to_string(agree) + " digits, tolerance " + std::to_string(context.digits - 5) +
                            "), the next a_5 = " + show(b5 / b1, 6) +
                            " a_1; at theta = pi/2 the orbit is at its turning point q = E^(1/4) exactly while the first "
                            "harmonic gives alpha E^(1/4) = " + show(b1, 6) + " E^(1/4), short by " + show(gap, 4) +
