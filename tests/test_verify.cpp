@@ -228,11 +228,12 @@ TEST(ProseChecks, CitationsAreRederivedFromExactlyTheCitedEquations) {
   EXPECT_EQ(eq25.verdict, Verdict::erratum) << eq25.evidence;
   EXPECT_NE(eq25.evidence.find("only after the correction of eq24-mm0-conditions"), std::string::npos) << eq25.evidence;
   EXPECT_EQ(claim("sec42-eq25-citation").same_as, "eq24-mm0-conditions");
-  // Eq. (27) comes from Eq. (26).
+  // Eq. (27) comes from the first line of Eq. (26), not from Eq. (24).
   Claim eq27 = claim("sec43-eq27-citation");
   EXPECT_EQ(verdict_of(eq27), Verdict::erratum);
   eq27.cites = {"eq26-mmpi-conditions"};
-  EXPECT_EQ(verdict_of(eq27), Verdict::holds);
+  const ClaimResult from26 = check_claim(eq27, kContext);
+  EXPECT_NE(from26.evidence.find("only after the correction of eq26-mmpi-conditions"), std::string::npos) << from26.evidence;
   Claim signs = claim("eq28-inversion-citation");
   EXPECT_EQ(verdict_of(signs), Verdict::holds);
   signs.signs = {"+", "-"};
