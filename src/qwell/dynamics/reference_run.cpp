@@ -52,12 +52,15 @@ struct PrecisionRun {
   Trajectory<Real> trajectory;
 };
 
-PrecisionRun run_at(const EscapeProblem& problem, long digits, bool variational) {
+// variational: the lower run of a pair (with its first variation); fixed_point:
+// the higher run, by the scaled fixed-point series (IntegrationOptions).
+PrecisionRun run_at(const EscapeProblem& problem, long digits, bool variational, bool fixed_point = false) {
   PrecisionScope scope(bits_for_digits(digits));
   const Forcing<Real> forcing = forcing_at_precision(problem);
   IntegrationOptions options;
   options.digits = digits;
   options.variational = variational;
+  options.scaled_fixed_point = fixed_point;
   options.energy_checkpoint = problem.first_beat_end;
   PrecisionRun r;
   r.digits = digits;
@@ -139,7 +142,11 @@ EscapeResult reference_escape(const EscapeProblem& problem, const ReferenceOptio
         r.first_beat_max_energy = lower.trajectory.max_energy_to_checkpoint.convert_to<double>();
       return r;
     }
-    PrecisionRun higher = run_at(problem, higher_digits, false);
+    // The higher run's last bits lie below every digit the pair prints (its
+    // error is ~10^-P of the lower run's), so it takes the faster arithmetic;
+    // a lower run keeps MPFR's, whose rounding the committed agreements and
+    // agreeing digits record.
+    PrecisionRun higher = run_at(problem, higher_digits, false, true);
     const Comparison c = compare(lower, higher);
     if (c.same_verdict && c.largest <= options.tolerance) {
       EscapeResult r = from_run(higher, Integrator::reference);
@@ -155,7 +162,9 @@ EscapeResult reference_escape(const EscapeProblem& problem, const ReferenceOptio
         r.first_beat_max_energy = higher.trajectory.max_energy_to_checkpoint.convert_to<double>();
       return r;
     }
-    lower = std::move(higher);
+    // Not converged: the higher run becomes the lower of the next pair, by
+    // MPFR as before (a rerun, only on this rare path).
+    lower = run_at(problem, higher_digits, false);
   }
 }
 

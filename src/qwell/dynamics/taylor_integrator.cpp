@@ -1,5 +1,7 @@
 #include "qwell/dynamics/taylor_integrator.hpp"
 
+#include "qwell/precision/scaled_fixed_point.hpp"
+
 #include <boost/math/constants/constants.hpp>
 #include <boost/math/tools/roots.hpp>
 
@@ -7,6 +9,8 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <memory>
+#include <type_traits>
 #include <utility>
 
 namespace qwell {
@@ -36,6 +40,127 @@ S bracketed_root(const std::vector<S>& c, const S& target, const S& lo, const S&
   return boost::math::tools::newton_raphson_iterate(fn, guess, lo, hi, root_bits(lo), iterations);
 }
 
+// The first variation (u, v)' = (v, -12 q^2 u), Eq. (2) linearised, in double
+// precision beside a trajectory computed at a higher precision: q^2's
+// coefficients are rounded to double and the two columns' recurrences run
+// there. The variation only measures the run's sensitivity (the growth that
+// sets the next run's digits, printed to one decimal); it never feeds back
+// into q and p, so computing it in double leaves every bit of the trajectory
+// as it was, at a fraction of the cost of two more Cauchy products at the
+// trajectory's precision.
+struct DoubleVariation {
+  std::vector<double> square;
+  std::array<std::vector<double>, 2> u, v;
+  std::array<double, 4> state{1, 0, 0, 1};  // by columns (u0, v0, u1, v1)
+
+  void resize(int order) {
+    const auto size = static_cast<std::size_t>(order + 1);
+    square.assign(size, 0);
+    for (int c = 0; c < 2; ++c) {
+      u[c].assign(size, 0);
+      v[c].assign(size, 0);
+    }
+  }
+  template <class S>
+  void compute(const TaylorSeries<S>& series) {
+    const int order = series.order;
+    for (int k = 0; k < order; ++k) square[static_cast<std::size_t>(k)] = as_double(series.square[static_cast<std::size_t>(k)]);
+    for (int c = 0; c < 2; ++c) {
+      auto& uc = u[static_cast<std::size_t>(c)];
+      auto& vc = v[static_cast<std::size_t>(c)];
+      uc[0] = state[static_cast<std::size_t>(2 * c)];
+      vc[0] = state[static_cast<std::size_t>(2 * c + 1)];
+      for (int k = 0; k < order; ++k) {
+        double acc = 0;
+        for (int i = 0; i <= k; ++i) acc += square[static_cast<std::size_t>(i)] * uc[static_cast<std::size_t>(k - i)];
+        uc[static_cast<std::size_t>(k + 1)] = vc[static_cast<std::size_t>(k)] / (k + 1);
+        vc[static_cast<std::size_t>(k + 1)] = -12 * acc / (k + 1);
+      }
+    }
+  }
+  void advance(double s) {
+    for (int c = 0; c < 2; ++c) {
+      state[static_cast<std::size_t>(2 * c)] = evaluate_polynomial(u[static_cast<std::size_t>(c)], s);
+      state[static_cast<std::size_t>(2 * c + 1)] = evaluate_polynomial(v[static_cast<std::size_t>(c)], s);
+    }
+  }
+};
+
+// Eq. (2)'s recurrences on the scaled series Q_k = q_k lambda^k, P_k = p_k lambda^k
+// (lambda = 2^-sigma, a power of two below the radius of convergence), in
+// fixed point (ScaledFixedPoint): every Cauchy sum exact, one rounding per
+// coefficient, absolute error ~2^(-64 L) with 64 L >= the run's bits + 40.
+//   S_k = sum Q_i Q_(k-i),  C_k = sum S_i Q_(k-i),
+//   Q_(k+1) = lambda P_k / (k+1),  P_(k+1) = lambda (F_k lambda^k - 4 C_k) / (k+1).
+// The unscaled coefficients q_k = Q_k 2^(sigma k) are then rounded to the
+// run's precision. A coefficient's error contributes at most 2^(-64 L) (h /
+// lambda)^k to the step's value, so the step must stay below lambda: the
+// caller checks h <= lambda, and compute() reports an overflow (lambda above
+// the radius); either way the caller recomputes the step by MPFR.
+struct FixedPointSeries {
+  ScaledFixedPoint x;  // Q_0..Q_N, P_0..P_N, S_0..S_(N-1), F (the forcing term)
+  int order = 0;
+  mpfr_t scratch, value;
+  mpz_t integer;
+
+  FixedPointSeries(int n, mpfr_prec_t bits) : order(n) {
+    x.resize(3 * n + 3, static_cast<int>((bits + 40 + 63) / 64));
+    mpfr_init2(scratch, bits);
+    mpfr_init2(value, bits);
+    mpz_init2(integer, static_cast<mp_bitcnt_t>(bits + 256));
+  }
+  ~FixedPointSeries() {
+    mpfr_clear(scratch);
+    mpfr_clear(value);
+    mpz_clear(integer);
+  }
+  FixedPointSeries(const FixedPointSeries&) = delete;
+  FixedPointSeries& operator=(const FixedPointSeries&) = delete;
+
+  int Q(int k) const { return k; }
+  int P(int k) const { return order + 1 + k; }
+  int S(int k) const { return 2 * order + 2 + k; }
+  int F() const { return 3 * order + 2; }
+
+  bool compute(TaylorSeries<Real>& series, const Forcing<Real>& forcing, const Real& theta0, const Real& q0,
+               const Real& p0, unsigned sigma) {
+    using std::cos;
+    using std::sin;
+    if (!x.set(Q(0), q0.backend().data(), 0, scratch, integer)) return false;
+    if (!x.set(P(0), p0.backend().data(), 0, scratch, integer)) return false;
+    const Real c0 = cos(theta0), s0 = sin(theta0);
+    const std::array<Real, 4> cycle = forcing.phase == ForcingPhase::cosine ? std::array<Real, 4>{c0, -s0, -c0, s0}
+                                                                            : std::array<Real, 4>{s0, c0, -s0, -c0};
+    Real amplitude = forcing.f;  // f Omega^k / k!
+    for (int k = 0; k < order; ++k) {
+      const auto divisor = static_cast<mp_limb_t>(k + 1);
+      x.clear_sum();  // S_k, by the symmetry of the sum
+      for (int i = 0; 2 * i < k; ++i) x.add_product(Q(i), Q(k - i));
+      x.shift_sum(1);
+      if (k % 2 == 0) x.add_square(Q(k / 2));
+      if (!x.store_sum(S(k))) return false;
+      mpfr_mul(value, amplitude.backend().data(), cycle[static_cast<std::size_t>(k % 4)].backend().data(), MPFR_RNDN);
+      if (!x.set(F(), value, -static_cast<long>(sigma) * k, scratch, integer)) return false;
+      x.clear_sum();  // P_(k+1) from the exact C_k
+      for (int i = 0; i <= k; ++i) x.add_product(S(i), Q(k - i));
+      x.shift_sum(2);
+      x.negate_sum();
+      x.add_value(F());
+      if (!x.store_sum(P(k + 1), sigma, divisor)) return false;
+      x.clear_sum();
+      x.add_value(P(k));
+      if (!x.store_sum(Q(k + 1), sigma, divisor)) return false;
+      mpfr_mul(amplitude.backend().data(), amplitude.backend().data(), forcing.Omega.backend().data(), MPFR_RNDN);
+      mpfr_div_ui(amplitude.backend().data(), amplitude.backend().data(), static_cast<unsigned long>(k + 1), MPFR_RNDN);
+    }
+    for (int k = 0; k <= order; ++k) {
+      x.get(Q(k), series.q[static_cast<std::size_t>(k)].backend().data(), static_cast<long>(sigma) * k);
+      x.get(P(k), series.p[static_cast<std::size_t>(k)].backend().data(), static_cast<long>(sigma) * k);
+    }
+    return true;
+  }
+};
+
 constexpr double kMaxStep = 1.0;        // the forcing's series is entire; keep steps bounded anyway
 constexpr int kTurningPointProbes = 4;  // sign probes of p per step; p's zeros are ~1 time unit apart
 constexpr double kRenormalise = 1e50;   // rescale the first variation past this size
@@ -52,8 +177,13 @@ Trajectory<S> integrate_taylor(const Forcing<S>& forcing, const S& q0, const S& 
   using std::abs;
   using std::floor;
   const int order = taylor_order(options.digits);
+  // double's own run keeps its variation in the series; a higher-precision
+  // run keeps it in double beside the trajectory (DoubleVariation).
+  constexpr bool variation_in_double = !std::is_same_v<S, double>;
   TaylorSeries<S> series;
-  series.resize(order, options.variational);
+  series.resize(order, options.variational && !variation_in_double);
+  DoubleVariation double_variation;
+  if (options.variational && variation_in_double) double_variation.resize(order);
   const S pi = boost::math::constants::pi<S>();
   // The forcing vanishes where theta - offset is a multiple of pi; there H0' = p g = 0.
   const S offset = forcing.phase == ForcingPhase::cosine ? S(pi / 2) : S(0);
@@ -80,15 +210,44 @@ Trajectory<S> integrate_taylor(const Forcing<S>& forcing, const S& q0, const S& 
     }
   };
 
-  while (t < t_end) {
-    const S theta0 = forcing.Omega * t + forcing.phi;
-    series.compute(forcing, theta0, q, p, options.variational ? &variation : nullptr);
-
+  // The radius of convergence, estimated from the last two coefficients.
+  auto radius = [&] {
     double rho = std::numeric_limits<double>::infinity();
     for (int j = order - 1; j <= order; ++j) {
       const double m = std::max(std::abs(as_double(series.q[j])), std::abs(as_double(series.p[j])));
       if (m > 0) rho = std::min(rho, std::pow(m, -1.0 / j));
     }
+    return rho;
+  };
+  std::unique_ptr<FixedPointSeries> fixed_point;
+  if constexpr (!std::is_same_v<S, double>) {
+    if (options.scaled_fixed_point && !options.variational)
+      fixed_point = std::make_unique<FixedPointSeries>(order, mpfr_get_prec(series.q[0].backend().data()));
+  }
+  double previous_rho = std::numeric_limits<double>::infinity();
+
+  while (t < t_end) {
+    const S theta0 = forcing.Omega * t + forcing.phi;
+    bool by_fixed_point = false;
+    double lambda = 1;  // the fixed point's scale, 2^-sigma <= min(1, previous rho / 2)
+    if constexpr (!std::is_same_v<S, double>) {
+      // A scale far below one (a step of 2^-60) is left to MPFR.
+      if (fixed_point && previous_rho > 0x1p-60) {
+        const int sigma = previous_rho >= 2 ? 0 : -static_cast<int>(std::floor(std::log2(previous_rho / 2)));
+        lambda = std::ldexp(1.0, -sigma);
+        by_fixed_point = fixed_point->compute(series, forcing, theta0, q, p, static_cast<unsigned>(sigma));
+      }
+    }
+    if (!by_fixed_point)
+      series.compute(forcing, theta0, q, p, options.variational && !variation_in_double ? &variation : nullptr);
+    if (options.variational && variation_in_double) double_variation.compute(series);
+
+    double rho = radius();
+    if (by_fixed_point && std::min(rho * safety, kMaxStep) > lambda) {  // the scale was above the step: redo by MPFR
+      series.compute(forcing, theta0, q, p, nullptr);
+      rho = radius();
+    }
+    previous_rho = rho;
     S h = std::min(rho * safety, kMaxStep);
     if (t + h >= t_end) h = t_end - t;
 
@@ -164,7 +323,15 @@ Trajectory<S> integrate_taylor(const Forcing<S>& forcing, const S& q0, const S& 
     }
 
     const S q_next = evaluate_polynomial(series.q, limit), p_next = evaluate_polynomial(series.p, limit);
-    if (options.variational) {
+    if (options.variational && variation_in_double) {
+      double_variation.advance(as_double(limit));
+      double largest = 0;
+      for (const double x : double_variation.state) largest = std::max(largest, std::abs(x));
+      if (largest > kRenormalise) {
+        for (double& x : double_variation.state) x /= largest;
+        log10_scale += std::log10(largest);
+      }
+    } else if (options.variational) {
       double largest = 0;
       for (int c = 0; c < 2; ++c) {
         variation[static_cast<std::size_t>(2 * c)] = evaluate_polynomial(series.u[c], limit);
@@ -189,7 +356,10 @@ Trajectory<S> integrate_taylor(const Forcing<S>& forcing, const S& q0, const S& 
   out.p_end = p;
   if (options.variational) {
     double largest = 0;
-    for (const S& x : variation) largest = std::max(largest, std::abs(as_double(x)));
+    if (variation_in_double)
+      for (const double x : double_variation.state) largest = std::max(largest, std::abs(x));
+    else
+      for (const S& x : variation) largest = std::max(largest, std::abs(as_double(x)));
     out.log10_variational_growth = log10_scale + std::log10(largest);
   }
   return out;

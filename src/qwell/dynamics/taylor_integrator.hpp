@@ -26,6 +26,11 @@ struct IntegrationOptions {
   bool variational = false;    // integrate the first variation alongside
   double sample_interval = 0;  // > 0: record (t, q, p) every this many time units
   double energy_checkpoint = -1;  // >= 0: also the max of H0 on [0, energy_checkpoint]
+  // Real runs without the variation: the Cauchy products in fixed point on the
+  // scaled series (exact sums, one rounding per coefficient at 40 bits beyond
+  // the run's precision) instead of MPFR's rounding of every term. As accurate,
+  // several times faster, but not the same last bits as the MPFR run.
+  bool scaled_fixed_point = false;
 };
 
 struct TrajectorySample {
