@@ -177,6 +177,25 @@ TEST(TaylorIntegrator, EarlyEscapeAgreesAcrossPrecisions) {
   EXPECT_NEAR(d.max_energy, reference.max_energy.convert_to<double>(), 1e-9);
 }
 
+// The reference pair's higher run takes its Cauchy products in scaled fixed
+// point: at the same digits it must agree with the MPFR run to about those
+// digits (the sensitivity of this early escape is ~1e3), and escape alike.
+TEST(TaylorIntegrator, ScaledFixedPointRunAgreesWithTheMpfrRunToItsDigits) {
+  PrecisionScope scope(bits_for_digits(136));
+  IntegrationOptions options;
+  options.digits = 136;
+  const auto mpfr = integrate_taylor(forcing("1.1", "0.225"), Real(0), Real(0), Real(200), options);
+  options.scaled_fixed_point = true;
+  const auto fixed = integrate_taylor(forcing("1.1", "0.225"), Real(0), Real(0), Real(200), options);
+  ASSERT_TRUE(mpfr.escaped);
+  ASSERT_TRUE(fixed.escaped);
+  EXPECT_NE(mpfr.t_end, fixed.t_end);  // different arithmetic, not the same code path
+  EXPECT_LT(abs(fixed.t_end - mpfr.t_end), Real("1e-125"));
+  EXPECT_LT(abs(fixed.p_end - mpfr.p_end), Real("1e-125"));
+  EXPECT_LT(abs(fixed.max_energy - mpfr.max_energy), Real("1e-125"));
+  EXPECT_EQ(fixed.steps, mpfr.steps);
+}
+
 }  // namespace qwell
 
 namespace qwell {
