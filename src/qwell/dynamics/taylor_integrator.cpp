@@ -89,11 +89,11 @@ struct DoubleVariation {
 // Eq. (2)'s recurrences on the scaled series Q_k = q_k lambda^k, P_k = p_k lambda^k
 // (lambda = 2^-sigma, a power of two below the radius of convergence), in
 // fixed point (ScaledFixedPoint): every Cauchy sum exact, one rounding per
-// coefficient, absolute error ~2^(-64 L) with 64 L >= the run's bits + 40.
+// coefficient, absolute error ~2^(-F) with F >= the run's bits + 40.
 //   S_k = sum Q_i Q_(k-i),  C_k = sum S_i Q_(k-i),
 //   Q_(k+1) = lambda P_k / (k+1),  P_(k+1) = lambda (F_k lambda^k - 4 C_k) / (k+1).
 // The unscaled coefficients q_k = Q_k 2^(sigma k) are then rounded to the
-// run's precision. A coefficient's error contributes at most 2^(-64 L) (h /
+// run's precision. A coefficient's error contributes at most 2^(-F) (h /
 // lambda)^k to the step's value, so the step must stay below lambda: the
 // caller checks h <= lambda, and compute() reports an overflow (lambda above
 // the radius); either way the caller recomputes the step by MPFR.
@@ -104,7 +104,7 @@ struct FixedPointSeries {
   mpz_t integer;
 
   FixedPointSeries(int n, mpfr_prec_t bits) : order(n) {
-    x.resize(3 * n + 3, static_cast<int>((bits + 40 + 63) / 64));
+    x.resize(3 * n + 3, static_cast<long>(bits) + 40);
     mpfr_init2(scratch, bits);
     mpfr_init2(value, bits);
     mpz_init2(integer, static_cast<mp_bitcnt_t>(bits + 256));

@@ -1,16 +1,16 @@
 // Fixed-point numbers for the Cauchy products of scaled Taylor series.
 //
-// A number is m 2^(-64 L): L fraction limbs and one integer limb, sign and
-// magnitude, on GMP's mpn layer. A sum of products sum a_i b_j is accumulated
+// A number is m 2^(-F), F = 64 n - 6, in n limbs (|m| < 2^(64 n - 2): values
+// below 16 in size), sign and magnitude, on GMP's mpn layer. A sum of products sum a_i b_j is accumulated
 // exactly (every product in full, no rounding) and rounded once, to the
-// nearest multiple of 2^(-64 L), when it is stored. Meant for series scaled
+// nearest multiple of 2^(-F), when it is stored. Meant for series scaled
 // so that their coefficients are at most of order one (c_k lambda^k with
 // lambda below the radius of convergence): there an absolute error of
-// 2^(-64 L) per coefficient is worth a relative one of the same size in
+// 2^(-F) per coefficient is worth a relative one of the same size in
 // floating point, and no product needs its exponent aligned -- the whole
 // saving over MPFR, whose additions align and round every term.
 //
-// Guaranteed: store_* reports an overflow (|value| >= 2^62) instead of
+// Guaranteed: set and store_sum report an overflow (|value| >= 16) instead of
 // wrapping; every stored value is the exact result rounded to nearest (ties
 // away), with the divisions and shifts applied to the exact sum.
 #pragma once
@@ -25,10 +25,10 @@ namespace qwell {
 
 class ScaledFixedPoint {
  public:
-  // `count` numbers with `fraction_limbs` fraction limbs each, all zero.
-  void resize(int count, int fraction_limbs) {
-    L_ = fraction_limbs;
-    n_ = L_ + 1;
+  // `count` numbers with at least `fraction_bits` fraction bits each, all zero.
+  void resize(int count, long fraction_bits) {
+    n_ = static_cast<int>((fraction_bits + kHeadroom + 63) / 64);
+    F_ = 64L * n_ - kHeadroom;
     magnitude_.assign(static_cast<std::size_t>(count) * static_cast<std::size_t>(n_), 0);
     negative_.assign(static_cast<std::size_t>(count), false);
     const auto width = static_cast<std::size_t>(2 * n_ + 1);
@@ -36,16 +36,16 @@ class ScaledFixedPoint {
     negative_sum_.assign(width, 0);
     product_.assign(width, 0);
     result_.assign(width, 0);
+    shifted_.assign(static_cast<std::size_t>(n_ + 2), 0);
   }
 
   // x[i] = v 2^exponent rounded to the fixed point; false when it does not fit.
   // `scratch` has at least v's precision (the scaling is then exact).
   bool set(int i, mpfr_srcptr v, long exponent, mpfr_ptr scratch, mpz_ptr integer) {
-    mpfr_mul_2si(scratch, v, exponent + 64L * L_, MPFR_RNDN);  // exact
+    mpfr_mul_2si(scratch, v, exponent + F_, MPFR_RNDN);  // exact
     mpfr_get_z(integer, scratch, MPFR_RNDN);
     const std::size_t size = mpz_size(integer);
-    if (size > static_cast<std::size_t>(n_) || (size == static_cast<std::size_t>(n_) && mpz_getlimbn(integer, n_ - 1) >> 62))
-      return false;
+    if (mpz_sgn(integer) != 0 && mpz_sizeinbase(integer, 2) > static_cast<std::size_t>(64 * n_ - 2)) return false;
     mp_limb_t* x = limbs(i);
     for (int j = 0; j < n_; ++j) x[j] = static_cast<std::size_t>(j) < size ? mpz_getlimbn(integer, j) : 0;
     negative_[static_cast<std::size_t>(i)] = mpz_sgn(integer) < 0;
@@ -56,11 +56,11 @@ class ScaledFixedPoint {
   void get(int i, mpfr_ptr out, long exponent) const {
     mpz_t view;
     mpz_roinit_n(view, limbs(i), n_);
-    mpfr_set_z_2exp(out, view, exponent - 64L * L_, MPFR_RNDN);
+    mpfr_set_z_2exp(out, view, exponent - F_, MPFR_RNDN);
     if (negative_[static_cast<std::size_t>(i)]) mpfr_neg(out, out, MPFR_RNDN);
   }
 
-  // The exact accumulator, in units of 2^(-128 L).
+  // The exact accumulator, 2 n + 1 limbs in units of 2^(-2 F).
   void clear_sum() {
     for (auto& l : positive_sum_) l = 0;
     for (auto& l : negative_sum_) l = 0;
@@ -75,9 +75,10 @@ class ScaledFixedPoint {
     positive_sum_[static_cast<std::size_t>(2 * n_)] +=
         mpn_add_n(positive_sum_.data(), positive_sum_.data(), product_.data(), 2 * n_);
   }
-  void add_value(int i) {  // sum += x_i
+  void add_value(int i) {  // sum += x_i: m 2^F, F = 64 (n - 1) + (64 - kHeadroom)
     std::vector<mp_limb_t>& sum = negative_[static_cast<std::size_t>(i)] ? negative_sum_ : positive_sum_;
-    mpn_add(sum.data() + L_, sum.data() + L_, 2 * n_ + 1 - L_, limbs(i), n_);
+    shifted_[static_cast<std::size_t>(n_)] = mpn_lshift(shifted_.data(), limbs(i), n_, 64 - kHeadroom);
+    mpn_add(sum.data() + n_ - 1, sum.data() + n_ - 1, n_ + 2, shifted_.data(), n_ + 1);
   }
   void shift_sum(unsigned bits) {  // sum *= 2^bits, bits in [1, 63]
     mpn_lshift(positive_sum_.data(), positive_sum_.data(), 2 * n_ + 1, bits);
@@ -98,11 +99,12 @@ class ScaledFixedPoint {
     }
     if (shift > 0) mpn_rshift(result_.data(), result_.data(), width, shift);
     if (divisor > 1) mpn_divrem_1(result_.data(), 0, result_.data(), width, divisor);
-    // Round to the fixed point: keep limbs [L, L + n), nearest by the next bit.
-    if (result_[static_cast<std::size_t>(L_ + n_)] != 0 || result_[static_cast<std::size_t>(2 * n_)] != 0) return false;
+    // Round to the fixed point: bits F and up, nearest by bit F - 1.
+    mpn_rshift(shifted_.data(), result_.data() + n_ - 1, n_ + 2, 64 - kHeadroom);
+    if (shifted_[static_cast<std::size_t>(n_)] != 0 || shifted_[static_cast<std::size_t>(n_ + 1)] != 0) return false;
     mp_limb_t* x = limbs(target);
-    for (int j = 0; j < n_; ++j) x[j] = result_[static_cast<std::size_t>(L_ + j)];
-    if (result_[static_cast<std::size_t>(L_ - 1)] >> 63) mpn_add_1(x, x, n_, 1);
+    for (int j = 0; j < n_; ++j) x[j] = shifted_[static_cast<std::size_t>(j)];
+    if ((result_[static_cast<std::size_t>(n_ - 1)] >> (63 - kHeadroom)) & 1) mpn_add_1(x, x, n_, 1);
     if (x[n_ - 1] >> 62) return false;
     negative_[static_cast<std::size_t>(target)] = negative;
     return true;
@@ -114,10 +116,12 @@ class ScaledFixedPoint {
     return magnitude_.data() + static_cast<std::size_t>(i) * static_cast<std::size_t>(n_);
   }
 
-  int L_ = 0, n_ = 1;
+  static constexpr int kHeadroom = 6;  // bits above the unit in the top limb
+  int n_ = 1;
+  long F_ = 64 - kHeadroom;
   std::vector<mp_limb_t> magnitude_;
   std::vector<bool> negative_;
-  std::vector<mp_limb_t> positive_sum_, negative_sum_, product_, result_;
+  std::vector<mp_limb_t> positive_sum_, negative_sum_, product_, result_, shifted_;
 };
 
 }  // namespace qwell
