@@ -235,14 +235,4 @@ ItemVerdict check_item(const ValidatedItem& v, const Tolerance& tolerance, const
   return out;
 }
 
-EnclosureDecision decide_against_enclosure(const Interval& reference, const ExactDecimal& theirs,
-                                           const Tolerance& tolerance) {
-  const Decision d = decide(reference, theirs, tolerance);
-  return {d.verdict, d.reason};
-}
-long correct_digits_within(const Interval& reference, const Real& error_bound, long cap) {
-  return correct_significant_digits(reference, error_bound, cap);
-}
-long tolerance_digits(const Tolerance& tolerance, long supplied) { return threshold_digits(tolerance, supplied); }
-
 }  // namespace qwell

@@ -63,19 +63,4 @@ struct CheckDetail {
 // `supplied_digits`) set.
 ItemVerdict check_item(const ValidatedItem& item, const Tolerance& tolerance, const CheckDetail& detail = {});
 
-// The rules every row is decided by, for other checkers (check-trajectory):
-// the verdict of the exact decimal `theirs` against the certified enclosure
-// `reference` (pass only when every point of it passes, fail only when every
-// point fails; nothing when it does not decide), at the current precision;
-// the correct significant digits an error bound proves (never overstated,
-// at most `cap`); the digit count at which the tolerance's threshold lies.
-struct EnclosureDecision {
-  std::optional<Verdict> verdict;
-  std::string reason;
-};
-EnclosureDecision decide_against_enclosure(const Interval& reference, const ExactDecimal& theirs,
-                                           const Tolerance& tolerance);
-long correct_digits_within(const Interval& reference, const Real& error_bound, long cap);
-long tolerance_digits(const Tolerance& tolerance, long supplied);
-
 }  // namespace qwell

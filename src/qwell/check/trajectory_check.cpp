@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "qwell/check/check_text.hpp"
 #include "qwell/dynamics/taylor_integrator.hpp"
 #include "qwell/dynamics/validated_step.hpp"
 #include "qwell/precision/decimal_output.hpp"
@@ -102,12 +103,12 @@ struct TrajectoryChecker::State {
     const Tolerance& tolerance = setup.tolerance;
     const long asked = tolerance.kind == Tolerance::Kind::digits ? tolerance.digits : c.supplied_digits;
     c.reference = rounded(x, asked);
-    const EnclosureDecision d = decide_against_enclosure(x, theirs, tolerance);
+    const Decision d = decide(x, theirs, tolerance);
     const Interval error = abs(theirs.to_interval() - x);
     c.absolute_error = upper_string(error, 3);
     const long cap = std::max(c.supplied_digits, tolerance.digits);
     c.correct_digits = boost::multiprecision::zero_in(x) ? (upper(error) == 0 ? cap : 0)
-                                                        : correct_digits_within(x, upper(error), cap);
+                                                        : correct_significant_digits(x, upper(error), cap);
     if (d.verdict) {
       c.verdict = *d.verdict;
       c.reason = d.reason;
@@ -131,7 +132,7 @@ SampleVerdict TrajectoryChecker::check(const TrajectoryRow& row, const std::stri
   const Interval ts = ExactDecimal::parse(row.t)->to_interval();
   const State::Where where = s.advance(ts);
   if (where == State::Where::past_escape)
-    throw InputError(file_name + ":" + std::to_string(row.line) + ": the sample at t = " + row.t +
+    throw InputError(visible_text(file_name + ":" + std::to_string(row.line)) + ": the sample at t = " + row.t +
                      " lies past the true escape at t = " + rounded(*s.escape, 15) +
                      ": the truncated well has no dynamics beyond |q| = 1 (outside the model), so it is not compared");
   if (where != State::Where::in_step) {
@@ -213,9 +214,9 @@ EscapeVerdict TrajectoryChecker::finish(const std::optional<EscapeClaim>& claim,
   out.theirs = "escape at t = " + at;
   const ExactDecimal theirs = *ExactDecimal::parse(at);
   if (s.escape) {
-    const EnclosureDecision d = decide_against_enclosure(*s.escape, theirs, tolerance);
+    const Decision d = decide(*s.escape, theirs, tolerance);
     const Interval error = abs(theirs.to_interval() - *s.escape);
-    out.correct_digits = correct_digits_within(*s.escape, upper(error), std::max(theirs.significant_digits(), tolerance.digits));
+    out.correct_digits = correct_significant_digits(*s.escape, upper(error), std::max(theirs.significant_digits(), tolerance.digits));
     if (!d.verdict) {
       out.verdict = Verdict::uncertified;
       out.message = "the escape time's enclosure " + bounds(*s.escape, 20) + " does not decide your escape at t = " + at;

@@ -6,7 +6,7 @@
 // H0 = p^2/2 + q^4, Eq. (4)) come from the Taylor polynomial enclosure of
 // the step holding that time, evaluated there: the run is never repeated per
 // sample. Each cell is decided as `qwell check` decides a row
-// (decide_against_enclosure: a cell passes only when every point of the
+// (check_tolerance.hpp's decide: a cell passes only when every point of the
 // enclosure passes); a sample passes when all its cells pass, fails when one
 // fails, and is uncertified otherwise. The escape observer of the same run
 // proves the escape time (|q| = 1, Eq. (3)) or its absence, against which
@@ -18,7 +18,7 @@
 #include <string>
 #include <vector>
 
-#include "qwell/check/check_rows.hpp"
+#include "qwell/check/check_tolerance.hpp"
 #include "qwell/check/trajectory_input.hpp"
 #include "qwell/dynamics/escape_run.hpp"
 
