@@ -1,6 +1,7 @@
 #include "qwell/check/check_input.hpp"
 
 #include "qwell/check/check_text.hpp"
+#include "qwell/check/line_counting_buffer.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -187,28 +188,6 @@ void read_table_csv(CsvReader& csv, const std::string& file, const TableSpec& sp
     }
   }
 }
-
-// Counts the lines a reader has consumed, so SAX callbacks know where they
-// are; buffers 64 KiB of the source at a time.
-class LineCountingBuffer : public std::streambuf {
- public:
-  LineCountingBuffer(std::streambuf* source, long first_line) : source_(source), lines_before_(first_line - 1) {}
-  long line() const { return lines_before_ + static_cast<long>(std::count(eback(), gptr(), '\n')) + 1; }
-
- protected:
-  int_type underflow() override {
-    lines_before_ += static_cast<long>(std::count(eback(), gptr(), '\n'));
-    const std::streamsize n = source_->sgetn(buffer_, sizeof buffer_);
-    if (n <= 0) return traits_type::eof();
-    setg(buffer_, buffer_, buffer_ + n);
-    return traits_type::to_int_type(buffer_[0]);
-  }
-
- private:
-  std::streambuf* source_;
-  char buffer_[1 << 16];
-  long lines_before_;
-};
 
 // Hands a JSON text to nlohmann with every number outside a string turned
 // into a string of the same characters, so that a number is read as its

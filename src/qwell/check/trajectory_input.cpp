@@ -1,5 +1,8 @@
 #include "qwell/check/trajectory_input.hpp"
 
+#include "qwell/check/check_text.hpp"
+#include "qwell/check/line_counting_buffer.hpp"
+
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -13,8 +16,9 @@ namespace {
 
 constexpr std::size_t kMaxRecordBytes = 1 << 20;
 
+// Every message echoes input through visible_text, as check_input's do.
 [[noreturn]] void fail(const std::string& file, long line, const std::string& message) {
-  throw InputError(file + ":" + std::to_string(line) + ": " + message);
+  throw InputError(visible_text(file + ":" + std::to_string(line) + ": " + message));
 }
 
 std::string trim(const std::string& s) {
@@ -93,27 +97,6 @@ bool next_record(std::istream& in, std::vector<std::string>& fields, long& line,
 }
 
 const char* kColumnsExpected = "expected the header t,q or t,q,p (optionally H)";
-
-// Counts the lines a SAX reader has consumed (as check_input's reader does).
-class LineCountingBuffer : public std::streambuf {
- public:
-  LineCountingBuffer(std::streambuf* source, long first_line) : source_(source), lines_before_(first_line - 1) {}
-  long line() const { return lines_before_ + static_cast<long>(std::count(eback(), gptr(), '\n')) + 1; }
-
- protected:
-  int_type underflow() override {
-    lines_before_ += static_cast<long>(std::count(eback(), gptr(), '\n'));
-    const std::streamsize n = source_->sgetn(buffer_, sizeof buffer_);
-    if (n <= 0) return traits_type::eof();
-    setg(buffer_, buffer_, buffer_ + n);
-    return traits_type::to_int_type(buffer_[0]);
-  }
-
- private:
-  std::streambuf* source_;
-  char buffer_[1 << 16];
-  long lines_before_;
-};
 
 class JsonSamples : public nlohmann::json_sax<nlohmann::json> {
  public:
