@@ -198,6 +198,7 @@ add_executable(qwell_cli
   src/cli/verify_command.cpp
   src/cli/check_command.cpp
   src/cli/check_trajectory_command.cpp
+  src/cli/tolerance_options.cpp
   src/cli/plot_command.cpp
   src/cli/escape_command.cpp
   src/cli/escape_scan_command.cpp

@@ -191,6 +191,50 @@ TEST_F(CheckTrajectory, ADoublePrecisionRunLosesDigitsAndAWrongEscapeIsWrong) {
   EXPECT_LT(late, early);
 }
 
+// The tolerances are `qwell check`'s (one parser for both commands): a
+// trajectory printed as the nearest doubles of the certified values passes
+// --faithful-binary64 and --ulps 0.5; two ulps off in one cell fails --ulps 1
+// there only and passes --ulps 3; contradicting options are exit 2.
+TEST_F(CheckTrajectory, TheBinaryTolerancesOfCheckJudgeEachCell) {
+  const auto rows = reference_rows("1.115", "0.219", "0.5", 8, 40, 40);
+  auto nearest_doubles = [](const std::string& row, int off_by_ulps) {
+    const auto c1 = row.find(','), c2 = row.rfind(',');
+    double q = std::strtod(row.substr(c1 + 1, c2 - c1 - 1).c_str(), nullptr);
+    const double p = std::strtod(row.substr(c2 + 1).c_str(), nullptr);
+    for (int i = 0; i < off_by_ulps; ++i) q = std::nextafter(q, 2.0);
+    char out[96];
+    std::snprintf(out, sizeof out, "%s,%.17g,%.17g", row.substr(0, c1).c_str(), q, p);
+    return std::string(out);
+  };
+  std::vector<std::string> doubles;
+  for (const auto& r : rows) doubles.push_back(nearest_doubles(r, 0));
+  const std::string file = write("doubles.csv", csv(doubles));
+  for (const char* tolerance : {"--faithful-binary64", "--ulps 0.5"}) {
+    const CommandResult r = run(file + " " + kFig13 + " " + tolerance + " --format json");
+    EXPECT_EQ(r.exit_code, 0) << tolerance << r.output << stderr_;
+    const auto j = nlohmann::json::parse(r.output);
+    EXPECT_EQ(j["summary"]["passed"], 9) << tolerance;
+    EXPECT_NE(j["tolerance"].get<std::string>().find("binary64"), std::string::npos) << j["tolerance"];
+  }
+  doubles[5] = nearest_doubles(rows[5], 2);  // t = 2.5, file line 7
+  const std::string off = write("off.csv", csv(doubles));
+  const CommandResult strict = run(off + " " + kFig13 + " --ulps 1 --format json");
+  EXPECT_EQ(strict.exit_code, 1) << strict.output << stderr_;
+  const auto j = nlohmann::json::parse(strict.output);
+  EXPECT_EQ(j["summary"]["failed"], 1);
+  EXPECT_EQ(j["summary"]["first_not_passed"], off + ":7 t = 2.5 (FAIL)");
+  EXPECT_EQ(j["samples"][5]["q"]["verdict"], "fail") << j["samples"][5].dump();
+  EXPECT_EQ(j["samples"][5]["p"]["verdict"], "pass") << j["samples"][5].dump();
+  EXPECT_EQ(run(off + " " + kFig13 + " --ulps 3").exit_code, 0) << stderr_;
+  EXPECT_EQ(run(off + " " + kFig13 + " --faithful-binary64").exit_code, 1) << stderr_;
+  for (const char* bad : {"--ulps 1 --digits 3", "--faithful-binary64 --format-bits 32", "--ulps -1", "--format-bits 16"}) {
+    const CommandResult r = run(file + " " + kFig13 + " " + bad);
+    EXPECT_EQ(r.exit_code, 2) << bad << r.output;
+    EXPECT_EQ(r.output, "") << bad;
+  }
+  EXPECT_NE(stderr_.find("--format-bits: expected 64 or 32"), std::string::npos) << stderr_;
+}
+
 TEST_F(CheckTrajectory, BadInputIsExitTwoWithFileAndLine) {
   struct Case {
     std::string content, where, message;

@@ -15,6 +15,8 @@
 
 #include "common.hpp"
 #include "escape_command.hpp"
+#include "tolerance_options.hpp"
+#include "qwell/check/check_text.hpp"
 #include "qwell/check/trajectory_check.hpp"
 #include "qwell/dynamics/certified_escape.hpp"
 #include "qwell/dynamics/reference_run.hpp"
@@ -32,9 +34,7 @@ void setup_check_trajectory(CLI::App& app, CheckTrajectoryOptions& o) {
   app.add_option("--phi", o.phi, "phase offset phi of the forcing (default 0)");
   app.add_option("--q0", o.q0, "initial displacement (default 0)");
   app.add_option("--p0", o.p0, "initial velocity (default 0)");
-  o.rel_tol_option = app.add_option("--rel-tol", o.rel_tol, "pass when the relative error is at most X");
-  o.abs_tol_option = app.add_option("--abs-tol", o.abs_tol, "pass when the absolute error is at most X");
-  o.digits_option = app.add_option("--digits", o.digits, "pass with at least D correct significant digits");
+  add_tolerance_options(app, o.tolerance, "--ulps");
   app.add_option("--format", o.format, "text, json or junit (default text)");
   app.add_option("--certify-digits", o.certify_digits,
                  "digits of the certified run: auto (default: from the reference run's first-variation growth) or D");
@@ -44,39 +44,14 @@ void setup_check_trajectory(CLI::App& app, CheckTrajectoryOptions& o) {
                  "end of the certified run (default: the last sample, or your escape time if later)");
   app.footer(
       "Each sample's q, p (and H = p^2/2 + q^4) are decided against the certified enclosure of the true orbit at\n"
-      "that time, as `qwell check` decides a row (default tolerance: faithful rounding). A last record escape,T or\n"
+      "that time, as `qwell check` decides a row, with the same tolerances (default: faithful rounding of the\n"
+      "decimal; --faithful-binary64 and --ulps N for a double-precision integrator, the ulp as `qwell check --help`\n"
+      "defines it). The escape time is judged by the same tolerance. A last record escape,T or\n"
       "escape,none states your escape verdict. Exit 0 all pass, 1 a sample or the escape verdict failed or is\n"
       "uncertified, 2 unusable input (file:line), including a sample past the true escape.");
 }
 
 namespace {
-
-bool given(const CLI::Option* option, const std::string& value) {
-  return option ? option->count() > 0 : !value.empty();
-}
-
-Tolerance parse_tolerance(const CheckTrajectoryOptions& o) {
-  const bool relative = given(o.rel_tol_option, o.rel_tol), absolute = given(o.abs_tol_option, o.abs_tol),
-             digits = given(o.digits_option, o.digits);
-  if (relative + absolute + digits > 1) throw UsageError("give at most one of --rel-tol, --abs-tol, --digits");
-  Tolerance t;
-  auto bound = [](const std::string& option, const std::string& text) {
-    auto d = ExactDecimal::parse(text);
-    if (!d || d->negative()) throw UsageError(option + ": expected a non-negative decimal such as 1e-12, got '" + text + "'");
-    return text;
-  };
-  if (relative) {
-    t.kind = Tolerance::Kind::relative;
-    t.bound = bound("--rel-tol", o.rel_tol);
-  } else if (absolute) {
-    t.kind = Tolerance::Kind::absolute;
-    t.bound = bound("--abs-tol", o.abs_tol);
-  } else if (digits) {
-    t.kind = Tolerance::Kind::digits;
-    t.digits = parse_digits(o.digits);
-  }
-  return t;
-}
 
 ExactDecimal parse_decimal(const std::string& text, const std::string& option) {
   auto d = ExactDecimal::parse(text);
@@ -84,19 +59,8 @@ ExactDecimal parse_decimal(const std::string& text, const std::string& option) {
   return *d;
 }
 
-std::string xml(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
+std::string xml(const std::string& s) { return xml_text(s); }
+std::string json(const std::string& s) { return nlohmann::json(valid_utf8(s)).dump(); }
 
 // The input as a seekable stream read twice (validated whole first: bad
 // input is exit 2 before anything is printed; the horizon and the digits of
@@ -113,11 +77,11 @@ class Source {
     }
     name_ = file;
     struct stat st {};
-    if (::stat(file.c_str(), &st) != 0) throw UsageError("cannot read '" + file + "'");
-    if (S_ISDIR(st.st_mode)) throw UsageError("'" + file + "' is a folder; expected a CSV or JSON file");
+    if (::stat(file.c_str(), &st) != 0) throw UsageError("cannot read '" + visible_text(file) + "'");
+    if (S_ISDIR(st.st_mode)) throw UsageError("'" + visible_text(file) + "' is a folder; expected a CSV or JSON file");
     if (S_ISREG(st.st_mode)) return;
     std::ifstream in(file, std::ios::binary);
-    if (!in) throw UsageError("cannot read '" + file + "'");
+    if (!in) throw UsageError("cannot read '" + visible_text(file) + "'");
     spool(in);
   }
   ~Source() {
@@ -139,7 +103,7 @@ class Source {
       return *stream_;
     }
     auto file = std::make_unique<std::ifstream>(name_, std::ios::binary);
-    if (!*file) throw UsageError("cannot read '" + name_ + "'");
+    if (!*file) throw UsageError("cannot read '" + visible_text(name_) + "'");
     stream_ = std::move(file);
     return *stream_;
   }
@@ -185,12 +149,15 @@ struct Survey {  // pass 1
 class Report {
  public:
   Report(std::ostream& out, Format format, std::string file, const Tolerance& tolerance)
-      : out_(out), format_(format), file_(std::move(file)), tolerance_(tolerance) {}
+      // The file name is the one echoed input: valid UTF-8 for JSON, and
+      // control characters shown as \xNN for text and XML (check_text).
+      : out_(out), format_(format), file_(format == Format::json ? valid_utf8(file) : visible_text(file)),
+        tolerance_(tolerance) {}
 
   void begin(const std::string& setup_text, const nlohmann::ordered_json& setup, long tests) {
     if (format_ == Format::json) {
-      out_ << "{\n  \"file\": " << nlohmann::json(file_).dump() << ",\n  \"tolerance\": "
-           << nlohmann::json(tolerance_.describe()).dump() << ",\n  \"run\": " << setup.dump() << ",\n  \"samples\": [\n";
+      out_ << "{\n  \"file\": " << json(file_) << ",\n  \"tolerance\": "
+           << json(tolerance_.describe()) << ",\n  \"run\": " << setup.dump() << ",\n  \"samples\": [\n";
     } else if (format_ == Format::junit) {
       out_ << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<testsuites>\n<testsuite name=\"qwell check-trajectory "
            << xml(file_) << "\" tests=\"" << tests << "\">\n";
@@ -251,8 +218,9 @@ class Report {
              << xml(v.reason) << "\">" << xml(cells_text(v)) << "</" << element << "></testcase>\n";
       }
     } else {
-      out_ << fmt::format("{}:{} {} t = {}: {}{}\n", file_, v.line, name, v.t, cells_text(v),
-                          pass ? "" : " (" + v.reason + ")");
+      out_ << visible_text(fmt::format("{}:{} {} t = {}: {}{}", file_, v.line, name, v.t, cells_text(v),
+                                       pass ? "" : " (" + v.reason + ")"))
+           << "\n";
     }
     first_ = false;
   }
@@ -262,7 +230,7 @@ class Report {
     const std::string escape_name = !escape || !escape->stated ? "not stated" : verdict_name(escape->verdict);
     if (format_ == Format::json) {
       out_ << (first_ ? "" : "\n") << "  ],\n";
-      if (error) out_ << "  \"error\": " << nlohmann::json(*error).dump() << ",\n";
+      if (error) out_ << "  \"error\": " << json(*error) << ",\n";
       if (escape) {
         nlohmann::ordered_json e;
         e["stated"] = escape->stated;
@@ -302,7 +270,7 @@ class Report {
              << xml(*error) << "\"/></testcase>\n";
       out_ << "</testsuite>\n</testsuites>\n";
     } else {
-      if (error) out_ << "stopped: " << *error << "\n";
+      if (error) out_ << "stopped: " << visible_text(*error) << "\n";
       if (escape) {
         out_ << "escape: proved " << escape->proved << "\n";
         if (escape->stated) out_ << "escape: " << verdict_name(escape->verdict) << " " << escape->message << "\n";
@@ -342,7 +310,7 @@ class Report {
 }  // namespace
 
 int run_check_trajectory(const CheckTrajectoryOptions& o) {
-  const Tolerance tolerance = parse_tolerance(o);
+  const Tolerance tolerance = parse_tolerance(o.tolerance);
   const Format format = parse_format(o.format, {Format::text, Format::json, Format::junit});
   TrajectoryCheckSetup setup;
   setup.tolerance = tolerance;
@@ -435,7 +403,7 @@ int run_check_trajectory(const CheckTrajectoryOptions& o) {
       growth = integrate_taylor<double>(Forcing<double>{Omega, f, phi, setup.problem.phase}, q0, p0, T, io)
                    .log10_variational_growth;
     }
-    const long needed = tolerance_digits(tolerance, survey.max_supplied_digits);
+    const long needed = threshold_digits(tolerance, survey.max_supplied_digits);
     setup.digits = std::max(certified_digits_for_growth(growth), needed + 10 + static_cast<long>(std::ceil(growth)));
     digits_note = fmt::format("auto: first-variation growth 1e{:.1f} over the horizon ({} run)", growth,
                               from_rest ? "reference" : "double-precision Taylor");

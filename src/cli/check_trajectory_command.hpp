@@ -7,19 +7,18 @@
 
 #include <CLI/CLI.hpp>
 
+#include "tolerance_options.hpp"
+
 namespace qwell::cli {
 
 struct CheckTrajectoryOptions {
   std::string file;
   std::string Omega, f, phase = "cos", phi = "0", q0 = "0", p0 = "0";
-  std::string rel_tol, abs_tol, digits;
+  ToleranceOptions tolerance;  // as `qwell check`'s
   std::string format = "text";
   std::string certify_digits = "auto";
   std::string escape_time;  // T or none; else the file's escape record, if any
   std::string horizon;      // the certified run's end; default: the last sample (or the stated escape)
-  const CLI::Option* rel_tol_option = nullptr;
-  const CLI::Option* abs_tol_option = nullptr;
-  const CLI::Option* digits_option = nullptr;
 };
 
 void setup_check_trajectory(CLI::App& app, CheckTrajectoryOptions& options);
