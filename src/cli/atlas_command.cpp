@@ -44,7 +44,7 @@ atlas::AtlasSpec parse_spec(const AtlasOptions& o) {
   s.horizons = atlas::parse_horizons(o.T, error);
   if (s.horizons.empty()) throw UsageError("--T: " + error);
   for (const ExactDecimal& T : s.horizons) parse_horizon(T.text(), "--T");
-  s.max_digits = parse_digits(o.max_digits, "--max-digits");
+  s.max_digits = parse_max_digits(o.max_digits, "--max-digits");
   s.ensemble = parse_whole_number(o.ensemble, "--ensemble", 0, 1000000);
   // Options of a layer that is not asked for would be ignored: refused instead.
   for (const auto& [given, option] : {std::pair{&o.seed, "--seed"}, std::pair{&o.ensemble_T, "--ensemble-T"}})

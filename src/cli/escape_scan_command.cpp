@@ -234,6 +234,7 @@ int run_escape_scan(const EscapeScanOptions& o) {
       for (const auto& column : certified[k]) values.push_back(column.second);
     rows += csv_line(values);
     unresolved += results[k].result_class == ResultClass::unresolved;
+    unresolved += !analysis[k].certified;  // as `escape`: an uncertified analysis column exits 1
     if (o.certify) unresolved += certified_verdict_of(certified[k]) == "undecided";  // as `escape --certify`: exit 1
   }
   if (o.out.empty()) std::cout << rows;

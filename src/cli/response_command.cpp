@@ -9,8 +9,14 @@
 #include "common.hpp"
 #include "escape_scan_command.hpp"
 #include "qwell/precision/working_precision.hpp"
+#include "qwell/tables/csv.hpp"
 
 namespace qwell::cli {
+
+namespace {
+// A first beat with a finite, non-negative end (analysis_at leaves -1 and a note otherwise).
+bool estimated(const AnalysisColumns& a) { return std::isfinite(a.first_beat_end) && a.first_beat_end >= 0; }
+}  // namespace
 
 void setup_response(CLI::App& app, ResponseOptions& o) {
   app.add_option("--f", o.f, "forcing amplitude, a positive decimal")->required();
@@ -54,7 +60,9 @@ int run_response(const ResponseOptions& o) {
       p.f = f;
       p.first_beat_end = analysis[i].first_beat_end;
       // Integrate over the first beat only (rounded up to 0.001): that is all the column needs.
-      p.T = *ExactDecimal::parse(fmt::format("{:.3f}", std::ceil(analysis[i].first_beat_end * 1000) / 1000));
+      // A first beat that is not estimated gives no horizon: the row says so and is never run.
+      if (estimated(analysis[i]))
+        p.T = *ExactDecimal::parse(fmt::format("{:.3f}", std::ceil(analysis[i].first_beat_end * 1000) / 1000));
       problems[i] = p;
     }
   }
@@ -62,6 +70,7 @@ int run_response(const ResponseOptions& o) {
   std::string failure;
 #pragma omp parallel for num_threads(threads) schedule(dynamic, 1)
   for (long i = 0; i < n; ++i) {
+    if (!estimated(analysis[static_cast<std::size_t>(i)])) continue;
     try {
       results[static_cast<std::size_t>(i)] = escape_point(problems[static_cast<std::size_t>(i)], settings);
     } catch (const std::exception& e) {
@@ -75,6 +84,13 @@ int run_response(const ResponseOptions& o) {
   for (std::size_t i = 0; i < Omegas.size(); ++i) {
     const auto& r = results[i];
     const bool jump = i > 0 && analysis[i].mechanism != analysis[i - 1].mechanism;
+    if (!estimated(analysis[i])) {  // no horizon: not run, and exit 1 (a row without its answer)
+      ++unresolved;
+      const std::string& note = analysis[i].first_beat_note;
+      rows += csv_line({Omegas[i].text(), f.text(), note, note, "not estimated", "not estimated", "", analysis[i].xi_tilde,
+                        analysis[i].mechanism, jump ? "jump" : ""});
+      continue;
+    }
     unresolved += r.result_class == ResultClass::unresolved;
     rows += fmt::format("{},{},{},{},{},{},{},{},{},{}\n", Omegas[i].text(), f.text(), number_text(analysis[i].first_beat_end),
                         number_text(r.first_beat_max_energy), r.escaped ? "true" : "false",

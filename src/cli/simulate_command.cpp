@@ -80,6 +80,14 @@ int run_simulate(const SimulateOptions& o) {
   std::vector<double> corrected(h.t.size());
   for (std::size_t i = 0; i < h.t.size(); ++i) corrected[i] = averaged_energy(forcing, h.t[i], h.q[i], h.p[i]);
   auto cell = [](double x) { return std::isnan(x) ? std::string() : number_text(x); };
+  // xi_slow_flow needs the first beat of the slow flow; where that is not
+  // estimated (the quadrature has no finite value) the column is empty (null
+  // in JSON), never "nan", and the output says why.
+  bool slow_estimated = true;
+  for (double x : slow) slow_estimated = slow_estimated && std::isfinite(x);
+  const std::string slow_note =
+      "xi_slow_flow not estimated: the first beat of the slow flow (Eq. (10)) has no finite value in double precision";
+  auto slow_json = [](double x) { return std::isfinite(x) ? nlohmann::ordered_json(number_text(x)) : nlohmann::ordered_json(); };
   if (format == Format::json) {
     nlohmann::ordered_json j;
     j["Omega"] = problem.Omega.text();
@@ -88,19 +96,21 @@ int run_simulate(const SimulateOptions& o) {
     j["escaped"] = h.escaped;
     j["t_end"] = number_text(h.t_end);
     j["grade"] = grade;
+    if (!slow_estimated) j["note"] = slow_note;
     j["columns"] = {"t", "q", "p", "H0", "H0_period_average", "xi_slow_flow", "H0_averaged"};
     auto& rows = j["rows"] = nlohmann::ordered_json::array();
     for (std::size_t i = 0; i < h.t.size(); ++i)
       rows.push_back({number_text(h.t[i]), number_text(h.q[i]), number_text(h.p[i]), number_text(energy[i]),
-                      cell(averaged[i]), number_text(slow[i]), number_text(corrected[i])});
+                      cell(averaged[i]), slow_json(slow[i]), number_text(corrected[i])});
     std::cout << j.dump(1) << "\n";
   } else {
     std::string out = fmt::format("# Omega={} f={} T={} escaped={} t_end={} grade: {}\n", problem.Omega.text(), problem.f.text(),
                                   problem.T.text(), h.escaped ? "true" : "false", number_text(h.t_end), grade);
+    if (!slow_estimated) out += "# " + slow_note + "\n";
     out += "t,q,p,H0,H0_period_average,xi_slow_flow,H0_averaged\n";
     for (std::size_t i = 0; i < h.t.size(); ++i)
       out += fmt::format("{},{},{},{},{},{},{}\n", number_text(h.t[i]), number_text(h.q[i]), number_text(h.p[i]),
-                         number_text(energy[i]), cell(averaged[i]), number_text(slow[i]), number_text(corrected[i]));
+                         number_text(energy[i]), cell(averaged[i]), cell(slow[i]), number_text(corrected[i]));
     std::cout << out;
   }
   return kExitOk;
