@@ -278,14 +278,23 @@ std::vector<std::pair<std::string, std::string>> certified_columns(const EscapeP
   options.digits = digits;
   const CertifiedEscapeResult c = certified_escape(problem, options);
   auto bounds = [](const Interval& x) { return "[" + lower_string(x, 20) + ", " + upper_string(x, 20) + "]"; };
+  // max |q| of a no-escape proof: its upper end below the edge (1) as the proof
+  // has it, so with as many digits as that takes (20 at least).
+  auto below_edge = [&](const Interval& x) {
+    long d = 20;
+    std::string upper = upper_string(x, d);
+    while (upper.rfind("0.", 0) != 0 && d < digits + 20) upper = upper_string(x, ++d);
+    return "[" + lower_string(x, d) + ", " + upper + "]";
+  };
   const bool escaped = c.verdict == CertifiedVerdict::escape, none = c.verdict == CertifiedVerdict::no_escape;
   // In the order of certified_fields(), paired with those names.
   const std::vector<std::string> values{c.verdict == CertifiedVerdict::undecided ? "false" : "true",
                                         certified_verdict_name(c.verdict),
                                         escaped ? bounds(c.t_escape) : "",
                                         none ? problem.T.text() : "",
-                                        none ? bounds(c.max_abs_q) : "",
-                                        none ? bounds(c.max_energy) : "",
+                                        // escape: max |q| over [0, t_escape] is exactly the edge, at the crossing
+                                        none ? below_edge(c.max_abs_q) : escaped ? bounds(c.max_abs_q) : "",
+                                        none || escaped ? bounds(c.max_energy) : "",
                                         upper_string(c.enclosed_until, 20),
                                         std::to_string(digits),
                                         c.reason};
@@ -323,12 +332,16 @@ int run_escape(const EscapeOptions& o) {
   const EscapeResult r = escape_point(problem, settings);
   auto fields = escape_fields();
   auto values = escape_values(problem, r, analysis);
-  bool proved = true;
+  bool proved = true, escape_proved = false;
+  // An escape proof's maxima are over [0, t_escape], where |q| reaches the edge.
+  static constexpr const char* kEscapeMaxNote =
+      "exactly 1: over [0, t_escape] max |q| is the edge, reached at the crossing; max_energy_enclosure is over [0, t_escape]";
   if (o.certify) {
     for (const auto& [k, v] : certified_columns(problem, r, o.certify_digits)) {
       fields.push_back(k);
       values.push_back(v);
       if (k == "certified") proved = v == "true";
+      if (k == "certified_verdict") escape_proved = v == "escape";
     }
   }
   // The first beat's end, an estimate; or why there is none.
@@ -360,6 +373,7 @@ int run_escape(const EscapeOptions& o) {
         j[k] = enclosure_json(v);
       else j[k] = v;
       if (k == "first_beat_max_energy" && !truncated.empty()) j["first_beat_max_energy_note"] = truncated;
+      if (k == "max_abs_q_enclosure" && escape_proved) j["max_abs_q_enclosure_note"] = kEscapeMaxNote;
     }
     j["first_beat_end"] = first_beat_end;
     j["agreement"] = r.result_class == ResultClass::estimate ? nlohmann::ordered_json() : nlohmann::ordered_json(number_text(r.agreement));
@@ -369,6 +383,8 @@ int run_escape(const EscapeOptions& o) {
       std::cout << fmt::format("{:<22} {}\n", fields[i], values[i].empty() ? "-" : values[i]);
       if (fields[i] == "first_beat_max_energy" && !truncated.empty())
         std::cout << fmt::format("{:<22} {}\n", "first_beat_max_energy_note", truncated);
+      if (fields[i] == "max_abs_q_enclosure" && escape_proved)
+        std::cout << fmt::format("{:<22} {}\n", "max_abs_q_enclosure_note", kEscapeMaxNote);
     }
     std::cout << fmt::format("{:<22} {}\n", "first_beat_end", first_beat_end);
     if (r.result_class != ResultClass::estimate)

@@ -41,6 +41,8 @@ Real hi(const Interval& x) {
 // `lower` rises with values proved attained, `upper` with ranges not refined
 // further. Where the function is monotone (`monotone(S)`), its maximum over S
 // is at an end, and the two end values bound it tightly without subdividing.
+// Values count toward `lower` only at points up to last_point (T, or the
+// escape crossing's lower end).
 template <class Range, class Value, class Monotone>
 void bound_maximum(const Range& range, const Value& value, const Monotone& monotone, const Real& a, const Real& b,
                    Real& lower, Real& upper, const Real& tolerance, int depth, int max_depth, const Real& last_point) {
@@ -52,11 +54,18 @@ void bound_maximum(const Range& range, const Value& value, const Monotone& monot
     upper = std::max(upper, std::max(hi(va), hi(vb)));
     if (a <= last_point) lower = std::max(lower, lo(va));
     if (b <= last_point) lower = std::max(lower, lo(vb));
+    // The last point (T, or the crossing) inside S: a value attained, the
+    // best one where the maximum is at the end of the interval.
+    else if (a < last_point) lower = std::max(lower, lo(value(point(last_point))));
     return;
   }
   const Real m = (a + b) / 2;
-  if (m <= last_point) lower = std::max(lower, lo(value(point(m))));
-  if (hi(R) - lower <= tolerance || depth >= max_depth) {
+  const Interval vm = value(point(m));
+  if (m <= last_point) lower = std::max(lower, lo(vm));
+  // Stop at the tolerance, or where the range is as narrow as a point value
+  // (the set's own width: subdividing further cannot tighten it).
+  const bool resolved = hi(R) - lo(R) <= 2 * (hi(vm) - lo(vm)) + tolerance;
+  if (hi(R) - lower <= tolerance || resolved || depth >= max_depth) {
     upper = std::max(upper, hi(R));
     return;
   }
@@ -74,7 +83,13 @@ CertifiedEscapeResult certified_escape(const EscapeProblem& problem, const Certi
                                 problem.phase};
   const Interval T = problem.T.to_interval(), edge = options.edge.to_interval();
   const int n = taylor_order(options.digits);
-  const double base_tolerance = options.max_tolerance;
+  // The maxima are refined to the set's own width (what the enclosure can
+  // resolve; bound_maximum also stops where a range is as narrow as a point
+  // value), never coarser than max_tolerance, never finer than the precision.
+  const Real precision_floor = pow(Real(10), Real(5 - options.digits));
+  auto tolerance_for = [&](double width) {
+    return std::min(Real(options.max_tolerance), std::max(Real(2 * width), precision_floor));
+  };
 
   LohnerSet set = LohnerSet::point(options.q0.to_interval(), options.p0.to_interval());
   Interval t = 0;
@@ -127,11 +142,21 @@ CertifiedEscapeResult certified_escape(const EscapeProblem& problem, const Certi
         out.reason = "the escape time cannot be separated from T at this precision";
         return out;
       } else {
+        // Over [0, t_escape]: max |q| is the edge itself, reached at the
+        // crossing (|q| < edge before it); max H0 by the bound below, over the
+        // step up to the crossing's upper end (values attained only up to its lower end).
+        const Interval& crossing = scan.crossing;
+        bound_maximum([&](const Interval& S) { return poly.energy_range(S); },
+                      [&](const Interval& s) { return poly.energy_at(s); },
+                      [&](const Interval& S) { return !boost::multiprecision::zero_in(poly.energy_slope(S)); }, Real(0),
+                      Real(hi(crossing)), e_lower, e_upper, tolerance_for(out.final_width), 0, options.max_bisections,
+                      Real(lo(crossing)));
         out.verdict = CertifiedVerdict::escape;
         out.t_escape = when;
         out.escape_unique = scan.unique;
         out.enclosed_until = when;
         out.max_abs_q = edge;
+        out.max_energy = from_bounds(e_lower, e_upper);
         out.steps += 1;
         return out;
       }
@@ -139,12 +164,16 @@ CertifiedEscapeResult certified_escape(const EscapeProblem& problem, const Certi
 
     // max |q| and max H0 over the step (over [0, T] on the last one).
     const Real last_point = last ? Real(lo(T) - hi(t)) : no_limit;
-    // Never ask the maxima for more than the set's own width allows (the subdivision would not end).
-    const Real tolerance = std::max(Real(base_tolerance), Real(1000 * out.final_width));
+    const Real tolerance = tolerance_for(out.final_width);
+    // The step's upper end of max |q|: the branch and bound's, capped by the
+    // escape scan's proof that |q| < edge on the step (both bound it).
+    Real step_q_upper = 0;
     bound_maximum([&](const Interval& S) { return abs(poly.q_range(S)); },
                   [&](const Interval& s) { return abs(poly.q(s)); },
-                  [&](const Interval& S) { return !boost::multiprecision::zero_in(poly.p(S)); }, Real(0), h, q_lower, q_upper,
-                  tolerance, 0, options.max_bisections, last_point);
+                  [&](const Interval& S) { return !boost::multiprecision::zero_in(poly.p(S)); }, Real(0), h, q_lower,
+                  step_q_upper, tolerance, 0, options.max_bisections, last_point);
+    if (outcome == ScanOutcome::inside) step_q_upper = std::min(step_q_upper, scan.abs_q_upper);
+    q_upper = std::max(q_upper, step_q_upper);
     bound_maximum([&](const Interval& S) { return poly.energy_range(S); },
                   [&](const Interval& s) { return poly.energy_at(s); },
                   [&](const Interval& S) { return !boost::multiprecision::zero_in(poly.energy_slope(S)); }, Real(0), h, e_lower,

@@ -135,12 +135,17 @@ struct EscapeScan {
   int max_depth;
   Interval crossing;  // sub-interval of [0, h] holding the first crossing
   bool unique = false;
+  Real abs_q_upper = 0;  // max of |q|'s bound over the pieces proved inside
 
   bool inside(const Interval& value) const { return hi(value) < lo(edge) && lo(value) > -lo(edge); }
 
   ScanOutcome run(const Real& a, const Real& b, int depth) {
     const Interval S = from_bounds(a, b);
-    if (inside(poly.q_range(S))) return ScanOutcome::inside;
+    const Interval range = poly.q_range(S);
+    if (inside(range)) {
+      abs_q_upper = std::max(abs_q_upper, std::max(Real(hi(range)), Real(-lo(range))));
+      return ScanOutcome::inside;
+    }
     // |q| < edge holds on [0, a]; if |q(b)| > edge for every solution, the
     // first crossing lies in (a, b].
     const Interval qb = poly.q(point(b));
@@ -185,6 +190,7 @@ EscapeScanResult scan_for_escape(const StepEnclosure& step, const Interval& edge
   out.outcome = scan.run(Real(0), step.h, 0);
   out.crossing = scan.crossing;
   out.unique = scan.unique;
+  out.abs_q_upper = scan.abs_q_upper;
   return out;
 }
 

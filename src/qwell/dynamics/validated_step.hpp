@@ -84,6 +84,9 @@ struct EscapeScanResult {
   ScanOutcome outcome = ScanOutcome::inside;
   Interval crossing;    // escaped: a sub-interval of [0, h] holding the first crossing
   bool unique = false;  // interval Newton proved a single crossing there
+  // The proof's own bound: the largest |q| over the pieces proved inside
+  // (below edge). inside: a bound on max |q| over [0, h], below edge.
+  Real abs_q_upper = 0;
 };
 // inside: |q| < edge proved on [0, h]; escaped: |q| < edge before the crossing,
 // |q| = edge in it; unresolved: a grazing approach `max_depth` bisections did not settle.
