@@ -219,4 +219,41 @@ TEST(Simulate, HistoryStopsAtTheEscape) {
   EXPECT_LT(std::abs(std::stod(last.substr(last.find(',') + 1, last.find(',', last.find(',') + 1)))), 1.0);
 }
 
+// Issue 18, items 2-4: at f = 1e-400 the slow-flow quadrature underflows in
+// double precision, so the first beat is not estimated (the smallest input
+// the limits allow that gives one). response must not run with a bogus
+// horizon (the row says so, exit 1); simulate leaves xi_slow_flow empty and
+// says why, never "nan"; atlas applies escape's --max-digits limit.
+TEST(FirstBeatNotEstimated, ResponseSaysSoAndRunsNothing) {
+  const CommandResult r = run("response --Omega 1.1:1.1:1 --f 1e-400", false);
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  const auto rows = csv_rows(r.output);
+  ASSERT_EQ(rows.size(), 1u) << r.output;
+  EXPECT_EQ(rows[0].at("first_beat_end").rfind("not estimated", 0), 0u) << r.output;
+  EXPECT_EQ(rows[0].at("class"), "not estimated");
+  EXPECT_EQ(rows[0].at("digits_used"), "");
+}
+
+TEST(FirstBeatNotEstimated, SimulateLeavesTheSlowFlowColumnEmpty) {
+  const CommandResult csv = run("simulate --Omega 1.1 --f 1e-400 --T 1 --samples 3", false);
+  ASSERT_EQ(csv.exit_code, 0) << csv.output;
+  EXPECT_EQ(csv.output.find("nan"), std::string::npos) << csv.output;
+  EXPECT_NE(csv.output.find("# xi_slow_flow not estimated"), std::string::npos) << csv.output;
+  const CommandResult json = run("simulate --Omega 1.1 --f 1e-400 --T 1 --samples 3 --format json", false);
+  ASSERT_EQ(json.exit_code, 0) << json.output;
+  const auto j = nlohmann::json::parse(json.output);
+  EXPECT_TRUE(j["rows"][1][5].is_null()) << json.output;
+  EXPECT_NE(j["note"].get<std::string>().find("not estimated"), std::string::npos);
+}
+
+TEST(Atlas, MaxDigitsHasEscapesLimitAndMessage) {
+  const std::string tail = " --Omega 1.1:1.2:2 --f 0.2:0.3:2 --T 1 --max-digits 100000";
+  const CommandResult escape = run("escape --Omega 1.1 --f 0.2 --T 1 --max-digits 100000");
+  const CommandResult atlas = run("atlas --out " + std::string(::testing::TempDir()) + "qwell-atlas-max-digits" + tail);
+  EXPECT_EQ(escape.exit_code, 2) << escape.output;
+  EXPECT_EQ(atlas.exit_code, 2) << atlas.output;
+  const auto message = [](const std::string& s) { return s.substr(s.find("--max-digits")); };
+  EXPECT_EQ(message(atlas.output), message(escape.output));
+}
+
 }  // namespace qwell::testing
