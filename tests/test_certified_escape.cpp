@@ -267,3 +267,62 @@ TEST(CertifiedEscape, LateishEscapeEnclosesTheReferenceTime) {
   EXPECT_TRUE(near(c.t_escape, reference.t_escape, std::max(reference.agreement, 4e-16) * reference.t_escape));
   EXPECT_LT(width(c.t_escape), 1e-12);
 }
+
+// Issue 18, item 20: the printed maxima are as tight as the proof. At Fig. 14's
+// point stopped just before its escape (t_escape ~ 109.20845933826953), |q|
+// ends within ~1e-13 of the edge, rising: a grazing no-escape. The enclosure's
+// upper end is the proof's own |q| < 1 bound; its lower end is the value at T
+// (the maximum is at the end); it holds the 70-digit point run's maximum and is
+// far narrower than the 1e-15 the maxima were refined to before.
+TEST(CertifiedEscape, GrazingNoEscapeMaximumIsBelowTheEdgeAndTight) {
+  qwell::PrecisionScope scope(qwell::bits_for_digits(kHigh));
+  const auto p = problem("1.184", "0.25", "109.2084593382695");
+  const auto reference = point_run(p, kHigh);
+  ASSERT_FALSE(reference.escaped);
+  ASSERT_GT(reference.max_abs_q, Real("0.9999999999999"));  // grazing indeed
+  qwell::CertifiedEscapeOptions o;
+  o.digits = 40;
+  const auto r = qwell::certified_escape(p, o);
+  ASSERT_EQ(r.verdict, CertifiedVerdict::no_escape) << r.reason;
+  EXPECT_LT(upper(r.max_abs_q), 1);
+  EXPECT_TRUE(contains(r.max_abs_q, reference.max_abs_q));
+  EXPECT_GE(upper(r.max_energy), reference.max_energy);
+  EXPECT_LT(width(r.max_abs_q), 1e-25);
+  EXPECT_LT(width(r.max_energy), 1e-25);
+}
+
+// Escape proofs carry the maxima over [0, t_escape]: |q| is exactly the edge
+// (at the crossing) and max H0 holds the point run's, which stops at the escape.
+TEST(CertifiedEscape, EscapeProofEnclosesTheMaximaUpToTheCrossing) {
+  qwell::PrecisionScope scope(qwell::bits_for_digits(kHigh));
+  const auto p = problem("1.1", "0.225", "40");  // escapes at t ~ 28.4
+  const auto reference = point_run(p, kHigh);
+  ASSERT_TRUE(reference.escaped);
+  qwell::CertifiedEscapeOptions o;
+  o.digits = 35;
+  const auto r = qwell::certified_escape(p, o);
+  ASSERT_EQ(r.verdict, CertifiedVerdict::escape) << r.reason;
+  EXPECT_EQ(lower(r.max_abs_q), 1);
+  EXPECT_EQ(upper(r.max_abs_q), 1);
+  EXPECT_TRUE(contains(r.max_energy, reference.max_energy));
+  EXPECT_LT(width(r.max_energy), 1e-20);
+}
+
+// A margin far below the old refinement (1e-15): the edge put 1e-20 above the
+// trajectory's maximum. The proof holds, and so must the printed upper end.
+TEST(CertifiedEscape, MaximumStaysBelowAnEdgeGrazedBy1e20) {
+  qwell::PrecisionScope scope(qwell::bits_for_digits(kHigh));
+  const auto p = problem("1.184", "0.19", "30");
+  qwell::CertifiedEscapeOptions o;
+  o.digits = 40;
+  const auto r = qwell::certified_escape(p, o);
+  ASSERT_EQ(r.verdict, CertifiedVerdict::no_escape) << r.reason;
+  std::ostringstream s;
+  s.precision(40);
+  s << Real(upper(r.max_abs_q) + Real("1e-20"));
+  o.edge = *ExactDecimal::parse(s.str());
+  const auto grazed = qwell::certified_escape(p, o);
+  ASSERT_EQ(grazed.verdict, CertifiedVerdict::no_escape) << grazed.reason;
+  EXPECT_LT(upper(grazed.max_abs_q), lower(o.edge.to_interval()));
+  EXPECT_LT(width(grazed.max_abs_q), 1e-25);
+}
