@@ -410,11 +410,41 @@ TEST(Mutations, PerturbationsFlipWhatTheyShould) {
   EXPECT_TRUE(flipped(4, "shifted by 1e-20"));              // the paper's formula moved
 }
 
+TEST(Mutations, DerivationsDecideFromTheirPrintedForms) {
+  // Checks that read the record's printed form (GiNaC syntax in claims.json):
+  // every one is flipped by a perturbation of that form.
+  std::vector<Claim> records = {claim("eq2-equation-of-motion"), claim("sec2-eom-from-potential"),
+                                claim("eq7-fourier-hamiltonian"), claim("eq10-slow-flow"),
+                                claim("eq11-first-integral"),     claim("sec3-q1-of-a1"),
+                                claim("sec3-lpt-level"),          claim("eq18-stationary-lines"),
+                                claim("sec53-eq31-citation")};
+  auto results = run_checks(records, kContext);
+  const auto rows = run_mutations(results, kContext);
+  for (const auto& row : rows) EXPECT_TRUE(row.vacuous.empty()) << row.claim->id << ": " << row.vacuous;
+  auto verdict_under = [&](std::size_t i, const std::string& what) {
+    for (const auto& p : rows[i].perturbations)
+      if (p.what.find(what) != std::string::npos) return p.verdict;
+    return Verdict::unverified;
+  };
+  // Eq. (2) from the printed H of Eq. (4): cos in Eq. (2) read as sin, or sin in (4) as cos, and it holds.
+  EXPECT_EQ(rows[0].verdict, Verdict::erratum);
+  EXPECT_EQ(verdict_under(0, "closed form: cos -> sin"), Verdict::holds);
+  EXPECT_EQ(verdict_under(0, "condition: sin -> cos"), Verdict::holds);
+  // Eq. (7): e^{+i(n theta - Omega tau)} in the second term is the correction.
+  EXPECT_EQ(rows[2].verdict, Verdict::erratum);
+  EXPECT_EQ(verdict_under(2, "closed form: sign - -> + at 46"), Verdict::holds);
+  // q_1 = +i a_1/2 and a level C = 1 are wrong.
+  EXPECT_EQ(verdict_under(5, "closed form: sign - -> +"), Verdict::erratum);
+  EXPECT_EQ(verdict_under(6, "closed form: 0 -> 1"), Verdict::erratum);
+  // A citation that cites another equation than its own is wrong.
+  EXPECT_EQ(verdict_under(8, "cites eq29-mm0-escape -> eq19-saddle-system"), Verdict::erratum);
+}
+
 TEST(Mutations, EachVacuityClassIsCaught) {
   // A check that reads nothing of its record: nothing to perturb.
-  Claim reads_nothing = claim("eq11-first-integral");
+  Claim reads_nothing = claim("eq3-escape-criterion");
   // A record with a field its check ignores: perturbed, never flipped.
-  Claim ignores = claim("eq11-first-integral");
+  Claim ignores = claim("eq3-escape-criterion");
   ignores.Omega = "1";
   std::vector<Claim> records = {reads_nothing, ignores};
   auto results = run_checks(records, kContext);

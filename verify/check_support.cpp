@@ -137,7 +137,8 @@ std::string sorted_text(const GiNaC::ex& e) {
 // numerator, but the expanded monomials are unique.
 std::string to_string(const GiNaC::ex& e) { return sorted_text(GiNaC::expand(e)); }
 
-GiNaC::ex parse_printed(const Claim& claim, const std::string& printed, const char* field, const Symbols& y) {
+GiNaC::ex parse_printed(const Claim& claim, const std::string& printed, const char* field, const Symbols& y,
+                        const GiNaC::symtab& extra) {
   if (printed.empty()) throw std::runtime_error("record " + claim.id + " has no " + field);
   GiNaC::symtab table;
   table["beta"] = y.beta;
@@ -149,6 +150,12 @@ GiNaC::ex parse_printed(const Claim& claim, const std::string& printed, const ch
   table["nu"] = y.nu;
   table["sigma"] = y.sigma;
   table["Pi"] = GiNaC::Pi;
+  table["i"] = GiNaC::I;
+  table["q"] = y.q;
+  table["p"] = y.p;
+  table["tau"] = y.tau;
+  table["theta"] = y.theta;
+  for (const auto& [name, value] : extra) table[name] = value;
   GiNaC::parser reader(table, true);  // strict: an unknown name is an error
   try {
     // xi enters through xi = s^4, so that xi^(3/4) = s^3 simplifies exactly.

@@ -59,7 +59,10 @@ struct Symbols {
 // A printed form of `claim` (its closed_form or condition), parsed with the
 // paper's symbols (xi is s^4). Throws std::runtime_error naming the record if
 // the text is empty or does not parse (an unknown name is an error).
-GiNaC::ex parse_printed(const Claim& claim, const std::string& text, const char* field, const Symbols& y);
+// `extra` adds names a record's form uses beyond the paper's symbols (ddq for q'', a_1, q_n, ...); i is the
+// imaginary unit, q, p, tau, theta the phase-space symbols.
+GiNaC::ex parse_printed(const Claim& claim, const std::string& text, const char* field, const Symbols& y,
+                        const GiNaC::symtab& extra = {});
 GiNaC::ex printed_closed_form(const Claim& claim, const Symbols& y);
 GiNaC::ex printed_condition(const Claim& claim, const Symbols& y);
 // The symbol a record's `defines` names (f, xi as s^4, Omega).

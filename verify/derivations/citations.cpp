@@ -59,8 +59,12 @@ std::string conditions_giving(const Claim& target, const Symbols& y) {
   const ex want = given_value(target, y);
   std::string found;
   for (const Claim& a : claims()) {
-    if (a.condition.empty() || a.id == target.id) continue;
-    if (same(given_value(a, y), want)) found += (found.empty() ? "" : "; ") + cite(a) + " (" + a.id + ")";
+    if (a.condition.empty() || a.defines.empty() || a.id == target.id) continue;
+    try {
+      if (same(given_value(a, y), want)) found += (found.empty() ? "" : "; ") + cite(a) + " (" + a.id + ")";
+    } catch (const std::exception&) {
+      // A condition that does not solve for its symbol is not a candidate.
+    }
   }
   return found;
 }

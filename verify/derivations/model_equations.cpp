@@ -2,6 +2,9 @@
 // first integral and the resonance manifold (Eqs. (1)-(3), (7), (11), (17), (18)).
 #include <ginac/ginac.h>
 
+#include <stdexcept>
+#include <vector>
+
 #include "check_support.hpp"
 
 namespace qwell::verify {
@@ -9,6 +12,39 @@ namespace qwell::verify {
 using namespace GiNaC;
 
 namespace {
+
+// A phase of a printed form: e^{i k scale variable} becomes power^k.
+struct Phase {
+  ex variable, scale;
+  symbol power;
+};
+
+// Every e^{w} of `e`, w = i sum_j k_j scale_j variable_j with integer k_j,
+// written as prod_j power_j^k_j: a printed Fourier form becomes a Laurent
+// polynomial, so sums of exponentials compare exactly. Any other exponent is
+// not a printed phase: an error naming it.
+ex exponentials_as_powers(const ex& e, const std::vector<Phase>& phases) {
+  struct Walk : map_function {
+    const std::vector<Phase>& phases;
+    explicit Walk(const std::vector<Phase>& p) : phases(p) {}
+    ex operator()(const ex& x) override {
+      const ex mapped = x.map(*this);
+      if (!is_a<function>(mapped) || ex_to<function>(mapped).get_name() != "exp") return mapped;
+      const ex w = expand(mapped.op(0));
+      ex rest = w, out = 1;
+      for (const Phase& phase : phases) {
+        const ex k = normal(w.coeff(phase.variable, 1) / (GiNaC::I * phase.scale));
+        if (!is_a<numeric>(k) || !ex_to<numeric>(k).is_integer())
+          throw std::runtime_error("the exponential " + to_string(mapped) + " is not a Fourier phase");
+        rest -= GiNaC::I * k * phase.scale * phase.variable;
+        out *= pow(phase.power, k);
+      }
+      if (!symbolically_zero(rest)) throw std::runtime_error("the exponential " + to_string(mapped) + " is not a Fourier phase");
+      return out;
+    }
+  } walk(phases);
+  return walk(expand(e));
+}
 
 ClaimResult potential_continuous(const Claim&, const CheckContext&) {
   Symbols y;
@@ -18,24 +54,29 @@ ClaimResult potential_continuous(const Claim&, const CheckContext&) {
   return holds("GiNaC: q^4 - 1 = 0 at q = +-1, so U is continuous at the truncation; U < 1 inside");
 }
 
-ClaimResult eom_from_hamiltonian(const Claim&, const CheckContext&) {
+// Eq. (2) (closed form, as left side minus right side, ddq = q'') against
+// Hamilton's equations of the printed Eq. (4) (condition): q' = dH/dp,
+// q'' = d/dtau(dH/dp) = -dH/dq when dH/dp = p.
+ClaimResult eom_from_hamiltonian(const Claim& c, const CheckContext&) {
   Symbols y;
-  const ex H0 = pow(y.p, 2) / 2 + pow(y.q, 4);
-  const ex H = H0 - y.f * y.q * sin(y.Omega * y.tau);
-  // Hamilton: q' = dH/dp = p, p' = -dH/dq, so q'' + 4q^3 = -dH/dq + 4q^3.
-  const ex forcing = -diff(H, y.q) + 4 * pow(y.q, 3);
-  const ex printed = y.f * cos(y.Omega * y.tau);
-  if (diff(H, y.p) != y.p) return erratum("dH/dp != p", "", "wrong claim");
-  if (symbolically_zero(forcing - printed)) return holds("GiNaC: -dH/dq + 4 q^3 = f cos(Omega tau)");
-  const ex corrected = H0 - y.f * y.q * cos(y.Omega * y.tau);
-  const bool fixed = symbolically_zero(-diff(corrected, y.q) + 4 * pow(y.q, 3) - printed);
-  return erratum("GiNaC: the Hamiltonian (4) gives q'' + 4q^3 = -dH/dq + 4q^3 = " + to_string(forcing) +
-                     ", not f cos(Omega tau); at tau = 0 they differ by f",
+  realsymbol ddq("ddq");
+  const ex equation = expand(parse_printed(c, c.closed_form, "closed form", y, {{"ddq", ddq}}));
+  const ex H = printed_condition(c, y);
+  if (!symbolically_zero(diff(H, y.p) - y.p)) return erratum("GiNaC: dH/dp = " + to_string(diff(H, y.p)) + ", not p", "", "wrong claim");
+  const ex residual = expand(equation.subs(ddq == -diff(H, y.q)));
+  if (symbolically_zero(residual))
+    return holds("GiNaC: Hamilton's equations of the printed H = " + to_string(H) + " give q'' = -dH/dq = " +
+                 to_string(-diff(H, y.q)) + ": the printed Eq. (2)");
+  // The same Hamiltonian with the forcing's sin read as cos: the candidate correction.
+  const ex H_cos = H.subs(sin(wild(0)) == cos(wild(0)));
+  const bool fixed = !symbolically_zero(H_cos - H) && symbolically_zero(equation.subs(ddq == -diff(H_cos, y.q)));
+  return erratum("GiNaC: the Hamiltonian (4) gives q'' = -dH/dq = " + to_string(-diff(H, y.q)) +
+                     "; the printed Eq. (2) then leaves " + to_string(residual) + ", not 0; at tau = 0 they differ by f",
                  fixed ? "Eq. (2) follows from H = p^2/2 + q^4 - f q cos(Omega tau); with sin, the forcing is "
                          "f sin(Omega tau): the same forcing shifted in time by pi/(2 Omega), so from rest a different "
                          "initial phase and a different trajectory; escape from rest at given (Omega, f) may differ "
                          "between the two (compare qwell escape --phase cos and --phase sin)"
-                       : "", "typo");
+                       : "", fixed ? "typo" : "wrong claim");
 }
 
 ClaimResult escape_criterion(const Claim&, const CheckContext&) {
@@ -47,47 +88,61 @@ ClaimResult escape_criterion(const Claim&, const CheckContext&) {
   return holds("GiNaC: q^4 - 1 = (q-1)(q+1)(q^2+1) has the real roots q = +-1 only, so U(q) = 1 <=> |q| = 1");
 }
 
-// Eq. (7) for the real orbit q = a sin(theta), i.e. q_1 = -i a/2 and
-// q_-1 = i a/2, with e^{i x} written as cos x + i sin x: both sides are then
-// polynomials in the cosines and sines, so the comparison is exact.
-ClaimResult fourier_hamiltonian(const Claim&, const CheckContext&) {
+// Eq. (7)'s printed summand (the record's closed form, in q_n and n) for the
+// real orbit q = a sin(theta), i.e. q_1 = -i a/2 and q_-1 = i a/2, summed over
+// n = +-1, with X = e^{i theta} and T = e^{i Omega tau}: both sides are then
+// Laurent polynomials in X and T, so the comparison is exact.
+ClaimResult fourier_hamiltonian(const Claim& c, const CheckContext&) {
   Symbols y;
-  realsymbol a("a"), phase("phi");  // phi = Omega tau
-  const ex c = cos(y.theta), sn = sin(y.theta), cp = cos(phase), sp = sin(phase);
-  auto e = [&](int n, int m) {  // e^{i (n theta + m phi)} for n, m = +-1
-    return (c + n * I * sn) * (cp + m * I * sp);
+  realsymbol a("a"), n("n");
+  symbol qn("q_n"), X("X"), T("T");
+  const ex summand = parse_printed(c, c.closed_form, "closed form", y, {{"q_n", qn}, {"n", n}});
+  const auto exponentials = [&](const ex& e) { return exponentials_as_powers(e, {{y.theta, 1, X}, {y.tau, y.Omega, T}}); };
+  const ex sin_theta = (X - 1 / X) / (2 * GiNaC::I), sin_phase = (T - 1 / T) / (2 * GiNaC::I);
+  const ex lhs = -y.f * a * sin_theta * sin_phase;
+  auto sum = [&](const ex& term) {
+    ex out = 0;
+    for (int k : {-1, 1}) out += exponentials(expand(term.subs(lst{n == k, qn == (k == 1 ? -GiNaC::I * a / 2 : GiNaC::I * a / 2)})));
+    return out;
   };
-  const ex lhs = -y.f * a * sn * sp;
-  ex printed = 0, corrected = 0;
-  for (int n : {-1, 1}) {
-    const ex qn = n == 1 ? -I * a / 2 : I * a / 2;
-    printed += I * y.f / 2 * qn * (e(n, 1) - e(-n, 1));      // e^{-i(n theta - phi)} = e^{i(-n theta + phi)}
-    corrected += I * y.f / 2 * qn * (e(n, 1) - e(n, -1));
-  }
-  if (symbolically_zero(printed - lhs)) return holds("GiNaC: both sides agree for q = a sin(theta)");
+  const ex printed = sum(summand);
+  // The same summand with e^{i(n theta - Omega tau)} in its second term, the candidate correction.
+  const ex corrected = sum(GiNaC::I * y.f / 2 * qn * (exp(GiNaC::I * (n * y.theta + y.Omega * y.tau)) -
+                                                      exp(GiNaC::I * (n * y.theta - y.Omega * y.tau))));
+  if (symbolically_zero(printed - lhs)) return holds("GiNaC: the printed " + c.closed_form + ", summed over n = +-1, equals -f q sin(Omega tau) for q = a sin(theta)");
   if (!symbolically_zero(corrected - lhs)) return erratum("neither the printed nor the corrected form holds", "", "wrong claim");
-  return erratum("GiNaC: for q = a sin(theta) the printed right side is " + to_string(normal(expand(printed))) +
-                     " (not real), while -f q sin(Omega tau) = " + to_string(lhs) +
+  return erratum("GiNaC: for q = a sin(theta) the printed right side, with X = e^{i theta}, T = e^{i Omega tau}, is " +
+                     to_string(normal(expand(printed))) + " (not real), while -f q sin(Omega tau) = " + to_string(expand(lhs)) +
                      "; with e^{i(n theta - Omega tau)} in the second term the two agree exactly",
                  "-f q sin(Omega tau) = (i f/2) sum_n q_n (e^{i(n theta + Omega tau)} - e^{i(n theta - Omega tau)})", "sign");
 }
 
-// Eq. (11) is conserved by (10), for generic q_1(J) = u(J) + i v(J) and
-// H0(J): polynomials with symbolic coefficients stand in for the functions.
-ClaimResult first_integral(const Claim&, const CheckContext&) {
+// The printed Eq. (11) (closed form) is conserved by the printed slow flow
+// (10) (eq10-slow-flow's closed form J' and condition nu'), for generic
+// q_1(J) = u(J) + i v(J) and H0(J): polynomials with symbolic coefficients
+// stand in for the functions.
+ClaimResult first_integral(const Claim& c, const CheckContext&) {
   Symbols y;
   realsymbol J("J"), u0("u0"), u1("u1"), u2("u2"), v0("v0"), v1("v1"), v2("v2"), h1("h1"), h2("h2");
+  symbol H0_name("H_0"), q1_name("q_1"), q1bar_name("qbar_1"), dH0_name("dH_0"), dq1_name("dq_1"), dq1bar_name("dqbar_1");
+  symbol X("X");  // e^{i nu}
+  const symtab names = {{"H_0", H0_name}, {"q_1", q1_name}, {"qbar_1", q1bar_name}, {"J", J},
+                        {"dH_0", dH0_name}, {"dq_1", dq1_name}, {"dqbar_1", dq1bar_name}};
   const ex q1 = u0 + u1 * J + u2 * pow(J, 2) + I * (v0 + v1 * J + v2 * pow(J, 2));
   const ex q1bar = u0 + u1 * J + u2 * pow(J, 2) - I * (v0 + v1 * J + v2 * pow(J, 2));
   const ex H0 = h1 * J + h2 * pow(J, 2);
-  const ex e_plus = cos(y.nu) + I * sin(y.nu), e_minus = cos(y.nu) - I * sin(y.nu);
-  const ex C = H0 - I * y.f / 2 * (q1 * e_plus - q1bar * e_minus) - y.Omega * J;
-  const ex J_dot = -y.f / 2 * (q1 * e_plus + q1bar * e_minus);
-  const ex nu_dot = diff(H0, J) - I * y.f / 2 * (diff(q1, J) * e_plus - diff(q1bar, J) * e_minus) - y.Omega;
-  const ex dC_dtau = diff(C, J) * J_dot + diff(C, y.nu) * nu_dot;
-  if (!symbolically_zero(dC_dtau)) return erratum("GiNaC: dC/dtau along (10) = " + to_string(normal(expand(dC_dtau))), "", "wrong claim");
-  return holds("GiNaC: dC/dtau = C_J J' + C_nu nu' = 0 identically along (10), for generic q_1(J) and H0(J); "
-               "(10) is Hamiltonian with J' = -dC/dnu, nu' = dC/dJ");
+  const lst functions = {H0_name == H0, q1_name == q1, q1bar_name == q1bar,
+                         dH0_name == diff(H0, J), dq1_name == diff(q1, J), dq1bar_name == diff(q1bar, J)};
+  const Claim& flow = referenced(c, "eq10-slow-flow");
+  const ex C = parse_printed(c, c.closed_form, "closed form", y, names).subs(functions);
+  const ex J_dot = parse_printed(flow, flow.closed_form, "closed form", y, names).subs(functions);
+  const ex nu_dot = parse_printed(flow, flow.condition, "condition", y, names).subs(functions);
+  const ex dC_dtau = exponentials_as_powers(diff(C, J) * J_dot + diff(C, y.nu) * nu_dot, {{y.nu, 1, X}});
+  if (!symbolically_zero(dC_dtau))
+    return erratum("GiNaC: along the printed (10), d/dtau of the printed " + c.closed_form + " is " +
+                       to_string(normal(expand(dC_dtau))) + " (X = e^{i nu}), not 0", "", "wrong claim");
+  return holds("GiNaC: d/dtau of the printed " + c.closed_form + " = C_J J' + C_nu nu' = 0 identically along the printed "
+               "(10), for generic q_1(J) and H0(J)");
 }
 
 ClaimResult resonance_manifold_form(const Claim& c, const CheckContext&) {
@@ -104,11 +159,26 @@ ClaimResult resonance_manifold_form(const Claim& c, const CheckContext&) {
   return holds("GiNaC: substituting q_1 = -i a_1/2 and H0 = xi into (11) gives (17) exactly");
 }
 
-ClaimResult stationary_lines(const Claim&, const CheckContext&) {
+// Eq. (18), first line, on the printed Eq. (17): dC/dnu is sin(nu) times a
+// factor free of nu, so its zeros on the cylinder are nu = 0 and pi; the
+// record's closed form and condition are the two printed lines.
+ClaimResult stationary_lines(const Claim& c, const CheckContext&) {
   Symbols y;
-  const ex dC = diff(y.C(y.nu, y.f), y.nu);
-  if (!symbolically_zero(dC - y.f / 2 * y.a1() * sin(y.nu))) return erratum("dC/dnu = " + to_string(dC), "", "wrong claim");
-  return holds("GiNaC: dC/dnu = (f/2) a_1(xi) sin(nu), zero for f a_1 != 0 exactly at nu = 0, pi");
+  const ex dC = diff(printed_closed_form(referenced(c, "eq17-resonance-manifold"), y), y.nu);
+  const ex factor = normal(dC / sin(y.nu));
+  if (factor.has(y.nu) || factor.is_zero())
+    return erratum("GiNaC: dC/dnu = " + to_string(dC) + " is not sin(nu) times a factor free of nu", "", "wrong claim");
+  const ex first = printed_closed_form(c, y), second = printed_condition(c, y);
+  for (const ex& line : {first, second})
+    if (!symbolically_zero(sin(line)))
+      return erratum("GiNaC: dC/dnu = " + to_string(dC) + " is not zero on the printed line nu = " + to_string(line),
+                     "nu = 0, pi", "wrong claim");
+  if (symbolically_zero(cos(first) - cos(second)))
+    return erratum("the printed lines are the same line of the cylinder; dC/dnu also vanishes on the other", "nu = 0, pi",
+                   "wrong claim");
+  return holds("GiNaC: dC/dnu of the printed Eq. (17) is " + to_string(dC) + " = sin(nu) (" + to_string(factor) +
+               "), zero for f a_1 != 0 exactly where sin(nu) = 0: on the printed lines nu = " + to_string(first) + ", " +
+               to_string(second) + ", two distinct lines of the cylinder");
 }
 
 ClaimResult hamiltonian_energy(const Claim&, const CheckContext&) {
@@ -165,12 +235,16 @@ ClaimResult hamilton_equations_fourier(const Claim&, const CheckContext&) {
                  "(i f/2) sum_n dq_n/dI (e^{i(n theta + Omega tau)} - e^{i(n theta - Omega tau)}), and nu' = theta' - Omega", "typo");
 }
 
-// Eq. (10): keep the terms of Eq. (9) (n = +-1) that do not oscillate in tau
-// once theta = nu + Omega tau: with X = e^{i nu}, T = e^{i Omega tau}, the
-// T^0 coefficient.
-ClaimResult slow_flow_average(const Claim&, const CheckContext&) {
+// Eq. (10): keep the terms of Eq. (9) (n = +-1, with the index of its
+// exponents read as n and e^{i(n theta - Omega tau)}, as eq9's correction
+// says) that do not oscillate in tau once theta = nu + Omega tau: with
+// X = e^{i nu}, T = e^{i Omega tau}, the T^0 coefficient; against the printed
+// J' (closed form) and the forcing part of the printed nu' (condition, less
+// dH0/dJ - Omega).
+ClaimResult slow_flow_average(const Claim& c, const CheckContext&) {
   Symbols y;
-  symbol X("X"), T("T"), q1("q1"), q1bar("q1bar"), dq1("dq1"), dq1bar("dq1bar");
+  symbol X("X"), T("T"), q1("q1"), q1bar("q1bar"), dq1("dq1"), dq1bar("dq1bar"), dH0("dH0");
+  const symtab names = {{"q_1", q1}, {"qbar_1", q1bar}, {"dq_1", dq1}, {"dqbar_1", dq1bar}, {"dH_0", dH0}};
   auto e = [&](int n, int m) { return pow(X * T, n) * pow(T, m); };  // e^{i(n theta + m Omega tau)}
   ex I_dot = 0, theta_wave = 0;
   for (int n : {-1, 1}) {
@@ -180,21 +254,37 @@ ClaimResult slow_flow_average(const Claim&, const CheckContext&) {
     theta_wave += GiNaC::I * y.f / 2 * dqn * (e(n, 1) - e(n, -1));
   }
   auto average = [&](const ex& x) { return expand(x * pow(T, 2)).coeff(T, 2); };
-  const ex J_dot = -y.f / 2 * (q1 * X + q1bar / X);
-  const ex nu_wave = -GiNaC::I * y.f / 2 * (dq1 * X - dq1bar / X);
+  const ex J_dot = exponentials_as_powers(parse_printed(c, c.closed_form, "closed form", y, names), {{y.nu, 1, X}});
+  const ex nu_dot = exponentials_as_powers(parse_printed(c, c.condition, "condition", y, names), {{y.nu, 1, X}});
+  const ex nu_wave = expand(nu_dot - dH0 + y.Omega);
   if (!symbolically_zero(average(I_dot) - J_dot) || !symbolically_zero(average(theta_wave) - nu_wave))
-    return erratum("GiNaC: the tau-average of (9) is J' = " + to_string(average(I_dot)), "", "wrong claim");
+    return erratum("GiNaC: the tau-average of (9) is J' = " + to_string(average(I_dot)) + ", nu' = dH0/dJ - Omega + " +
+                       to_string(average(theta_wave)) + " (X = e^{i nu}); the printed J' = " + to_string(J_dot) +
+                       ", nu' = " + to_string(nu_dot),
+                   "J' = " + to_string(average(I_dot)) + ", nu' = dH0/dJ - Omega + " + to_string(average(theta_wave)) +
+                       " (X = e^{i nu})", "wrong claim");
   return holds("GiNaC: with theta = nu + Omega tau, the tau-independent part of (9) (n = +-1, q_-1 = conj(q_1)) is "
-               "exactly (10): J' = -(f/2)(q_1 e^{i nu} + conj(q_1) e^{-i nu}) and the forcing part of nu'");
+               "exactly the printed (10): J' = " + c.closed_form + " and nu' = " + c.condition);
 }
 
-// Sec. 2: Eq. (2) is Newton's law in the potential of Eq. (1).
-ClaimResult eom_from_potential(const Claim&, const CheckContext&) {
+// Sec. 2: Eq. (2) is Newton's law in the potential of Eq. (1): the printed
+// Eq. (2) (closed form, as left side minus right side, ddq = q'') with
+// q'' = -U'(q) for the printed U of Eq. (1) (condition) leaves only a forcing
+// free of q.
+ClaimResult eom_from_potential(const Claim& c, const CheckContext&) {
   Symbols y;
-  const ex U = pow(y.q, 4);  // Eq. (1) inside the well
-  const ex lhs_minus_rhs = -diff(U, y.q) + y.f * cos(y.Omega * y.tau) - (-4 * pow(y.q, 3) + y.f * cos(y.Omega * y.tau));
-  if (!symbolically_zero(lhs_minus_rhs)) return erratum("-U'(q) differs from -4 q^3", "", "wrong claim");
-  return holds("GiNaC: q'' = -dU/dq + f cos(Omega tau) with U = q^4 (Eq. (1), |q| < 1) is q'' + 4 q^3 = f cos(Omega tau)");
+  realsymbol ddq("ddq");
+  const ex equation = expand(parse_printed(c, c.closed_form, "closed form", y, {{"ddq", ddq}}));
+  const ex U = printed_condition(c, y);
+  if (equation.degree(ddq) != 1 || !symbolically_zero(equation.coeff(ddq, 1) - 1))
+    return erratum("the printed Eq. (2) is not q'' + (terms without q'')", "", "wrong claim");
+  const ex forcing = -expand(equation.subs(ddq == -diff(U, y.q)));
+  if (forcing.has(y.q))
+    return erratum("GiNaC: with q'' = -U'(q), U = " + to_string(U) + " (Eq. (1)), the printed Eq. (2) leaves " +
+                       to_string(forcing) + ", which depends on q: not Newton's law in U",
+                   "q'' + U'(q) = forcing, U'(q) = " + to_string(diff(U, y.q)), "wrong claim");
+  return holds("GiNaC: with q'' = -U'(q) for the printed U = " + to_string(U) + " (Eq. (1), |q| < 1), the printed Eq. (2) " +
+               "leaves the forcing " + to_string(forcing) + ", free of q: Newton's law in the potential of Eq. (1)");
 }
 
 // Fig. 1: free motion at energy E < 1 turns at |q| = E^(1/4) < 1.
@@ -206,24 +296,33 @@ ClaimResult bounded_below_one(const Claim&, const CheckContext&) {
                "exactly when E < 1; at E >= 1 it reaches the truncation |q| = 1, where U = 1 (escape, Eq. (3))");
 }
 
-// Sec. 3: q_1 = -i a_1/2, the e^{i theta} coefficient of a_1 sin(theta).
-ClaimResult first_coefficient_relation(const Claim&, const CheckContext&) {
+// Sec. 3: the printed q_1 (closed form, in a_1) against the e^{i theta}
+// coefficient of a_1 sin(theta).
+ClaimResult first_coefficient_relation(const Claim& c, const CheckContext&) {
   Symbols y;
-  symbol X("X"), a1("a1");  // X = e^{i theta}
+  symbol X("X"), a1("a_1");  // X = e^{i theta}
+  const ex printed = parse_printed(c, c.closed_form, "closed form", y, {{"a_1", a1}});
   const ex q = a1 * (X - 1 / X) / (2 * I);  // a_1 sin(theta)
   const ex q1 = expand(q * X).coeff(X, 2);  // coefficient of X^1 in q
-  if (!symbolically_zero(q1 + I * a1 / 2)) return erratum("GiNaC: q_1 = " + to_string(q1), "", "wrong claim");
+  if (!symbolically_zero(q1 - printed))
+    return erratum("GiNaC: the e^{i theta} coefficient of a_1 sin(theta) is " + to_string(q1) + ", not the printed " +
+                       c.closed_form, "q_1 = " + to_string(q1), "wrong claim");
   return holds("GiNaC: a_1 sin(theta) = a_1 (e^{i theta} - e^{-i theta})/(2i) has e^{i theta} coefficient q_1 = " +
-               to_string(q1) + " = -i a_1/2, and q_-1 = conj(q_1)");
+               to_string(q1) + ", the printed " + c.closed_form + ", and q_-1 = conj(q_1)");
 }
 
-// Sec. 3: zero initial conditions put the LPT on the level C = 0.
+// Sec. 3: zero initial conditions put the LPT on the printed level (the
+// record's closed form) of the printed Eq. (17).
 ClaimResult lpt_zero_level(const Claim& c, const CheckContext&) {
   Symbols y;
   const ex C = printed_closed_form(referenced(c, "eq17-resonance-manifold"), y);
-  if (!symbolically_zero(C.subs(y.s == 0))) return erratum("C(nu, 0) = " + to_string(C.subs(y.s == 0)), "", "wrong claim");
-  return holds("GiNaC: the printed Eq. (17) at xi = 0 (rest at the bottom, H0 = 0) is 0 for every nu, and C is conserved "
-               "by the slow flow (eq11-first-integral), so the trajectory from rest stays on C(nu, xi) = 0");
+  const ex level = printed_closed_form(c, y);
+  if (!symbolically_zero(C.subs(y.s == 0) - level))
+    return erratum("GiNaC: C(nu, 0) = " + to_string(C.subs(y.s == 0)) + ", not the printed level " + c.closed_form,
+                   "C(nu, xi) = " + to_string(C.subs(y.s == 0)), "wrong claim");
+  return holds("GiNaC: the printed Eq. (17) at xi = 0 (rest at the bottom, H0 = 0) is " + to_string(C.subs(y.s == 0)) +
+               " for every nu, the printed level, and C is conserved by the slow flow (eq11-first-integral), so the "
+               "trajectory from rest stays on that level line");
 }
 
 // Sec. 8: the reduced resonance manifold lives on a cylinder.
