@@ -417,7 +417,9 @@ TEST(Mutations, DerivationsDecideFromTheirPrintedForms) {
                                 claim("eq7-fourier-hamiltonian"), claim("eq10-slow-flow"),
                                 claim("eq11-first-integral"),     claim("sec3-q1-of-a1"),
                                 claim("sec3-lpt-level"),          claim("eq18-stationary-lines"),
-                                claim("sec53-eq31-citation")};
+                                claim("sec53-eq31-citation"),    claim("A2-angle-variable"),
+                                claim("A3-angle-elliptic"),      claim("A4-inversion"),
+                                claim("A8-projection")};
   auto results = run_checks(records, kContext);
   const auto rows = run_mutations(results, kContext);
   for (const auto& row : rows) EXPECT_TRUE(row.vacuous.empty()) << row.claim->id << ": " << row.vacuous;
@@ -438,6 +440,9 @@ TEST(Mutations, DerivationsDecideFromTheirPrintedForms) {
   EXPECT_EQ(verdict_under(6, "closed form: 0 -> 1"), Verdict::erratum);
   // A citation that cites another equation than its own is wrong.
   EXPECT_EQ(verdict_under(8, "cites eq29-mm0-escape -> eq19-saddle-system"), Verdict::erratum);
+  // (A.3) with E^(+1/4), (A.8) with a cosine: wrong.
+  EXPECT_EQ(verdict_under(10, "closed form: sign - -> + at 17"), Verdict::erratum);
+  EXPECT_EQ(verdict_under(12, "closed form: sin -> cos at 11"), Verdict::erratum);
 }
 
 TEST(Mutations, EachVacuityClassIsCaught) {

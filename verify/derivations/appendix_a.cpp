@@ -40,45 +40,79 @@ ClaimResult appendix_action(const Claim&, const CheckContext& context) {
                  context.digits);
 }
 
-ClaimResult appendix_angle(const Claim&, const CheckContext&) {
+// A sample point with E > U > 0, omega > 0, to fix the sign of two forms
+// compared through their squares.
+lst positive_sample(const Symbols& y, const ex& U, const ex& omega) { return {y.E == 2, U == 1, omega == 3}; }
+
+// (A.2): theta = omega(E) d/dE of the printed integrand (condition) equals the
+// printed omega/(sqrt(2E) sqrt(1 - U/E)) (closed form): d/dI = omega d/dE
+// since dE/dI = omega.
+ClaimResult appendix_angle(const Claim& c, const CheckContext&) {
   Symbols y;
-  possymbol U("U");
-  const ex derivative = diff(sqrt(2 * (y.E - U)), y.E);
-  const ex printed = 1 / (sqrt(2 * y.E) * sqrt(1 - U / y.E));
-  // Both sides positive: compare squares.
-  if (!symbolically_zero(pow(derivative, 2) - pow(printed, 2))) return erratum("d/dE sqrt(2(E-U)) differs", "", "wrong claim");
-  return holds("GiNaC: (d/dE sqrt(2(E-U)))^2 = (1/(sqrt(2E) sqrt(1-U/E)))^2 = 1/(2(E-U)), and d/dI = omega d/dE "
-               "since dE/dI = omega");
+  possymbol U("U"), omega("omega");
+  const symtab names = {{"U", U}, {"omega", omega}, {"E", y.E}};
+  const ex integrand = parse_printed(c, c.condition, "condition", y, names);
+  const ex printed = parse_printed(c, c.closed_form, "closed form", y, names);
+  const ex derivative = omega * diff(integrand, y.E);
+  // Compare squares (both sides positive where E > U), and the sign at a sample point.
+  const bool same_square = symbolically_zero(pow(derivative, 2) - pow(printed, 2));
+  const ex sample = evalf((derivative * printed).subs(positive_sample(y, U, omega)));
+  if (!same_square || !is_a<numeric>(sample) || !(ex_to<numeric>(sample) > 0))
+    return erratum("GiNaC: omega d/dE of the printed " + c.condition + " is " + to_string(derivative) +
+                       ", not the printed " + c.closed_form, "theta = omega(E) int_0^q " + to_string(derivative / omega) + " dx",
+                   "wrong claim");
+  return holds("GiNaC: (omega d/dE " + c.condition + ")^2 = (" + c.closed_form + ")^2 = omega^2/(2(E - U)), both "
+               "positive, and d/dI = omega d/dE since dE/dI = omega");
 }
 
-ClaimResult appendix_angle_elliptic(const Claim&, const CheckContext& context) {
+// (A.3): x = E^(1/4) u in (A.2)'s printed integrand (its closed form, with
+// U = x^4 from Eq. (1)) against the printed integrand in u (closed form).
+ClaimResult appendix_angle_elliptic(const Claim& c, const CheckContext& context) {
   Symbols y;
-  possymbol omega("omega");
-  // x = E^(1/4) u: (omega/sqrt(2E)) dx / sqrt(1 - x^4/E) = (omega/sqrt2) E^(-1/4) du / sqrt(1 - u^4).
-  const ex factor_of = omega / sqrt(2 * y.E) * pow(y.E, numeric(1, 4));
-  if (!symbolically_zero(pow(factor_of, 2) - pow(omega / sqrt(ex(2)) * pow(y.E, numeric(-1, 4)), 2)))
-    return erratum("the substitution factor differs", "", "wrong claim");
+  possymbol U("U"), omega("omega");
+  const symtab names = {{"U", U}, {"omega", omega}, {"E", y.E}, {"u", y.u}};
+  const Claim& angle = referenced(c, "A2-angle-variable");
+  const ex in_x = parse_printed(angle, angle.closed_form, "closed form", y, names);
+  const ex in_u = simplify_positive_powers(in_x.subs(U == pow(pow(y.E, numeric(1, 4)) * y.u, 4)) * pow(y.E, numeric(1, 4)));
+  const ex printed = parse_printed(c, c.closed_form, "closed form", y, names);
+  const bool same_square = symbolically_zero(pow(in_u, 2) - pow(printed, 2));
+  const ex sample = evalf((in_u * printed).subs(lst{y.E == 2, y.u == numeric(1, 2), omega == 3}));
+  if (!same_square || !is_a<numeric>(sample) || !(ex_to<numeric>(sample) > 0))
+    return erratum("GiNaC: x = E^(1/4) u turns (A.2)'s " + angle.closed_form + " dx into " + to_string(in_u) +
+                       " du, not the printed " + c.closed_form, "", "wrong claim");
   const long digits = std::min(context.digits, kQuadratureDigits);
   PrecisionScope scope(bits_for_digits(digits + 10));
   const long agree = agreement_digits(quarter_period_integral_estimate(), constant_value(Constant::K_i), digits);
-  return holds("GiNaC: x = E^(1/4) u turns the prefactor into (omega/sqrt2) E^(-1/4); F(x, i) is the integral in "
+  return holds("GiNaC: x = E^(1/4) u turns (A.2)'s integrand into the printed " + c.closed_form + " du; F(x, i) is the integral in "
                "Jacobi's form (upper limit x = sin(phi)); at x = 1 it is K(i): tanh-sinh quadrature of "
                "int_0^1 du/sqrt(1-u^4) agrees with the certified K(i) to " +
                    asserted_agreement(agree, digits - 3, "the quadrature and K(i)"),
                digits);
 }
 
-ClaimResult appendix_inversion(const Claim&, const CheckContext&) {
+// (A.4): q = A sn(argument, i) with the printed amplitude A (closed form)
+// and argument (condition); with theta = omega t the argument is c t, and
+// sn'' = -(1 + k^2) sn + 2 k^2 sn^3 = -2 sn^3 at k = i, so q'' = -4 q^3 needs
+// c^2 = 2 A^2, and energy E at q = 0 needs (A c)^2/2 = E.
+ClaimResult appendix_inversion(const Claim& c, const CheckContext&) {
   Symbols y;
-  symbol S("S");  // S = sn(w, i), w = sqrt2 E^(1/4) t; sn'' = -(1 + k^2) sn + 2 k^2 sn^3 with k^2 = -1
+  possymbol omega("omega"), t("t");
+  const symtab names = {{"omega", omega}, {"E", y.E}};
+  const ex amplitude = parse_printed(c, c.closed_form, "closed form", y, names);
+  const ex argument = expand(parse_printed(c, c.condition, "condition", y, names).subs(y.theta == omega * t));
+  const ex rate = argument.coeff(t, 1);
+  if (argument.degree(t) != 1 || !argument.coeff(t, 0).is_zero() || rate.has(omega))
+    return erratum("GiNaC: with theta = omega t the printed argument " + c.condition + " is " + to_string(argument) +
+                       ", not a rate times t free of omega", "", "wrong claim");
   const ex k2 = -1;
-  const ex sn_second = -(1 + k2) * S + 2 * k2 * pow(S, 3);
-  const ex q = pow(y.E, numeric(1, 4)) * S;
-  const ex q_second = pow(y.E, numeric(1, 4)) * pow(sqrt(ex(2)) * pow(y.E, numeric(1, 4)), 2) * sn_second;
-  if (!symbolically_zero(q_second + 4 * pow(q, 3))) return erratum("q'' + 4q^3 = " + to_string(normal(q_second + 4 * pow(q, 3))), "", "wrong claim");
-  // theta = omega t with omega = (pi/K) E^(1/4): the argument sqrt2 E^(1/4) t = sqrt2 theta E^(1/4)/omega.
-  return holds("GiNaC: q = E^(1/4) sn(sqrt2 E^(1/4) t, i) satisfies q'' = -4 q^3 (sn'' = -2 sn^3 at k = i) with "
-               "q(0) = 0, q'(0) = sqrt2 E^(1/2) (energy E); theta = omega(E) t gives the printed argument");
+  const bool motion = symbolically_zero(simplify_positive_powers(pow(rate, 2) * (-2 * k2) - 4 * pow(amplitude, 2)));
+  const bool energy = symbolically_zero(simplify_positive_powers(pow(amplitude * rate, 2) / 2 - y.E));
+  if (!motion || !energy)
+    return erratum("GiNaC: q = " + c.closed_form + " sn(" + to_string(rate) + " t, i) " +
+                       (!motion ? "does not satisfy q'' = -4 q^3 (needs rate^2 = 2 amplitude^2)" : "does not have energy E"),
+                   "", "wrong claim");
+  return holds("GiNaC: q = " + c.closed_form + " sn(" + to_string(rate) + " t, i) (theta = omega t in the printed " +
+               c.condition + ") satisfies q'' = -4 q^3 (sn'' = -2 sn^3 at k = i) with q(0) = 0 and energy (q'(0))^2/2 = E");
 }
 
 ClaimResult appendix_nome_series(const Claim&, const CheckContext& context) {
@@ -142,15 +176,25 @@ ClaimResult appendix_first_coefficient(const Claim&, const CheckContext& context
   return erratum(evidence, "", "wrong claim", context.digits);
 }
 
-ClaimResult appendix_projection(const Claim&, const CheckContext&) {
+// (A.8): the printed projection integrand (closed form, with 1/pi) integrated
+// over theta in [-pi, pi] against the printed result (condition): with
+// X = e^{i theta} the integrand is a Laurent polynomial, whose integral over
+// the period is 2 pi times its X^0 coefficient.
+ClaimResult appendix_projection(const Claim& c, const CheckContext&) {
   Symbols y;
-  // Antiderivative of sin^2: theta/2 - sin(theta) cos(theta)/2.
-  const ex antiderivative = y.theta / 2 - sin(y.theta) * cos(y.theta) / 2;
-  const ex check = expand(diff(antiderivative, y.theta) - pow(sin(y.theta), 2))
-                       .subs(pow(cos(y.theta), 2) == 1 - pow(sin(y.theta), 2));
-  const ex definite = antiderivative.subs(y.theta == Pi) - antiderivative.subs(y.theta == -Pi);
-  if (!symbolically_zero(check) || !symbolically_zero(definite - Pi)) return erratum("int sin^2 over a period differs from pi", "", "wrong claim");
-  return holds("GiNaC: int_{-pi}^{pi} sin^2(theta) d theta = pi, so (1/pi) int gamma sin^2 = gamma");
+  possymbol gamma("gamma");
+  symbol X("X");
+  const symtab names = {{"gamma", gamma}};
+  const ex integrand = parse_printed(c, c.closed_form, "closed form", y, names);
+  const ex result = parse_printed(c, c.condition, "condition", y, names);
+  const ex in_X = expand(integrand.subs(lst{sin(y.theta) == (X - 1 / X) / (2 * I), cos(y.theta) == (X + 1 / X) / 2}));
+  if (in_X.has(y.theta)) throw std::runtime_error("the integrand of " + c.id + " is not a trigonometric polynomial in theta");
+  const ex integral = 2 * Pi * expand(in_X * pow(X, 8)).coeff(X, 8);
+  if (!symbolically_zero(integral - result))
+    return erratum("GiNaC: int_{-pi}^{pi} " + c.closed_form + " d theta = " + to_string(integral) + ", not the printed " +
+                       c.condition, "a_1(E) = " + to_string(integral), "wrong claim");
+  return holds("GiNaC: int_{-pi}^{pi} " + c.closed_form + " d theta = 2 pi (its e^{0 i theta} coefficient) = " +
+               to_string(integral) + ", the printed " + c.condition);
 }
 
 // (A.6), (A.7): the orbit against its first `terms` harmonics. The neglected
