@@ -110,7 +110,9 @@ TEST(AveragedEnergy, CorrectedEnergyEqualsTheNumericalAverageWithinItsStatedErro
     // The instantaneous energy carries the whole fast part: it must be much further from the numerical average
     // (and, at f >= 0.25, outside the bound), else the test proves nothing.
     EXPECT_GT(c.instantaneous, 2.5 * c.corrected) << "Omega " << g.Omega << " f " << g.f;
-    if (g.f >= 0.25) EXPECT_GT(c.instantaneous, 2) << "Omega " << g.Omega << " f " << g.f;
+    if (g.f >= 0.25) {
+      EXPECT_GT(c.instantaneous, 2) << "Omega " << g.Omega << " f " << g.f;
+    }
   }
 }
 

@@ -42,7 +42,7 @@ TEST(SimulationVerdicts, RobustVerdictNeedsEveryPoint) {
 // the SM at its high end, none at its low end. The verdict flips inside the set, so it is undecided; printed
 // with a box on one side it is decided, either way.
 TEST(SimulationVerdicts, VerdictThatFlipsInsideItsBoxIsUndecided) {
-  const qwell::verify::CheckContext context{30};
+  const qwell::verify::CheckContext context{30, ""};
   const auto straddling = qwell::verify::decide_simulation_claim(caption("1.184", "0.25", "SM"), context);
   EXPECT_EQ(straddling.verdict, Verdict::undecided) << straddling.evidence;
   ASSERT_EQ(straddling.perturbations.size(), 9u);
@@ -79,7 +79,7 @@ TEST(SimulationVerdicts, CleanThresholdLineCountsNoAlternation) {
 // Every committed simulation record carries its robustness set: at least two points, and the report's verdict
 // is the robust one over them.
 TEST(SimulationVerdicts, EverySimulationRecordReportsItsSet) {
-  const qwell::verify::CheckContext context{50};
+  const qwell::verify::CheckContext context{50, ""};
   for (const Claim& c : qwell::verify::claims()) {
     if (c.kind != "simulation" || c.check == "mmpi_noise_near_saddle") continue;
     const auto r = qwell::verify::decide_simulation_claim(c, context);

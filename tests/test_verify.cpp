@@ -126,8 +126,8 @@ TEST(Checker, ParameterSetsAreJudgedAgainstTheThreshold) {
 }
 
 TEST(Checker, WholeCatalogueIsDecidedAndStableAcrossPrecisions) {
-  const auto low = run_checks(claims(), {50});
-  const auto high = run_checks(claims(), {150});
+  const auto low = run_checks(claims(), {50, ""});
+  const auto high = run_checks(claims(), {150, ""});
   ASSERT_EQ(low.size(), claims().size());
   for (std::size_t i = 0; i < low.size(); ++i) {
     EXPECT_NE(low[i].verdict, Verdict::unverified) << low[i].claim->id << ": " << low[i].evidence;
