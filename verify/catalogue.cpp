@@ -321,8 +321,13 @@ const Claim* find_claim(std::string_view id) {
 
 std::vector<ParameterSet> figure_parameter_sets() {
   std::vector<ParameterSet> out;
+  // One row per figure and parameter pair: a figure's parameters can be the subject of several records
+  // (the simulation and the caption's analysis); the first in the paper's order names the row.
   for (const auto& c : claims())
-    if ((c.kind == "parameter_set" || c.kind == "simulation") && !c.Omega.empty() && !c.f.empty())
+    if ((c.kind == "parameter_set" || c.kind == "simulation") && !c.Omega.empty() && !c.f.empty() &&
+        std::none_of(out.begin(), out.end(), [&](const ParameterSet& p) {
+          return p.source == c.source && p.Omega == c.Omega && p.f == c.f;
+        }))
       out.push_back({c.id, c.source, c.Omega, c.f, c.statement});
   return out;
 }
