@@ -41,7 +41,7 @@ def test_certified_escape_is_the_command_lines(cli):
     assert r.certified == j["certified"] and r.certified_verdict == j["certified_verdict"]
     assert r.certified_digits_used == int(j["certified_digits_used"])
     if r.certified_verdict == "escape":
-        lo, hi = (float(x) for x in j["t_escape_enclosure"].strip("[]").split(","))
+        lo, hi = (float(x) for x in j["t_escape_enclosure"])  # [lower, upper], two decimal strings
         assert lo <= float(r.t_escape_enclosure) <= hi
 
 
