@@ -86,6 +86,7 @@ add_library(qwell
   src/qwell/check/check_rows.cpp
   src/qwell/check/check_tolerance.cpp
   src/qwell/check/check_text.cpp
+  src/qwell/check/ulp_summary.cpp
   src/qwell/check/trajectory_input.cpp
   src/qwell/check/trajectory_check.cpp
   src/qwell/figures/figure_support.cpp

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "qwell/check/check_input.hpp"
+#include "qwell/check/ulp_summary.hpp"
 #include "qwell/precision/exact_decimal.hpp"
 
 namespace qwell::python {
@@ -96,57 +97,18 @@ std::string json_row(const CheckItem& item, const ItemVerdict& verdict, const Bi
   return j.dump();
 }
 
-// `qwell check`'s per-function summary in ulps (FunctionUlps in
-// check_command.cpp), for its JSON "functions": the largest error in ulps and
-// its row, how many rows are correctly rounded and faithful.
-struct FunctionUlps {
-  std::string function;
-  long rows = 0;
-  std::string max_ulps;       // the largest upper bound shown; empty: none known
-  bool max_infinite = false;  // a row not representable, or a value read as infinity
-  long max_line = 0;
-  long correctly_rounded = 0, faithful = 0, undecided_correctly_rounded = 0, undecided_faithful = 0;
-  void add(const UlpFigures& f, long line, const BinaryFormat& format) {
-    ++rows;
-    if (f.correctly_rounded) correctly_rounded += *f.correctly_rounded;
-    else ++undecided_correctly_rounded;
-    if (f.faithful) faithful += *f.faithful;
-    else ++undecided_faithful;
-    if (!f.known || max_infinite) return;
-    if (!f.representable || f.value_overflows) {
-      max_infinite = true;
-      max_ulps = f.text(format);
-      max_line = line;
-      return;
-    }
-    const auto shown = ExactDecimal::parse(f.ulps);
-    if (!shown) return;
-    if (max_ulps.empty() || shown->compare_exact(*ExactDecimal::parse(max_ulps)) > 0) {
-      max_ulps = f.ulps;
-      max_line = line;
-    }
-  }
-  nlohmann::ordered_json json() const {
-    nlohmann::ordered_json j;
-    j["function"] = function;
-    j["rows"] = rows;
-    j["max_ulps"] = max_ulps.empty() ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(max_ulps);
-    j["max_ulps_line"] = max_line;
-    j["correctly_rounded"] = correctly_rounded;
-    j["faithful"] = faithful;
-    j["undecided_correctly_rounded"] = undecided_correctly_rounded;
-    j["undecided_faithful"] = undecided_faithful;
-    return j;
-  }
-};
-
-// `qwell check`'s note when the decimal default fails values with a double's
-// digits that are faithful in binary64 (the same text, so the JSON is identical).
-std::string double_hint(long n) {
-  return std::to_string(n) + " failed " + (n == 1 ? "row has" : "rows have") +
-         " 16 or 17 significant digits, as a shortest round-trip double has, and " + (n == 1 ? "is" : "are") +
-         " faithful in binary64 (one of the two doubles that bracket the true value): to judge a double-precision "
-         "implementation as doubles, use --faithful-binary64 (or --ulps 1)";
+// One function's row of the JSON "functions", as `qwell check --format json` writes it.
+nlohmann::ordered_json function_json(const FunctionUlps& f) {
+  nlohmann::ordered_json j;
+  j["function"] = f.function;
+  j["rows"] = f.rows;
+  j["max_ulps"] = f.max_ulps.empty() ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(f.max_ulps);
+  j["max_ulps_line"] = f.max_line;
+  j["correctly_rounded"] = f.correctly_rounded;
+  j["faithful"] = f.faithful;
+  j["undecided_correctly_rounded"] = f.undecided_correctly_rounded;
+  j["undecided_faithful"] = f.undecided_faithful;
+  return j;
 }
 
 }  // namespace
@@ -173,9 +135,7 @@ CheckReport check_rows(const std::vector<CheckRow>& rows, const Tolerance& toler
   report.tolerance = tolerance.describe();
   const BinaryFormat& format = binary_format(tolerance.format_bits);
   report.ulps_format = format.name;
-  std::vector<FunctionUlps> functions;  // in order of first appearance
-  std::map<std::string, std::size_t> function_at;
-  long double_hints = 0;
+  UlpSummary ulps(tolerance, format);
   CheckDetail detail;  // the JSON report: every row with its fields
   for (const ValidatedItem& v : items) {
     ItemVerdict verdict;
@@ -189,23 +149,13 @@ CheckReport check_rows(const std::vector<CheckRow>& rows, const Tolerance& toler
       case Verdict::fail: ++report.failed; break;
       case Verdict::uncertified: ++report.uncertified; break;
     }
-    if (v.item.kind == CheckItem::Kind::value) {
-      auto [it, added] = function_at.emplace(v.call.name, functions.size());
-      if (added) {
-        functions.emplace_back();
-        functions.back().function = v.call.name;
-      }
-      functions[it->second].add(verdict.ulps, v.item.line, format);
-      if (tolerance.kind == Tolerance::Kind::faithful && format.precision == 53 && verdict.verdict == Verdict::fail &&
-          (verdict.supplied_digits == 16 || verdict.supplied_digits == 17) && verdict.ulps.faithful.value_or(false))
-        ++double_hints;
-    }
+    if (v.item.kind == CheckItem::Kind::value) ulps.add(v.call.name, v.item.line, verdict);
     report.rows.push_back(json_row(v.item, verdict, format));
   }
   nlohmann::ordered_json summary = nlohmann::ordered_json::array();
-  for (const FunctionUlps& f : functions) summary.push_back(f.json());
+  for (const FunctionUlps& f : ulps.functions()) summary.push_back(function_json(f));
   report.functions = summary.dump();
-  if (double_hints) report.hint = double_hint(double_hints);
+  report.hint = ulps.double_precision_hint();
   return report;
 }
 

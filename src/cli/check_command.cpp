@@ -17,6 +17,7 @@
 #include "qwell/check/check_input.hpp"
 #include "qwell/check/check_rows.hpp"
 #include "qwell/check/check_text.hpp"
+#include "qwell/check/ulp_summary.hpp"
 #include "qwell/tables/reference_tables.hpp"
 
 namespace qwell::cli {
@@ -88,37 +89,6 @@ Source source_of(const std::string& file) {
   return s;
 }
 
-// Per function (the name of the call), over its value rows: the largest
-// error in ulps and its row, how many rows are correctly rounded and faithful.
-struct FunctionUlps {
-  std::string function;
-  long rows = 0;
-  std::string max_ulps;  // the largest upper bound shown; empty: none known
-  bool max_infinite = false;  // a row not representable, or a value read as infinity
-  long max_line = 0;
-  long correctly_rounded = 0, faithful = 0, undecided_correctly_rounded = 0, undecided_faithful = 0;
-  void add(const UlpFigures& f, long line, const BinaryFormat& format) {
-    ++rows;
-    if (f.correctly_rounded) correctly_rounded += *f.correctly_rounded;
-    else ++undecided_correctly_rounded;
-    if (f.faithful) faithful += *f.faithful;
-    else ++undecided_faithful;
-    if (!f.known || max_infinite) return;
-    if (!f.representable || f.value_overflows) {
-      max_infinite = true;
-      max_ulps = f.text(format);
-      max_line = line;
-      return;
-    }
-    const auto shown = ExactDecimal::parse(f.ulps);
-    if (!shown) return;
-    if (max_ulps.empty() || shown->compare_exact(*ExactDecimal::parse(max_ulps)) > 0) {
-      max_ulps = f.ulps;
-      max_line = line;
-    }
-  }
-};
-
 std::string count_text(long n, long undecided) {
   return undecided ? fmt::format("{} ({} undecided)", n, undecided) : std::to_string(n);
 }
@@ -131,7 +101,7 @@ class Report {
  public:
   Report(std::ostream& out, Format format, std::string file, const Tolerance& tolerance)
       : out_(out), format_(format), file_(std::move(file)), tolerance_(tolerance),
-        binary_(binary_format(tolerance.format_bits)) {}
+        binary_(binary_format(tolerance.format_bits)), ulps_(tolerance, binary_) {}
 
   void begin(std::optional<long> items) {
     if (format_ == Format::json)
@@ -168,12 +138,7 @@ class Report {
     }
     const bool pass = verdict.verdict == Verdict::pass;
     if (item.kind == CheckItem::Kind::value) {
-      function(v.call.name).add(verdict.ulps, item.line, binary_);
-      // Decimal faithful rounding failed a value with a double's digits that
-      // is a faithful binary64 rounding: the hint, once.
-      if (tolerance_.kind == Tolerance::Kind::faithful && binary_.precision == 53 && verdict.verdict == Verdict::fail &&
-          (verdict.supplied_digits == 16 || verdict.supplied_digits == 17) && verdict.ulps.faithful.value_or(false))
-        ++double_hints_;
+      ulps_.add(v.call.name, item.line, verdict);
     }
     const std::string ulps = verdict.ulps.text(binary_);
     if (format_ == Format::text) {
@@ -250,7 +215,7 @@ class Report {
       out_ << (first_ ? "" : "\n") << "  ],\n";
       if (error) out_ << "  \"error\": " << json(*error) << ",\n";
       nlohmann::ordered_json functions = nlohmann::ordered_json::array();
-      for (const auto& f : functions_) {
+      for (const auto& f : ulps_.functions()) {
         nlohmann::ordered_json j;
         j["function"] = f.function;
         j["rows"] = f.rows;
@@ -263,14 +228,14 @@ class Report {
         functions.push_back(j);
       }
       out_ << "  \"functions\": " << functions.dump() << ",\n";
-      if (double_hints_) out_ << "  \"hint\": " << json(hint()) << ",\n";
+      if (ulps_.double_precision_rows()) out_ << "  \"hint\": " << json(ulps_.double_precision_hint()) << ",\n";
       out_ << "  \"summary\": {\"rows\": " << rows << ", \"passed\": " << passed_ << ", \"failed\": " << failed_
            << ", \"uncertified\": " << uncertified_ << ", \"complete\": " << (error ? "false" : "true") << "}\n}\n";
     } else if (format_ == Format::junit) {
       if (error)
         out_ << "<testcase classname=\"" << xml(file_) << "\" name=\"stopped\"><error type=\"input\" message=\""
              << xml(*error) << "\"/></testcase>\n";
-      if (!functions_.empty()) out_ << "<system-out>" << xml_block(ulp_table()) << "</system-out>\n";
+      if (!ulps_.functions().empty()) out_ << "<system-out>" << xml_block(ulp_table()) << "</system-out>\n";
       out_ << "</testsuite>\n</testsuites>\n";
     } else {
       // Uncertified rows first: they need a person.
@@ -283,8 +248,8 @@ class Report {
       print(failures_, failed_, "failed");
       print(passes_, passed_, "passes");
       if (error) out_ << "stopped: " << visible_text(*error) << "\n";
-      if (!functions_.empty()) out_ << ulp_table();
-      if (double_hints_) out_ << "note: " << hint() << "\n";
+      if (!ulps_.functions().empty()) out_ << ulp_table();
+      if (ulps_.double_precision_rows()) out_ << "note: " << ulps_.double_precision_hint() << "\n";
       out_ << visible_text(fmt::format("{}: {} cells checked against {}{}; {} passed, {} failed, {} uncertified",
                                        file_, rows, tolerance_.describe(), error ? " before the error" : "", passed_,
                                        failed_, uncertified_))
@@ -306,30 +271,13 @@ class Report {
     return out + xml(s.substr(start));
   }
 
-  FunctionUlps& function(const std::string& name) {
-    auto [it, added] = function_at_.emplace(name, functions_.size());
-    if (added) {
-      functions_.push_back({});
-      functions_.back().function = name;
-    }
-    return functions_[it->second];
-  }
-
-  std::string hint() const {
-    return fmt::format(
-        "{} failed {} 16 or 17 significant digits, as a shortest round-trip double has, and {} faithful in "
-        "binary64 (one of the two doubles that bracket the true value): to judge a double-precision "
-        "implementation as doubles, use --faithful-binary64 (or --ulps 1)",
-        double_hints_, double_hints_ == 1 ? "row has" : "rows have", double_hints_ == 1 ? "is" : "are");
-  }
-
   // The per-function table in ulps, as Markdown (what a maintainer pastes
   // into a bug report).
   std::string ulp_table() const {
     std::string t = fmt::format("errors in ulps of {} (ulp at the true value; upper bounds):\n\n", binary_.name);
     t += "| function | rows | max error (ulps) | at line | correctly rounded | faithful |\n";
     t += "|---|---:|---:|---:|---:|---:|\n";
-    for (const auto& f : functions_)
+    for (const auto& f : ulps_.functions())
       t += fmt::format("| {} | {} | {} | {} | {} | {} |\n", f.function, f.rows, f.max_ulps.empty() ? "-" : f.max_ulps,
                        f.max_ulps.empty() ? "-" : std::to_string(f.max_line),
                        count_text(f.correctly_rounded, f.undecided_correctly_rounded),
@@ -343,12 +291,10 @@ class Report {
   std::string file_;
   const Tolerance& tolerance_;
   const BinaryFormat& binary_;
+  UlpSummary ulps_;
   long passed_ = 0, failed_ = 0, uncertified_ = 0;
-  long double_hints_ = 0;
   bool first_ = true;
   std::vector<std::string> uncertain_, failures_, passes_;
-  std::vector<FunctionUlps> functions_;
-  std::map<std::string, std::size_t> function_at_;
 };
 
 }  // namespace
