@@ -7,6 +7,7 @@
 #include "qwell/dynamics/lohner_enclosure.hpp"
 #include "qwell/dynamics/taylor_integrator.hpp"
 #include "qwell/dynamics/validated_step.hpp"
+#include "qwell/precision/interval_ends.hpp"
 #include "qwell/precision/interval_ops.hpp"
 #include "qwell/precision/working_precision.hpp"
 
@@ -27,16 +28,6 @@ long certified_digits_for_growth(double log10_growth) {
 
 namespace {
 
-Real lo(const Interval& x) {
-  Real r;
-  mpfi_get_left(r.backend().data(), x.backend().data());
-  return r;
-}
-Real hi(const Interval& x) {
-  Real r;
-  mpfi_get_right(r.backend().data(), x.backend().data());
-  return r;
-}
 // max of a function over [0, h], by branch and bound on sub-intervals:
 // `lower` rises with values proved attained, `upper` with ranges not refined
 // further. Where the function is monotone (`monotone(S)`), its maximum over S
@@ -48,25 +39,25 @@ void bound_maximum(const Range& range, const Value& value, const Monotone& monot
                    Real& lower, Real& upper, const Real& tolerance, int depth, int max_depth, const Real& last_point) {
   const Interval S = from_bounds(a, b);
   const Interval R = range(S);
-  if (hi(R) <= lower) return;
+  if (upper_end(R) <= lower) return;
   if (monotone(S)) {
     const Interval va = value(point(a)), vb = value(point(b));
-    upper = std::max(upper, std::max(hi(va), hi(vb)));
-    if (a <= last_point) lower = std::max(lower, lo(va));
-    if (b <= last_point) lower = std::max(lower, lo(vb));
+    upper = std::max(upper, std::max(upper_end(va), upper_end(vb)));
+    if (a <= last_point) lower = std::max(lower, lower_end(va));
+    if (b <= last_point) lower = std::max(lower, lower_end(vb));
     // The last point (T, or the crossing) inside S: a value attained, the
     // best one where the maximum is at the end of the interval.
-    else if (a < last_point) lower = std::max(lower, lo(value(point(last_point))));
+    else if (a < last_point) lower = std::max(lower, lower_end(value(point(last_point))));
     return;
   }
   const Real m = (a + b) / 2;
   const Interval vm = value(point(m));
-  if (m <= last_point) lower = std::max(lower, lo(vm));
+  if (m <= last_point) lower = std::max(lower, lower_end(vm));
   // Stop at the tolerance, or where the range is as narrow as a point value
   // (the set's own width: subdividing further cannot tighten it).
-  const bool resolved = hi(R) - lo(R) <= 2 * (hi(vm) - lo(vm)) + tolerance;
-  if (hi(R) - lower <= tolerance || resolved || depth >= max_depth) {
-    upper = std::max(upper, hi(R));
+  const bool resolved = upper_end(R) - lower_end(R) <= 2 * (upper_end(vm) - lower_end(vm)) + tolerance;
+  if (upper_end(R) - lower <= tolerance || resolved || depth >= max_depth) {
+    upper = std::max(upper, upper_end(R));
     return;
   }
   bound_maximum(range, value, monotone, a, m, lower, upper, tolerance, depth + 1, max_depth, last_point);
@@ -96,7 +87,7 @@ CertifiedEscapeResult certified_escape(const EscapeProblem& problem, const Certi
   {
     const IntervalVector2 b = set.box();
     const Interval abs_q = abs(b[0]);
-    if (!(hi(abs_q) < lo(edge))) {
+    if (!(upper_end(abs_q) < lower_end(edge))) {
       out.reason = "the start is not inside the well";
       out.enclosed_until = t;
       return out;
@@ -106,8 +97,8 @@ CertifiedEscapeResult certified_escape(const EscapeProblem& problem, const Certi
     out.max_abs_q = abs_q;
     out.max_energy = e;
   }
-  Real q_lower = lo(out.max_abs_q), q_upper = hi(out.max_abs_q);
-  Real e_lower = lo(out.max_energy), e_upper = hi(out.max_energy);
+  Real q_lower = lower_end(out.max_abs_q), q_upper = upper_end(out.max_abs_q);
+  Real e_lower = lower_end(out.max_energy), e_upper = upper_end(out.max_energy);
 
   ValidatedFlow flow(forcing, set, n, FlowSettings{options.step_factor, options.mutation});
   const Real no_limit = std::numeric_limits<double>::infinity();
@@ -136,9 +127,9 @@ CertifiedEscapeResult certified_escape(const EscapeProblem& problem, const Certi
     }
     if (outcome == ScanOutcome::escaped) {
       const Interval when = t + scan.crossing;
-      if (last && lo(when) > hi(T)) {
+      if (last && lower_end(when) > upper_end(T)) {
         // The crossing lies beyond T: no escape on [0, T]; the maxima below are then over [0, lower(when)].
-      } else if (last && lo(when) <= hi(T) && hi(when) >= lo(T)) {
+      } else if (last && lower_end(when) <= upper_end(T) && upper_end(when) >= lower_end(T)) {
         out.reason = "the escape time cannot be separated from T at this precision";
         return out;
       } else {
@@ -149,8 +140,8 @@ CertifiedEscapeResult certified_escape(const EscapeProblem& problem, const Certi
         bound_maximum([&](const Interval& S) { return poly.energy_range(S); },
                       [&](const Interval& s) { return poly.energy_at(s); },
                       [&](const Interval& S) { return !boost::multiprecision::zero_in(poly.energy_slope(S)); }, Real(0),
-                      Real(hi(crossing)), e_lower, e_upper, tolerance_for(out.final_width), 0, options.max_bisections,
-                      Real(lo(crossing)));
+                      Real(upper_end(crossing)), e_lower, e_upper, tolerance_for(out.final_width), 0, options.max_bisections,
+                      Real(lower_end(crossing)));
         out.verdict = CertifiedVerdict::escape;
         out.t_escape = when;
         out.escape_unique = scan.unique;
@@ -163,7 +154,7 @@ CertifiedEscapeResult certified_escape(const EscapeProblem& problem, const Certi
     }
 
     // max |q| and max H0 over the step (over [0, T] on the last one).
-    const Real last_point = last ? Real(lo(T) - hi(t)) : no_limit;
+    const Real last_point = last ? Real(lower_end(T) - upper_end(t)) : no_limit;
     const Real tolerance = tolerance_for(out.final_width);
     // The step's upper end of max |q|: the branch and bound's, capped by the
     // escape scan's proof that |q| < edge on the step (both bound it).

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "qwell/precision/interval_ends.hpp"
 #include "qwell/precision/interval_ops.hpp"
 
 namespace qwell {
@@ -27,9 +28,6 @@ double magnitude(const Interval& x) {  // an estimate of max |x|, for step sizes
   return m.convert_to<double>();
 }
 
-bool strictly_inside(const Interval& inner, const Interval& outer) {
-  return mpfi_is_strictly_inside(inner.backend().data(), outer.backend().data()) > 0;  // inner in the interior of outer
-}
 
 }  // namespace
 

@@ -4,23 +4,13 @@
 #include <cmath>
 #include <limits>
 
+#include "qwell/precision/interval_ends.hpp"
 #include "qwell/precision/interval_ops.hpp"
 
 namespace qwell {
 
 namespace {
 
-Real lo(const Interval& x) {
-  Real r;
-  mpfi_get_left(r.backend().data(), x.backend().data());
-  return r;
-}
-Real hi(const Interval& x) {
-  Real r;
-  mpfi_get_right(r.backend().data(), x.backend().data());
-  return r;
-}
-bool is_empty(const Interval& x) { return mpfi_is_empty(x.backend().data()) != 0; }
 Interval power(const Interval& x, int n) {
   Interval out(1);
   for (int i = 0; i < n; ++i) out *= x;
@@ -89,9 +79,9 @@ const StepEnclosure* ValidatedFlow::enclose(const Interval* end) {
     return nullptr;
   }
   bool last = false;
-  if (end && hi(t_) + h_trial >= lo(*end)) {
+  if (end && upper_end(t_) + h_trial >= lower_end(*end)) {
     // Reach the end from every time in t: h >= sup end - inf t (exactly end when both are exact).
-    mpfr_sub(h_trial.backend().data(), hi(*end).backend().data(), lo(t_).backend().data(), MPFR_RNDU);
+    mpfr_sub(h_trial.backend().data(), upper_end(*end).backend().data(), lower_end(t_).backend().data(), MPFR_RNDU);
     last = true;
   }
   const auto apriori = a_priori_enclosure(forcing_, t_, at_box_, h_trial, settings_.mutation);
@@ -137,19 +127,19 @@ struct EscapeScan {
   bool unique = false;
   Real abs_q_upper = 0;  // max of |q|'s bound over the pieces proved inside
 
-  bool inside(const Interval& value) const { return hi(value) < lo(edge) && lo(value) > -lo(edge); }
+  bool inside(const Interval& value) const { return upper_end(value) < lower_end(edge) && lower_end(value) > -lower_end(edge); }
 
   ScanOutcome run(const Real& a, const Real& b, int depth) {
     const Interval S = from_bounds(a, b);
     const Interval range = poly.q_range(S);
     if (inside(range)) {
-      abs_q_upper = std::max(abs_q_upper, std::max(Real(hi(range)), Real(-lo(range))));
+      abs_q_upper = std::max(abs_q_upper, std::max(Real(upper_end(range)), Real(-lower_end(range))));
       return ScanOutcome::inside;
     }
     // |q| < edge holds on [0, a]; if |q(b)| > edge for every solution, the
     // first crossing lies in (a, b].
     const Interval qb = poly.q(point(b));
-    const int side = lo(qb) > hi(edge) ? 1 : (hi(qb) < -hi(edge) ? -1 : 0);
+    const int side = lower_end(qb) > upper_end(edge) ? 1 : (upper_end(qb) < -upper_end(edge) ? -1 : 0);
     // Newton needs q monotone on S (p without zero); otherwise subdivide further.
     if (side != 0 && !boost::multiprecision::zero_in(poly.p(S))) {
       newton(S, side);
@@ -171,10 +161,10 @@ struct EscapeScan {
       if (boost::multiprecision::zero_in(slope)) break;
       const Interval m = point(midpoint(X));
       const Interval N = m - (poly.q(m) - target) / slope;
-      if (mpfi_is_strictly_inside(N.backend().data(), X.backend().data()) > 0) unique = true;  // N in the interior of X
+      if (strictly_inside(N, X)) unique = true;  // N in the interior of X
       const Interval next = boost::multiprecision::intersect(N, X);
       if (is_empty(next)) break;  // cannot happen for a true crossing; keep X
-      const bool shrinking = (hi(next) - lo(next)) < (hi(X) - lo(X)) * 0.75;
+      const bool shrinking = (upper_end(next) - lower_end(next)) < (upper_end(X) - lower_end(X)) * 0.75;
       X = next;
       if (!shrinking) break;
     }

@@ -1,4 +1,5 @@
 #include "qwell/precision/interval_ops.hpp"
+#include "qwell/precision/interval_ends.hpp"
 
 #include "qwell/precision/certify.hpp"
 
@@ -190,6 +191,21 @@ long agreement_digits(const Interval& a, const Interval& b, long cap) {
   Real m = abs(midpoint(b));
   if (m == 0) return 0;
   return clamp_digits(log10_of(m.backend().data()) - log10_of(gap.backend().data()), cap);
+}
+
+Real lower_end(const Interval& x) {
+  Real r;
+  mpfi_get_left(r.backend().data(), x.backend().data());
+  return r;
+}
+Real upper_end(const Interval& x) {
+  Real r;
+  mpfi_get_right(r.backend().data(), x.backend().data());
+  return r;
+}
+bool is_empty(const Interval& x) { return mpfi_is_empty(x.backend().data()) != 0; }
+bool strictly_inside(const Interval& inner, const Interval& outer) {
+  return mpfi_is_strictly_inside(inner.backend().data(), outer.backend().data()) > 0;
 }
 
 }  // namespace qwell

@@ -1,0 +1,20 @@
+// The ends and set predicates of an enclosure, for the layers above the
+// precision layer (the validated integrator), so that they need not reach
+// into MPFI's internals.
+#pragma once
+
+#include "qwell/precision/types.hpp"
+
+namespace qwell {
+
+// The ends of x, each rounded outward into a Real at the current default
+// precision (so a lower end never exceeds x's, an upper end is never below it),
+// and whether x is empty (an intersection that found no common point).
+Real lower_end(const Interval& x);
+Real upper_end(const Interval& x);
+bool is_empty(const Interval& x);
+// True when inner lies in the interior of outer (the interval Newton and a
+// priori enclosure tests: N(X) inside int X proves a unique root in X).
+bool strictly_inside(const Interval& inner, const Interval& outer);
+
+}  // namespace qwell
