@@ -25,7 +25,8 @@ plot "fig15_grid.dat" index 0 using 1:2 with points pt 7 ps 0.6 lc rgb "#d01010"
      "fig15_thresholds.dat" index 2 using 1:2 with linespoints pt 5 lc rgb "#8a2be2" title "lowest escaping f, T = 2000", \
      "fig15_envelope.dat" using 1:2 with lines lw 2.5 lc rgb "#1f4ebf" title "envelope f_{esc}(Ω), Sec. 5"
 set ylabel "maximal energy"
-set yrange [0:1.1]
+set yrange [0:1.6]
+set ytics 0, 0.2, 1.2
 set key right top font ",9"
 plot "fig15_response.dat" index 0 using 1:3 with lines lw 2 lc rgb "#1a9a1a" title "ξ̃, f = 0.1", \
      "fig15_response.dat" index 0 using 1:2 with points pt 7 ps 0.7 lc rgb "#1a9a1a" title "max H_0, f = 0.1", \

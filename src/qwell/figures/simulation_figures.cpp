@@ -189,7 +189,9 @@ Figure simulation_envelope_figure(const FigureInputs& in) {
       "     \"fig15_thresholds.dat\" index 2 using 1:2 with linespoints pt 5 lc rgb \"#8a2be2\" title \"lowest escaping f, T = 2000\", \\\n"
       "     \"fig15_envelope.dat\" using 1:2 with lines lw 2.5 lc rgb \"#1f4ebf\" title \"envelope f_{esc}(Ω), Sec. 5\"\n"
       "set ylabel \"maximal energy\"\n"
-      "set yrange [0:1.1]\n"
+      // Room above the curves (which stop at the escape level 1) for the nine-entry key.
+      "set yrange [0:1.6]\n"
+      "set ytics 0, 0.2, 1.2\n"
       "set key right top font \",9\"\n"
       "plot ";
   const char* const amplitudes[] = {"0.1", "0.25", "0.5"};
