@@ -7,7 +7,7 @@
 #include <stdexcept>
 
 #include "qwell/check/check_input.hpp"
-#include "qwell/check/ulp_summary.hpp"
+#include "qwell/check/ulp_summary_json.hpp"
 #include "qwell/precision/exact_decimal.hpp"
 
 namespace qwell::python {
@@ -97,20 +97,6 @@ std::string json_row(const CheckItem& item, const ItemVerdict& verdict, const Bi
   return j.dump();
 }
 
-// One function's row of the JSON "functions", as `qwell check --format json` writes it.
-nlohmann::ordered_json function_json(const FunctionUlps& f) {
-  nlohmann::ordered_json j;
-  j["function"] = f.function;
-  j["rows"] = f.rows;
-  j["max_ulps"] = f.max_ulps.empty() ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(f.max_ulps);
-  j["max_ulps_line"] = f.max_line;
-  j["correctly_rounded"] = f.correctly_rounded;
-  j["faithful"] = f.faithful;
-  j["undecided_correctly_rounded"] = f.undecided_correctly_rounded;
-  j["undecided_faithful"] = f.undecided_faithful;
-  return j;
-}
-
 }  // namespace
 
 CheckReport check_rows(const std::vector<CheckRow>& rows, const Tolerance& tolerance) {
@@ -153,7 +139,7 @@ CheckReport check_rows(const std::vector<CheckRow>& rows, const Tolerance& toler
     report.rows.push_back(json_row(v.item, verdict, format));
   }
   nlohmann::ordered_json summary = nlohmann::ordered_json::array();
-  for (const FunctionUlps& f : ulps.functions()) summary.push_back(function_json(f));
+  for (const FunctionUlps& f : ulps.functions()) summary.push_back(function_ulps_json(f));
   report.functions = summary.dump();
   report.hint = ulps.double_precision_hint();
   return report;

@@ -93,15 +93,9 @@ int checked_threads(int threads) {
 
 using DoubleArray = py::array_t<double, py::array::c_style | py::array::forcecast>;
 
-py::tuple evaluate_doubles(const std::string& name, const std::vector<DoubleArray>& arrays, int threads) {
-  checked_threads(threads);
-  const FunctionSpec& spec = spec_for(name, arrays.size());
-  Columns columns;
-  columns.n = arrays.empty() ? 1 : static_cast<std::size_t>(arrays[0].size());
-  for (const auto& a : arrays) {
-    if (static_cast<std::size_t>(a.size()) != columns.n) throw std::invalid_argument("arrays of different lengths");
-    columns.doubles.push_back(a.data());
-  }
+
+// The faithful doubles and their status codes, computed without the GIL.
+py::tuple run_evaluation(const FunctionSpec& spec, const Columns& columns, int threads) {
   py::array_t<double> out(static_cast<py::ssize_t>(columns.n));
   py::array_t<std::int8_t> status(static_cast<py::ssize_t>(columns.n));
   double* o = out.mutable_data();
@@ -111,6 +105,18 @@ py::tuple evaluate_doubles(const std::string& name, const std::vector<DoubleArra
     evaluate_faithfully(spec, columns, o, s, threads);
   }
   return py::make_tuple(out, status);
+}
+
+py::tuple evaluate_doubles(const std::string& name, const std::vector<DoubleArray>& arrays, int threads) {
+  checked_threads(threads);
+  const FunctionSpec& spec = spec_for(name, arrays.size());
+  Columns columns;
+  columns.n = arrays.empty() ? 1 : static_cast<std::size_t>(arrays[0].size());
+  for (const auto& a : arrays) {
+    if (static_cast<std::size_t>(a.size()) != columns.n) throw std::invalid_argument("arrays of different lengths");
+    columns.doubles.push_back(a.data());
+  }
+  return run_evaluation(spec, columns, threads);
 }
 
 py::tuple evaluate_decimals(const std::string& name, const std::vector<std::vector<std::string>>& texts, int threads) {
@@ -131,15 +137,7 @@ py::tuple evaluate_decimals(const std::string& name, const std::vector<std::vect
     }
     columns.decimals.push_back(&decimals[a]);
   }
-  py::array_t<double> out(static_cast<py::ssize_t>(columns.n));
-  py::array_t<std::int8_t> status(static_cast<py::ssize_t>(columns.n));
-  double* o = out.mutable_data();
-  std::int8_t* s = status.mutable_data();
-  {
-    py::gil_scoped_release release;
-    evaluate_faithfully(spec, columns, o, s, threads);
-  }
-  return py::make_tuple(out, status);
+  return run_evaluation(spec, columns, threads);
 }
 
 py::dict check(const std::vector<std::pair<std::string, std::string>>& rows, const TolerancePicks& picks) {

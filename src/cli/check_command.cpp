@@ -17,7 +17,7 @@
 #include "qwell/check/check_input.hpp"
 #include "qwell/check/check_rows.hpp"
 #include "qwell/check/check_text.hpp"
-#include "qwell/check/ulp_summary.hpp"
+#include "qwell/check/ulp_summary_json.hpp"
 #include "qwell/tables/reference_tables.hpp"
 
 namespace qwell::cli {
@@ -215,18 +215,7 @@ class Report {
       out_ << (first_ ? "" : "\n") << "  ],\n";
       if (error) out_ << "  \"error\": " << json(*error) << ",\n";
       nlohmann::ordered_json functions = nlohmann::ordered_json::array();
-      for (const auto& f : ulps_.functions()) {
-        nlohmann::ordered_json j;
-        j["function"] = f.function;
-        j["rows"] = f.rows;
-        j["max_ulps"] = f.max_ulps.empty() ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(f.max_ulps);
-        j["max_ulps_line"] = f.max_line;
-        j["correctly_rounded"] = f.correctly_rounded;
-        j["faithful"] = f.faithful;
-        j["undecided_correctly_rounded"] = f.undecided_correctly_rounded;
-        j["undecided_faithful"] = f.undecided_faithful;
-        functions.push_back(j);
-      }
+      for (const auto& f : ulps_.functions()) functions.push_back(function_ulps_json(f));
       out_ << "  \"functions\": " << functions.dump() << ",\n";
       if (ulps_.double_precision_rows()) out_ << "  \"hint\": " << json(ulps_.double_precision_hint()) << ",\n";
       out_ << "  \"summary\": {\"rows\": " << rows << ", \"passed\": " << passed_ << ", \"failed\": " << failed_

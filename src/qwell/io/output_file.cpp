@@ -85,16 +85,21 @@ std::string output_file_problem(const fs::path& path) {
   return "";
 }
 
-void write_new_file(const fs::path& path, const std::string& bytes) {
-  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
-  if (fd < 0) throw failure(path, errno);
+// Writes bytes to an open descriptor and closes it (synced when `sync`), naming `path` on failure.
+void write_and_close(int fd, const fs::path& path, const std::string& bytes, bool sync) {
   try {
     write_all(fd, bytes, path.string());
   } catch (...) {
     ::close(fd);
     throw;
   }
-  finish(fd, path, true);
+  finish(fd, path, sync);
+}
+
+void write_new_file(const fs::path& path, const std::string& bytes) {
+  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
+  if (fd < 0) throw failure(path, errno);
+  write_and_close(fd, path, bytes, true);
 }
 
 void write_output_file(const fs::path& path, const std::string& bytes) {
@@ -105,13 +110,7 @@ void write_output_file(const fs::path& path, const std::string& bytes) {
     // A device, FIFO or socket: written through, never replaced by a regular file.
     const int fd = ::open(target.c_str(), O_WRONLY | O_CLOEXEC);
     if (fd < 0) throw failure(path, errno);
-    try {
-      write_all(fd, bytes, path.string());
-    } catch (...) {
-      ::close(fd);
-      throw;
-    }
-    finish(fd, path, false);
+    write_and_close(fd, path, bytes, false);
     return;
   }
   if (exists && S_ISDIR(existing.st_mode)) throw failure(path, EISDIR);
