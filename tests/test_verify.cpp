@@ -6,6 +6,7 @@
 #include <map>
 
 #include "catalogue.hpp"
+#include "check_support.hpp"
 #include "checker.hpp"
 #include "mutations.hpp"
 #include "printed_numbers.hpp"
@@ -446,10 +447,11 @@ TEST(Mutations, DerivationsDecideFromTheirPrintedForms) {
 }
 
 TEST(Mutations, EachVacuityClassIsCaught) {
-  // A check that reads nothing of its record: nothing to perturb.
-  Claim reads_nothing = claim("eq3-escape-criterion");
+  // A check that reads nothing of its record (Eq. (1)'s, a definition, read as a claim): nothing to perturb.
+  Claim reads_nothing = claim("eq1-potential");
+  reads_nothing.role.clear();
   // A record with a field its check ignores: perturbed, never flipped.
-  Claim ignores = claim("eq3-escape-criterion");
+  Claim ignores = reads_nothing;
   ignores.Omega = "1";
   std::vector<Claim> records = {reads_nothing, ignores};
   auto results = run_checks(records, kContext);
@@ -465,6 +467,52 @@ TEST(Mutations, EachVacuityClassIsCaught) {
   const ClaimResult beta = check_claim(claim("eq12-beta"), kContext);
   EXPECT_NE(beta.evidence.find("4 sqrt2 K(i) / (3 pi) [reduces to it]"), std::string::npos) << beta.evidence;
   EXPECT_NE(beta.evidence.find("[independent of it] (estimate)"), std::string::npos) << beta.evidence;
+}
+
+TEST(Mutations, AnErratumHoldsOnItsOwnCorrection) {
+  // Each erratum whose correction the catalogue's fields can express holds once it reads that way: the
+  // second line of Eq. (24) dropped, (A.1) with its square root and coefficient, Eq. (14)'s argument.
+  for (const char* id : {"eq24-mm0-conditions", "A1-action-integral", "eq14-orbit", "eq9-equations-of-motion",
+                         "eq28-injective", "sec6-right-vertical", "sec41-eq23-citation"}) {
+    const ClaimResult r = check_claim(claim(id), kContext);
+    ASSERT_EQ(r.verdict, Verdict::erratum) << id;
+    ASSERT_TRUE(r.corrected) << id;
+    EXPECT_EQ(check_claim(*r.corrected, kContext).verdict, Verdict::holds) << id;
+  }
+  // A citation of an erratum holds once the cited record reads as its correction, and not before.
+  const ClaimResult eq24 = check_claim(claim("eq24-mm0-conditions"), kContext);
+  const Claim& cites_eq24 = claim("sec42-eq25-citation");
+  EXPECT_EQ(check_claim(cites_eq24, kContext).verdict, Verdict::erratum);
+  const std::map<std::string, const Claim*> corrected = {{"eq24-mm0-conditions", eq24.corrected.get()}};
+  const SubstitutedRecords substituted(corrected);
+  EXPECT_EQ(check_claim(cites_eq24, kContext).verdict, Verdict::holds);
+}
+
+TEST(Mutations, StatementsAsDataFlipTheirChecks) {
+  // What a sentence states, moved, is caught by a computation that does not contain it.
+  auto with = [](const char* id, auto change) {
+    Claim c = claim(id);
+    change(c);
+    return verdict_of(c);
+  };
+  EXPECT_EQ(with("sec53-envelope-minimum", [](Claim& c) { c.coexistence = "Omega_hat"; }), Verdict::erratum);
+  EXPECT_EQ(with("abstract-gradual-abrupt", [](Claim& c) { c.mechanism = "MM0"; }), Verdict::erratum);
+  EXPECT_EQ(with("sec41-saddle-type", [](Claim& c) { c.line = "0"; }), Verdict::erratum);
+  EXPECT_EQ(with("sec41-saddle-type", [](Claim& c) { c.centres = 1; }), Verdict::erratum);
+  EXPECT_EQ(with("fig5-lpt-through-saddle", [](Claim& c) { c.amplitude = "any"; }), Verdict::erratum);
+  EXPECT_EQ(with("sec43-sub-saddle", [](Claim& c) { c.region = "f>f_s"; }), Verdict::erratum);
+  EXPECT_EQ(with("sec43-isolines-right-shift", [](Claim& c) { c.direction = "decreasing"; }), Verdict::erratum);
+  EXPECT_EQ(with("fig8-escape-level-line", [](Claim& c) { c.printed = "0.5"; }), Verdict::erratum);
+  EXPECT_EQ(with("eq15-fourier-form", [](Claim& c) { c.closed_form = "a_n*cos(n*theta)"; }), Verdict::erratum);
+  EXPECT_EQ(with("eq3-escape-criterion", [](Claim& c) { c.closed_form = "q^5"; }), Verdict::erratum);
+  EXPECT_EQ(with("sec8-cylindrical-manifold", [](Claim& c) { c.closed_form = "Pi"; }), Verdict::erratum);
+  EXPECT_EQ(with("A5-nome-series", [](Claim& c) { c.closed_form = "2*Pi/(K*k)*Q^(n+1/2)/(1+Q^(2*n+1))"; }), Verdict::erratum);
+  EXPECT_EQ(with("eq32-f-star", [](Claim& c) { c.closed_form = "8/alpha*((1+sqrt(2))^(1/3)/2 - 1/(2*(1+sqrt(2))^(1/3)))^2"; }),
+            Verdict::erratum);
+  EXPECT_EQ(with("fig13-caption-analysis", [](Claim& c) { c.escape = false; }), Verdict::holds);
+  CheckContext other_root = kContext;
+  other_root.rule = "compared with the minus-sign root of Eq. (28) (MM0 branch) at every point";
+  EXPECT_EQ(check_claim(claim("sec3-slow-flow-lpt"), other_root).verdict, Verdict::erratum);
 }
 
 TEST(Mutations, ModelRulesAreDecidedByTheTracedLpt) {

@@ -45,7 +45,20 @@ const std::map<std::string, std::vector<Field>>& kinds() {
         {"defines", Type::text, false, {"f", "xi", "Omega"}},
         {"Omega", Type::decimal, false},
         {"f", Type::decimal, false},
-        {"amplitudes", Type::decimals, false}}},
+        {"amplitudes", Type::decimals, false},
+        // What the statement says, as data the check reads (so qwell verify --mutations can move it).
+        {"forms", Type::texts, false},
+        {"printed", Type::decimal, false},
+        {"mechanism", Type::text, false, kMechanisms},
+        {"coexistence", Type::text, false, {"Omega_star", "Omega_hat"}},
+        {"direction", Type::text, false, {"increasing", "decreasing"}},
+        {"region", Type::text, false, {"f<f_s", "f>f_s"}},
+        {"line", Type::text, false, {"0", "pi"}},
+        {"amplitude", Type::text, false, {"f_s", "any"}},
+        {"saddles", Type::count, false},
+        {"centres", Type::count, false},
+        {"variable", Type::text, false, {"theta", "nu"}},
+        {"mapping", Type::text, false, {"injective", "single-valued"}}}},
       {"constant",
        {{"constant", Type::text, true}, {"paper_route", Type::text, false}, {"reduces_to_paper", Type::texts, false}}},
       {"printed", {{"quantity", Type::text, true}, {"printed", Type::decimal, true}}},
@@ -205,6 +218,8 @@ Claim validated(const json& j, std::size_t index) {
   c.condition = text(j, "condition");
   c.defines = text(j, "defines");
   c.amplitudes = texts(j, "amplitudes");
+  c.forms = texts(j, "forms");
+  c.mapping = text(j, "mapping");
   c.constant = text(j, "constant");
   c.paper_route = text(j, "paper_route");
   c.reduces_to_paper = texts(j, "reduces_to_paper");

@@ -43,6 +43,10 @@ struct Claim {
   std::string condition;    // a printed equation "expression = 0" (the first line of a system)
   std::string defines;      // the symbol the closed form gives (f, xi, Omega)
   std::vector<std::string> amplitudes;  // printed forcing amplitudes the statement is about
+  // derivation: the further printed forms the check reads, in GiNaC syntax: the later lines of a printed
+  // system (Eqs. (24), (26)), the steps of a printed chain ((A.1)).
+  std::vector<std::string> forms;
+  std::string mapping;  // derivation: what the text calls the map (Omega, f) -> xi_tilde: injective | single-valued
 
   std::string constant;     // constant: its name in the constants catalogue
   std::string paper_route;  // constant: the route that is the paper's own formula

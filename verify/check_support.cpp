@@ -182,7 +182,34 @@ GiNaC::ex defined_symbol(const Claim& claim, const Symbols& y) {
   throw std::runtime_error("record " + claim.id + " defines no symbol");
 }
 
+std::optional<std::pair<GiNaC::ex, GiNaC::ex>> stationary_point_on_line(const Symbols& y, const GiNaC::ex& angle) {
+  using namespace GiNaC;
+  const ex C = y.C(angle, y.f);
+  const ex f_on_level = lsolve(C == 0, y.f);
+  const ex tangency = numer(normal(y.d_dxi(C).subs(y.f == f_on_level)));
+  // The tangency is s^k times a polynomial in s; its positive root.
+  ex reduced = expand(tangency);
+  while (reduced.coeff(y.s, 0).is_zero() && reduced.degree(y.s) > 0) reduced = expand(normal(reduced / y.s));
+  if (reduced.degree(y.s) != 1) return std::nullopt;
+  const ex s_point = normal(-reduced.coeff(y.s, 0) / reduced.coeff(y.s, 1));
+  const ex f_point = normal(f_on_level.subs(y.s == s_point));
+  if (!s_point.info(info_flags::positive) || !f_point.info(info_flags::positive)) return std::nullopt;
+  return std::make_pair(s_point, f_point);
+}
+
+namespace {
+thread_local const std::map<std::string, const Claim*>* substituted_records = nullptr;
+}
+
+SubstitutedRecords::SubstitutedRecords(const std::map<std::string, const Claim*>& records)
+    : previous_(substituted_records) {
+  substituted_records = &records;
+}
+SubstitutedRecords::~SubstitutedRecords() { substituted_records = previous_; }
+
 const Claim& referenced(const Claim& from, const std::string& id) {
+  if (substituted_records)
+    if (auto it = substituted_records->find(id); it != substituted_records->end()) return *it->second;
   const Claim* c = find_claim(id);
   if (!c) throw std::runtime_error("record " + from.id + " refers to the unknown record " + id);
   return *c;

@@ -6,6 +6,8 @@
 
 #include <functional>
 #include <map>
+#include <optional>
+#include <utility>
 #include <string>
 #include <vector>
 
@@ -68,8 +70,29 @@ GiNaC::ex printed_condition(const Claim& claim, const Symbols& y);
 // The symbol a record's `defines` names (f, xi as s^4, Omega).
 GiNaC::ex defined_symbol(const Claim& claim, const Symbols& y);
 
+// The stationary point of the RM on the line nu = angle (0 or Pi) with f > 0:
+// C = 0 solved for f, then dC/dxi = 0 on it solved for s (System (19) at
+// nu = pi), by GiNaC from Eq. (17) alone. nullopt when the system has no
+// solution with s > 0 and f > 0 there. (s, f) in the paper's symbols.
+std::optional<std::pair<GiNaC::ex, GiNaC::ex>> stationary_point_on_line(const Symbols& y, const GiNaC::ex& angle);
+
 // A record the checked one refers to (cites, of, same_as); throws if absent.
 const Claim& referenced(const Claim& from, const std::string& id);
+
+// While one lives on this thread, referenced() returns these records in place
+// of the catalogue's: qwell verify --mutations re-checks a citation with the
+// records it cites read as their own corrections. Scoped, per thread; it does
+// not own the records.
+class SubstitutedRecords {
+ public:
+  explicit SubstitutedRecords(const std::map<std::string, const Claim*>& records);
+  ~SubstitutedRecords();
+  SubstitutedRecords(const SubstitutedRecords&) = delete;
+  SubstitutedRecords& operator=(const SubstitutedRecords&) = delete;
+
+ private:
+  const std::map<std::string, const Claim*>* previous_;
+};
 
 // An exact decimal field as an interval at the current precision.
 Interval decimal_interval(const Claim& claim, const std::string& text);

@@ -46,6 +46,7 @@ const CheckTable& derivation_checks() {
     add_response_curve_checks(t);
     add_abstract_conclusion_checks(t);
     rule_perturbations()["kind:constant"] = {kShiftedFormula};
+    add_simulation_rule_perturbations();
     return t;
   }();
   return table;

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <map>
 
 #include "check_support.hpp"
 #include "checker.hpp"
@@ -70,10 +71,12 @@ void count_units(std::vector<std::pair<std::string, Claim>>& out, const Claim& c
 }
 
 // Each integer literal (coefficients and exponents) plus one, each binary or
-// unary sign flipped, each sin and cos exchanged.
-void form_tokens(std::vector<std::pair<std::string, Claim>>& out, const Claim& c, const char* name,
-                 std::string Claim::*field) {
-  const std::string& text = c.*field;
+// unary sign flipped, each sin and cos exchanged, in the printed form `text(m)`
+// of a copy m of the record.
+template <class Access>
+void form_tokens(std::vector<std::pair<std::string, Claim>>& out, const Claim& c, const std::string& name, Access text_of) {
+  Claim copy = c;
+  const std::string text = text_of(copy);
   for (std::size_t i = 0; i < text.size(); ++i) {
     const bool in_name = i > 0 && (std::isalpha(static_cast<unsigned char>(text[i - 1])) || text[i - 1] == '_');
     if (std::isdigit(static_cast<unsigned char>(text[i])) && !in_name && (i == 0 || !std::isdigit(static_cast<unsigned char>(text[i - 1])))) {
@@ -81,22 +84,35 @@ void form_tokens(std::vector<std::pair<std::string, Claim>>& out, const Claim& c
       while (j < text.size() && std::isdigit(static_cast<unsigned char>(text[j]))) ++j;
       const std::string literal = text.substr(i, j - i);
       Claim m = c;
-      (m.*field).replace(i, j - i, std::to_string(std::stol(literal) + 1));
+      text_of(m).replace(i, j - i, std::to_string(std::stol(literal) + 1));
       out.emplace_back(fmt::format("{}: {} -> {} at {}", name, literal, std::stol(literal) + 1, i), std::move(m));
     } else if (text[i] == '+' || text[i] == '-') {
       Claim m = c;
-      (m.*field)[i] = text[i] == '+' ? '-' : '+';
-      out.emplace_back(fmt::format("{}: sign {} -> {} at {}", name, text[i], (m.*field)[i], i), std::move(m));
+      text_of(m)[i] = text[i] == '+' ? '-' : '+';
+      out.emplace_back(fmt::format("{}: sign {} -> {} at {}", name, text[i], text_of(m)[i], i), std::move(m));
     }
     // sin and cos exchanged (the forcing's phase, a harmonic's parity).
     const std::string function = text.substr(i, 4);
     if ((function == "sin(" || function == "cos(") && !in_name) {
       Claim m = c;
-      (m.*field).replace(i, 3, function == "sin(" ? "cos" : "sin");
+      text_of(m).replace(i, 3, function == "sin(" ? "cos" : "sin");
       out.emplace_back(fmt::format("{}: {} -> {} at {}", name, function.substr(0, 3), function == "sin(" ? "cos" : "sin", i),
                        std::move(m));
     }
   }
+}
+
+void form_tokens(std::vector<std::pair<std::string, Claim>>& out, const Claim& c, const char* name,
+                 std::string Claim::*field) {
+  form_tokens(out, c, name, [field](Claim& m) -> std::string& { return m.*field; });
+}
+
+// The other values of a categorical field, from the set its value belongs to
+// (a field such as `region` or `line` means different things in different kinds).
+std::vector<std::string> value_set(const std::string& value, const std::vector<std::vector<std::string>>& sets) {
+  for (const auto& set : sets)
+    if (std::find(set.begin(), set.end(), value) != set.end()) return set;
+  return {};
 }
 
 }  // namespace
@@ -115,16 +131,18 @@ std::vector<std::pair<std::string, Claim>> field_perturbations(const Claim& c) {
     }
   form_tokens(out, c, "closed form", &Claim::closed_form);
   form_tokens(out, c, "condition", &Claim::condition);
+  for (std::size_t i = 0; i < c.forms.size(); ++i)
+    form_tokens(out, c, fmt::format("form {}", i + 1), [i](Claim& m) -> std::string& { return m.forms[i]; });
   toggle(out, c, "mechanism", &Claim::mechanism, {"MM0", "SM", "MMpi"});
   toggle(out, c, "coexistence", &Claim::coexistence, {"Omega_star", "Omega_hat"});
   toggle(out, c, "sign", &Claim::sign, {"+", "-"});
-  toggle(out, c, "region", &Claim::region,
-         c.kind == "roots" ? std::vector<std::string>{"f<f_s", "f>f_s"} : std::vector<std::string>{"escape", "safe"});
+  toggle(out, c, "region", &Claim::region, value_set(c.region, {{"f<f_s", "f>f_s"}, {"escape", "safe"}}));
   toggle(out, c, "root", &Claim::root, {"lower", "larger"});
   toggle(out, c, "direction", &Claim::direction, {"increasing", "decreasing"});
   toggle(out, c, "energy", &Claim::energy, {"1", "<1"});
-  toggle(out, c, "line", &Claim::line,
-         c.kind == "stationary_points" ? std::vector<std::string>{"0", "pi"} : std::vector<std::string>{"horizontal", "vertical"});
+  toggle(out, c, "line", &Claim::line, value_set(c.line, {{"0", "pi"}, {"horizontal", "vertical"}}));
+  toggle(out, c, "variable", &Claim::variable, value_set(c.variable, {{"theta", "nu"}}));
+  toggle(out, c, "mapping", &Claim::mapping, {"injective", "single-valued"});
   toggle(out, c, "amplitude", &Claim::amplitude, {"f_s", "any"});
   toggle(out, c, "branch", &Claim::branch, {"left", "right"});
   toggle(out, c, "bifurcation", &Claim::bifurcation, {"I", "II"});
@@ -184,26 +202,48 @@ std::vector<std::pair<std::string, Claim>> field_perturbations(const Claim& c) {
 }
 
 std::vector<MutationRow> run_mutations(std::vector<ClaimResult>& results, const CheckContext& context) {
+  // Each erratum's own correction, to re-check the records that cite it as corrected.
+  std::map<std::string, const Claim*> corrections;
+  for (const ClaimResult& r : results)
+    if (r.verdict == Verdict::erratum && r.corrected) corrections[r.claim->id] = r.corrected.get();
   std::vector<MutationRow> rows;
   for (ClaimResult& r : results) {
     MutationRow row;
     row.claim = r.claim;
     row.verdict = r.verdict;
     const Claim& c = *r.claim;
+    auto run = [&](std::string what, Claim mutated) {
+      mutated.same_as.clear();
+      row.perturbations.push_back({std::move(what), check_claim(mutated, context).verdict});
+    };
     if (c.kind == "simulation") {
-      row.perturbations = r.perturbations;  // the record's robustness set, run by its own check
+      // The robustness set, run by the record's own check (no verdict may change inside it), and what the record
+      // states beyond its parameters: the outcome and mechanism it names.
+      row.perturbations = r.perturbations;
+      for (auto& [what, mutated] : field_perturbations(c))
+        if (mutated.Omega == c.Omega && mutated.f == c.f && mutated.amplitudes == c.amplitudes) run(what, std::move(mutated));
     } else {
-      for (auto& [what, mutated] : field_perturbations(c)) {
-        mutated.same_as.clear();
-        row.perturbations.push_back({what, check_claim(mutated, context).verdict});
+      for (auto& [what, mutated] : field_perturbations(c)) run(what, std::move(mutated));
+    }
+    const std::string key = c.kind == "derivation" || c.kind == "simulation" ? c.check : "kind:" + c.kind;
+    if (auto it = rule_perturbations().find(key); it != rule_perturbations().end())
+      for (const auto& rule : it->second) {
+        CheckContext perturbed = context;
+        perturbed.rule = rule;
+        row.perturbations.push_back({"rule: " + rule, check_claim(c, perturbed).verdict});
       }
-      const std::string key = c.kind == "derivation" ? c.check : "kind:" + c.kind;
-      if (auto it = rule_perturbations().find(key); it != rule_perturbations().end())
-        for (const auto& rule : it->second) {
-          CheckContext perturbed = context;
-          perturbed.rule = rule;
-          row.perturbations.push_back({"rule: " + rule, check_claim(c, perturbed).verdict});
-        }
+    if (r.verdict == Verdict::erratum && r.corrected) {
+      // The check's own correction in place of the printed text, with every record it cites read as corrected
+      // too: an erratum whose check cannot say holds on its own correction proves nothing.
+      std::map<std::string, const Claim*> cited;
+      for (const auto& id : r.corrected->cites)
+        if (auto it = corrections.find(id); it != corrections.end()) cited[id] = it->second;
+      const SubstitutedRecords substituted(cited);
+      Claim corrected = *r.corrected;
+      corrected.same_as.clear();
+      std::string what = "the check's own correction in place of the printed text";
+      for (const auto& [id, record] : cited) what += ", with " + id + " corrected";
+      row.perturbations.push_back({what, check_claim(corrected, context).verdict});
     }
     for (const auto& p : row.perturbations)
       if (p.verdict != r.verdict && p.verdict != Verdict::unverified) ++row.flips;
@@ -254,7 +294,9 @@ std::string mutations_markdown(const std::vector<MutationRow>& rows, long digits
       "Generated by `qwell verify --mutations --format markdown --digits {}`; do not edit by hand. Every record is "
       "re-decided under perturbations of what it decides from: a printed decimal by one unit in its last digit; each "
       "integer, sign and exponent of a printed form, each sin and cos in it exchanged; each categorical field to its other values; each equation a citation cites or yields replaced by another of its kind; the rule or boundary "
-      "its check declares (`rule:`); a simulation record's robustness set (run by its own check). A `holds` or "
+      "its check declares (`rule:`); for an erratum, the check's own correction in place of the printed text (with the "
+      "records it cites read as their corrections); a simulation record's robustness set (run by its own check: no "
+      "verdict may change inside it) and the outcome and mechanism it states. A `holds` or "
       "`erratum` that no perturbation flips is **vacuous**: counted as neither.\n\n**{} records, {} vacuous**\n\n",
       digits, rows.size(), vacuous);
   md += "| id | verdict | tried | flips | flipped by (verdict under it) / why vacuous |\n|---|---|---|---|---|\n";

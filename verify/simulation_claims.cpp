@@ -358,9 +358,10 @@ ClaimResult caption_analysis_claim(const Claim& c, const CheckContext& context) 
                            Omega_text, to_double(t.f), mechanism_name(t.mechanism), to_double(f_s), c.f, c.f,
                            to_double(m.xi), mechanism_name(m.mechanism));
       } else {
+        // The caption's type (escape: type I) and mechanism against Eq. (28) at the point.
         const bool type_one = m.escaped;
         const std::string mech = mechanism_name(m.escaped ? t.mechanism : m.mechanism);
-        v = type_one && mech == c.mechanism ? Verdict::holds : Verdict::erratum;
+        v = type_one == c.escape.value_or(true) && mech == c.mechanism ? Verdict::holds : Verdict::erratum;
         what = fmt::format("(Omega, f) = ({}, {}): xi_tilde = {:.6f} ({}), f / f_esc = {:.4f}, f_esc = {:.6f} ({}), "
                            "f_s = {:.6f}",
                            Omega_text, f_text, to_double(m.xi), mech, to_double(f / t.f), to_double(t.f),
@@ -795,6 +796,10 @@ ClaimResult saddle_sensitivity_claim(const Claim& c, const CheckContext& context
 
 // Eq. (10) integrated from xi = 0 along the LPT reaches the root of Eq. (28) (certified, unclipped) and keeps C of
 // Eq. (17) at 0 (its conservation law). Its set: the tolerances a factor 10 each way.
+// rule "the other branch's root": the slow flow compared with the minus-sign root of Eq. (28) (the MM0
+// branch) at every point, not the root the LPT reaches: at the MMpi points it must then disagree.
+constexpr const char* kOtherBranchRoot = "compared with the minus-sign root of Eq. (28) (MM0 branch) at every point";
+
 ClaimResult slow_flow_claim(const Claim&, const CheckContext& context) {
   std::string evidence;
   double worst_energy = 0, worst_C = 0;
@@ -804,7 +809,8 @@ ClaimResult slow_flow_claim(const Claim&, const CheckContext& context) {
     const WellParameters w = well_parameters();
     const Interval Omega = ExactDecimal::parse(Omega_text)->to_interval(), f = ExactDecimal::parse(f_text)->to_interval();
     const LptEnd end = limiting_phase_trajectory_end(Omega, f, w);
-    const Interval xi_end = end.s * end.s * end.s * end.s;
+    const Interval compared_s = context.rule == kOtherBranchRoot ? branch_root(Omega, f, Mechanism::maximum_zero, w) : end.s;
+    const Interval xi_end = compared_s * compared_s * compared_s * compared_s;
     const LptSlowFlow flow{to_double(Omega), to_double(f), to_double(w.beta), to_double(w.alpha), to_double(end.s)};
     const SlowFlowRun run = integrate_lpt_slow_flow(flow);
     const double relative = std::abs(run.xi_max / to_double(xi_end) - 1);
@@ -880,6 +886,8 @@ ThresholdLine threshold_line(const std::vector<bool>& escaped_along_f) {
   t.monotone = t.transitions == 0 || (t.transitions == 1 && !escaped_along_f.front());
   return t;
 }
+
+void add_simulation_rule_perturbations() { rule_perturbations()["slow_flow_lpt"] = {kOtherBranchRoot}; }
 
 ClaimResult decide_simulation_claim(const Claim& c, const CheckContext& context) {
   if (c.check == "terminal_time_dependence") return terminal_time_claim(c, context);

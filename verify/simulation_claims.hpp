@@ -20,6 +20,8 @@ const std::map<std::string, std::string>& simulation_tables();
 const std::map<std::string, std::string>& certified_tables();
 
 ClaimResult decide_simulation_claim(const Claim& claim, const CheckContext& context);
+// The rule perturbations the simulation checks understand (qwell verify --mutations), by check name.
+void add_simulation_rule_perturbations();
 
 // A record's verdict over its robustness set (issue 24): holds or erratum only when every point of the set gives
 // it (the first point is the nominal reading); undecided when they differ or the nominal point decides nothing;

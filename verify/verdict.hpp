@@ -1,6 +1,7 @@
 // What the checker concludes about one claim, and the evidence for it.
 #pragma once
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -53,6 +54,10 @@ struct ClaimResult {
   long digits = 0;         // digits of the numeric verification (0: exact/symbolic only)
   // Filled by checks that evaluate their own robustness set (simulation records) or mutations.
   std::vector<Perturbation> perturbations;
+  // erratum: the record as it would have to read for its statement to hold (the correction in the catalogue's
+  // own fields), when the fields can express it; qwell verify --mutations checks that it does hold, so an
+  // erratum whose check could not have said holds is shown vacuous.
+  std::shared_ptr<const Claim> corrected;
 };
 
 struct CheckContext {

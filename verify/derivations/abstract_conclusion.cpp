@@ -12,33 +12,72 @@ namespace qwell::verify {
 
 namespace {
 
-// At the record's Omega: xi_tilde rises continuously with f on each maximum
-// branch and jumps at f = f_s, from the saddle energy to the MM0 root there.
+// At the record's Omega, along f through f_s, from the LPT traced along its own
+// level set C = 0 (independent_routes: no branch rule, no choice of root): a
+// change of f by a relative 2e-6 moves the first turn s = xi^(1/4) by less
+// than a relative 1e-3 at every sampled f of a gradual mechanism, and by more
+// than 10 % across an abrupt one. Samples: (1/4, 1/2, 3/4, 0.99) f_s where the
+// LPT turns on nu = pi below the saddle (MMpi), (1.01, 1.25, 1.5) f_s where it
+// turns on nu = 0 (MM0), and the passage through the saddle at f_s (SM). The
+// record names the abrupt mechanism (`mechanism`); the others must be gradual.
 ClaimResult gradual_and_abrupt(const Claim& c, const CheckContext& context) {
   PrecisionScope scope(bits_for_digits(context.digits));
   const WellParameters w = well_parameters();
   const Interval Omega = decimal_interval(c, c.Omega);
   const Interval f_s = critical_amplitude_saddle(Omega, w.beta, w.alpha);
-  std::string rise;
-  Interval previous(0);
-  for (const auto& [p, q] : std::vector<std::pair<long, long>>{{1, 4}, {1, 2}, {3, 4}, {99, 100}}) {
-    const MaximalEnergy m = maximal_transient_energy(Omega, f_s * rational(p, q), w);
-    if (m.mechanism != Mechanism::maximum_pi || certified_compare(m.xi, previous, "xi_tilde along f") <= 0)
-      return erratum("xi_tilde does not rise along the MMpi branch", "", "wrong claim", context.digits);
-    previous = m.xi;
-    rise += (rise.empty() ? "" : ", ") + show(m.xi, 4);
+  const Interval s_c = 2 * w.beta * Omega / 3;
+  const Interval step = 1 + rational(2, 1000000);
+  // +1: the relative move exceeds `abrupt`; -1: it is below `gradual`; 0: neither (undecided).
+  auto move = [&](const LptTurn& a, const LptTurn& b) {
+    const Interval relative = abs(b.s - a.s) / a.s;
+    if (certified_compare(relative, rational(1, 10), "the turn's move against 10 %") > 0) return +1;
+    if (certified_compare(relative, rational(1, 1000), "the turn's move against 1e-3") < 0) return -1;
+    return 0;
+  };
+  struct Branch { std::string name; bool gradual = true, abrupt = false, geometry = true; std::string values; };
+  Branch mmpi{"MMpi", true, false, true, ""}, mm0{"MM0", true, false, true, ""}, sm{"SM", true, false, true, ""};
+  for (const auto& [branch, fractions] : std::vector<std::pair<Branch*, std::vector<std::pair<long, long>>>>{
+           {&mmpi, {{1, 4}, {1, 2}, {3, 4}, {99, 100}}}, {&mm0, {{101, 100}, {5, 4}, {3, 2}}}}) {
+    for (const auto& [p, q] : fractions) {
+      const Interval f = f_s * rational(p, q);
+      const LptTurn at = lpt_first_turn(Omega, f, w), next = lpt_first_turn(Omega, f * step, w);
+      const int m = move(at, next);
+      branch->gradual = branch->gradual && m < 0;
+      branch->abrupt = branch->abrupt || m > 0;
+      const bool below_saddle = !at.at_zero && certified_compare(at.s, s_c, "the turn against the saddle") < 0;
+      branch->geometry = branch->geometry && (branch == &mmpi ? below_saddle : at.at_zero);
+      branch->values += (branch->values.empty() ? "" : ", ") + show(at.s * at.s * at.s * at.s, 4);
+    }
   }
-  const Interval below = saddle_energy(Omega, w.beta);  // the lower root's limit at f_s: the saddle (double root)
-  const Interval top = branch_root(Omega, f_s, Mechanism::maximum_zero, w);
-  const bool escapes = certified_compare(top, Interval(1), "the MM0 root at f_s against the edge") >= 0;
-  const Interval top_xi = top * top * top * top;
-  const std::string after = escapes ? "escape (the MM0 root is xi = " + show(top_xi, 4) + " > 1)"
-                                    : "xi_tilde = " + show(top_xi, 4) + " (x " + show(top_xi / below, 4) + ")";
-  return holds("at Omega = " + c.Omega + ": along the MMpi branch xi_tilde = " + rise +
-                   " at f = (1/4, 1/2, 3/4, 0.99) f_s, rising continuously (a simple root of Eq. (28) while f != f_s); "
-                   "at f = f_s = " + show(f_s, 6) + " it jumps from xi_s = " + show(below, 4) + " to " + after +
-                   "; above f_s the MM0 root rises continuously again",
-               context.digits);
+  const LptTurn before = lpt_first_turn(Omega, f_s * rational(999999, 1000000), w);
+  const LptTurn after = lpt_first_turn(Omega, f_s * rational(1000001, 1000000), w);
+  const int crossing = move(before, after);
+  sm.abrupt = crossing > 0;
+  sm.gradual = crossing < 0;
+  sm.geometry = !before.at_zero && after.at_zero;
+  sm.values = show(before.s * before.s * before.s * before.s, 4) + " -> " +
+              (certified_compare(after.s, Interval(1), "the turn after the saddle against the edge") >= 0
+                   ? std::string("escape (s = ") + show(after.s, 4) + " > 1)"
+                   : show(after.s * after.s * after.s * after.s, 4));
+  if (!mmpi.geometry || !mm0.geometry || !sm.geometry)
+    throw std::runtime_error("the traced LPT does not turn where the samples were chosen (nu = pi below the saddle, nu = 0)");
+  const std::string evidence =
+      "at Omega = " + c.Omega + ", the LPT traced along C = 0 (a relative change of f by 2e-6 at each sample): MMpi "
+      "(nu = pi, below the saddle) xi_tilde = " + mmpi.values + " at f = (1/4, 1/2, 3/4, 0.99) f_s, " +
+      (mmpi.gradual ? "each moving by < 1e-3: gradual" : "not gradual") + "; MM0 (nu = 0) xi_tilde = " + mm0.values +
+      " at (1.01, 1.25, 1.5) f_s, " + (mm0.gradual ? "each moving by < 1e-3: gradual" : "not gradual") +
+      "; through the saddle at f = f_s = " + show(f_s, 6) + " xi_tilde goes " + sm.values + ": " +
+      (sm.abrupt ? "abrupt (> 10 %)" : "not abrupt") + "; the record names " + c.mechanism + " as the abrupt one";
+  const Branch* named = c.mechanism == "SM" ? &sm : c.mechanism == "MM0" ? &mm0 : c.mechanism == "MMpi" ? &mmpi : nullptr;
+  if (!named) throw std::runtime_error("record " + c.id + " names no mechanism");
+  bool others_gradual = true;
+  for (const Branch* b : {&mmpi, &mm0, &sm})
+    if (b != named) others_gradual = others_gradual && b->gradual;
+  if (named->abrupt && others_gradual) return holds(evidence, context.digits);
+  if (named->gradual || !others_gradual)
+    return erratum(evidence, "the maximum mechanisms (MMpi, MM0) are gradual and the saddle mechanism abrupt", "wrong claim",
+                   context.digits);
+  return undecided(evidence + "; a finer step would decide", context.digits);
 }
 
 // Sec. 8: the three mechanisms are three geometries of the LPT's end, read

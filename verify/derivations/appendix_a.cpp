@@ -1,6 +1,10 @@
 // Appendix A: the action-angle transformation step by step ((A.1)-(A.8)).
 #include <ginac/ginac.h>
 
+#include <cmath>
+#include <memory>
+#include <stdexcept>
+
 #include "check_support.hpp"
 #include "qwell/dynamics/free_orbit.hpp"
 #include "qwell/elliptic/nome_series.hpp"
@@ -17,27 +21,55 @@ using namespace GiNaC;
 
 namespace {
 
-ClaimResult appendix_action(const Claim&, const CheckContext& context) {
+// (A.1) step by step, from the record's forms: the first expression's
+// integrand over q in [0, E^(1/4)] (with its prefactor), and the second's
+// coefficient of int_0^1 sqrt(1-u^4) du. Step 1: q = E^(1/4) u turns the
+// first integrand times dq/du into the second's coefficient times
+// sqrt(1-u^4) (compared through squares, both sides positive). Step 2: with
+// int_0^1 sqrt(1-u^4) du = sqrt2 K(1/sqrt2)/3 the coefficient gives
+// 4K/(3 pi) E^(3/4), the printed result (eq12-action).
+ClaimResult appendix_action(const Claim& c, const CheckContext& context) {
   Symbols y;
-  // As printed, the integrand lacks its square root: integrate it exactly.
-  const ex upper = pow(y.E, numeric(1, 4));
-  const ex printed_first = numeric(4) / (2 * Pi) * integral(y.q, 0, upper, 2 * (y.E - pow(y.q, 4))).eval_integ();
-  // And the printed coefficient 4/sqrt(2 pi) against the one the substitution gives, 2 sqrt2/pi.
+  if (c.forms.size() != 2) throw std::runtime_error("record " + c.id + " needs two forms (integrand, coefficient)");
+  const symtab names = {{"E", y.E}, {"u", y.u}};
+  const ex integrand = parse_printed(c, c.forms[0], "form 1", y, names);
+  const ex coefficient = parse_printed(c, c.forms[1], "form 2", y, names);
+  const ex quarter = pow(y.E, numeric(1, 4));
+  const ex in_u = simplify_positive_powers(integrand.subs(y.q == quarter * y.u) * quarter);
+  const ex second = coefficient * sqrt(1 - pow(y.u, 4));
+  const bool step1 = symbolically_zero(simplify_positive_powers(expand(pow(in_u, 2) - pow(second, 2))));
+  const bool step2 = symbolically_zero(coefficient * sqrt(ex(2)) / 3 * y.K - 4 * y.K / (3 * Pi) * pow(y.E, numeric(3, 4)));
+  // Certified: the printed coefficient against 2 sqrt2/pi, for the evidence.
   PrecisionScope scope(bits_for_digits(context.digits));
   const Interval pi = pi_interval();
-  const Interval printed_coefficient = 4 / sqrt(2 * pi), derived_coefficient = 2 * sqrt(Interval(2)) / pi;
-  const bool first_wrong = !symbolically_zero(printed_first - 4 * y.K / (3 * Pi) * pow(y.E, numeric(3, 4)));
-  const bool coefficient_wrong = !overlaps(printed_coefficient, derived_coefficient);
-  // The final equality holds (see eq12-action): I(E) = 4K/(3 pi) E^(3/4).
-  if (!first_wrong && !coefficient_wrong) return holds("every step of (A.1) holds", context.digits);
-  return erratum("GiNaC: the first expression, without the square root, integrates to " +
-                     to_string(normal(printed_first)) + " (power 5/4, not 3/4); the second has coefficient "
-                     "4/sqrt(2 pi) = " + format_real(midpoint(printed_coefficient), 8) +
-                     " where q = E^(1/4) u gives 2 sqrt2/pi = " + format_real(midpoint(derived_coefficient), 8) +
-                     "; the final result 4K(1/sqrt2)/(3 pi) E^(3/4) is right",
-                 "I(E) = (4/(2 pi)) int_0^{E^(1/4)} sqrt(2(E - q^4)) dq = (2 sqrt2/pi) E^(3/4) int_0^1 sqrt(1-u^4) du "
-                 "= (4/(3 pi)) K(1/sqrt2) E^(3/4)", "missing factor",
+  const Interval derived_coefficient = 2 * sqrt(Interval(2)) / pi;
+  if (step1 && step2)
+    return holds("GiNaC: q = E^(1/4) u turns the printed " + c.forms[0] + " dq into " + c.forms[1] +
+                     " sqrt(1-u^4) du, and with int_0^1 sqrt(1-u^4) du = sqrt2 K(1/sqrt2)/3 that is 4K/(3 pi) E^(3/4): "
+                     "every step of (A.1) holds",
                  context.digits);
+  std::string what;
+  if (!step1) {
+    const ex polynomial_part = integrand.is_polynomial(y.q)
+                                   ? normal(integral(y.q, 0, quarter, integrand).eval_integ())
+                                   : ex(0);
+    what += "the first expression's integrand " + c.forms[0] + " with q = E^(1/4) u is " + to_string(in_u) +
+            " du, not the second's " + to_string(second) +
+            (integrand.is_polynomial(y.q) ? " (without a square root it integrates to " + to_string(polynomial_part) + ")"
+                                          : std::string(""));
+  }
+  if (!step2)
+    what += std::string(what.empty() ? "" : "; ") + "the second's coefficient " + c.forms[1] + " gives " +
+            to_string(normal(coefficient * sqrt(ex(2)) / 3 * y.K)) + ", not 4K/(3 pi) E^(3/4) (q = E^(1/4) u gives 2 sqrt2/pi = " +
+            format_real(midpoint(derived_coefficient), 8) + ")";
+  ClaimResult r = erratum("GiNaC: " + what + "; the final result 4K(1/sqrt2)/(3 pi) E^(3/4) is right",
+                          "I(E) = (4/(2 pi)) int_0^{E^(1/4)} sqrt(2(E - q^4)) dq = (2 sqrt2/pi) E^(3/4) int_0^1 sqrt(1-u^4) du "
+                          "= (4/(3 pi)) K(1/sqrt2) E^(3/4)",
+                          "missing factor", context.digits);
+  auto corrected = std::make_shared<Claim>(c);
+  corrected->forms = {"4/(2*Pi)*sqrt(2*(E-q^4))", "2*sqrt(2)/Pi*E^(3/4)"};
+  r.corrected = corrected;
+  return r;
 }
 
 // A sample point with E > U > 0, omega > 0, to fix the sign of two forms
@@ -115,9 +147,40 @@ ClaimResult appendix_inversion(const Claim& c, const CheckContext&) {
                c.condition + ") satisfies q'' = -4 q^3 (sn'' = -2 sn^3 at k = i) with q(0) = 0 and energy (q'(0))^2/2 = E");
 }
 
-ClaimResult appendix_nome_series(const Claim&, const CheckContext& context) {
+// (A.5)'s printed n-th coefficient (closed form, in K = K(k), k, Q, n) at
+// k = i, where K(k')/K(k) = K(sqrt2)/K(i) = 1 - i so Q = exp(-pi (1 - i)) =
+// -e^(-pi), evaluated by GiNaC (17 digits, an estimate) against the DFT of the
+// integrated orbit (no elliptic functions): the coefficient of sin((2n+1)
+// theta) in sn(2 K(i) theta / pi, i) for n = 0 ... 5.
+long printed_nome_coefficients_agreement(const Claim& c, const FreeOrbitSpectrum& dft, const Interval& K_i, std::string& shown) {
+  Symbols y;
+  symbol k("k"), Q("Q"), n("n");
+  const ex coefficient = parse_printed(c, c.closed_form, "closed form", y, {{"k", k}, {"Q", Q}, {"n", n}});
+  const ex K_value = numeric(format_real(midpoint(K_i), 20).c_str());
+  long worst = 17;
+  for (long j = 0; j < 6; ++j) {
+    const ex value = evalf(coefficient.subs(lst{y.K == K_value, k == GiNaC::I, Q == -exp(-Pi), n == j}));
+    const ex reference = numeric(format_real(dft.coefficients[static_cast<std::size_t>(j)], 20).c_str());
+    if (!is_a<numeric>(value)) throw std::runtime_error("the printed coefficient of " + c.id + " does not evaluate to a number");
+    const numeric v = ex_to<numeric>(value), r = ex_to<numeric>(reference);
+    const numeric relative = abs(v - r) / abs(r);
+    const long agree = relative.is_zero() ? 17 : static_cast<long>(std::floor(-std::log10(relative.to_double())));
+    worst = std::min(worst, std::max(0L, agree));
+    if (j == 0) shown = to_string(value);
+  }
+  return worst;
+}
+
+ClaimResult appendix_nome_series(const Claim& c, const CheckContext& context) {
   const long dft_digits = kFreeOrbitMaxDigits;
   FreeOrbitSpectrum dft = free_orbit_spectrum(dft_digits, 6);
+  std::string b1;
+  const long printed_agree = printed_nome_coefficients_agreement(c, dft, constant_value(Constant::K_i), b1);
+  if (printed_agree < 12)
+    return erratum("the printed coefficient " + c.closed_form + " at k = i (Q = -e^(-pi)) gives b_1 = " + b1 +
+                       " and agrees with the DFT of the integrated orbit to only " + std::to_string(printed_agree) +
+                       " digits over b_1 ... b_11",
+                   "", "wrong claim");
   PrecisionScope scope(bits_for_digits(context.digits));
   long worst_dft = dft_digits;
   bool real = true;
@@ -142,7 +205,10 @@ ClaimResult appendix_nome_series(const Claim&, const CheckContext& context) {
     return erratum("the series and the integrated orbit disagree (routes " + std::to_string(worst_routes) +
                        " digits, DFT " + std::to_string(worst_dft) + " digits)",
                    "", "wrong claim");
-  return holds("for b_1 ... b_11: the complex-nome series (A.5) at k = i is real (imaginary parts enclose 0) and "
+  return holds("for b_1 ... b_11: the printed coefficient " + c.closed_form + " at k = i (K(k')/K(k) = 1 - i, Q = "
+               "-e^(-pi)), evaluated by GiNaC, agrees with the DFT of the integrated orbit to " +
+               asserted_agreement(printed_agree, 12, "the printed (A.5) and the DFT") + " (17-digit evaluation, an "
+               "estimate); the complex-nome series (A.5) at k = i is real (imaginary parts enclose 0) and "
                "agrees with the real sd route to " + std::to_string(worst_routes) +
                    " digits, and with the DFT of the integrated orbit (no elliptic functions) to " +
                    std::to_string(worst_dft) + " digits" +

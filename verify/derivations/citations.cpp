@@ -5,6 +5,9 @@
 // that do.
 #include <ginac/ginac.h>
 
+#include <algorithm>
+#include <memory>
+
 #include "check_support.hpp"
 
 namespace qwell::verify {
@@ -34,10 +37,15 @@ bool same(const ex& a, const ex& b) { return symbolically_zero(simplify_positive
 
 std::string cite(const Claim& c) { return c.source; }
 
+struct Found {
+  std::vector<std::vector<std::string>> ids;  // each: the records that give the target, in citation order
+  std::string text;                           // for the correction
+};
+
 // Which pairs of records, substituted, give `target`.
-std::string substitutions_giving(const Claim& target, const Symbols& y) {
+Found substitutions_giving(const Claim& target, const Symbols& y) {
   const ex want = given_value(target, y);
-  std::string found;
+  Found found;
   for (const Claim& a : claims()) {
     if (a.defines.empty() || !has_form(a) || a.id == target.id) continue;
     for (const Claim& b : claims()) {
@@ -45,8 +53,10 @@ std::string substitutions_giving(const Claim& target, const Symbols& y) {
       try {
         const ex into = given_value(b, y);
         if (a.defines == "xi" ? !into.has(y.s) : !into.has(defined_symbol(a, y))) continue;
-        if (same(substituted(a, b, y), want))
-          found += (found.empty() ? "" : "; ") + cite(a) + " into " + cite(b) + " (" + a.id + " into " + b.id + ")";
+        if (same(substituted(a, b, y), want)) {
+          found.text += (found.text.empty() ? "" : "; ") + cite(a) + " into " + cite(b) + " (" + a.id + " into " + b.id + ")";
+          found.ids.push_back({a.id, b.id});
+        }
       } catch (const std::exception&) {
         // A pair whose forms do not combine is not a candidate.
       }
@@ -55,18 +65,41 @@ std::string substitutions_giving(const Claim& target, const Symbols& y) {
   return found;
 }
 
-std::string conditions_giving(const Claim& target, const Symbols& y) {
+Found conditions_giving(const Claim& target, const Symbols& y) {
   const ex want = given_value(target, y);
-  std::string found;
+  Found found;
   for (const Claim& a : claims()) {
     if (a.condition.empty() || a.defines.empty() || a.id == target.id) continue;
     try {
-      if (same(given_value(a, y), want)) found += (found.empty() ? "" : "; ") + cite(a) + " (" + a.id + ")";
+      if (same(given_value(a, y), want)) {
+        found.text += (found.text.empty() ? "" : "; ") + cite(a) + " (" + a.id + ")";
+        found.ids.push_back({a.id});
+      }
     } catch (const std::exception&) {
       // A condition that does not solve for its symbol is not a candidate.
     }
   }
   return found;
+}
+
+// The citation as it would read citing what does give its result: of the
+// candidates, the one that keeps most of the records it cites, then the one
+// of its own section (the text's nearest equation).
+std::shared_ptr<const Claim> recited(const Claim& c, const Found& found) {
+  if (found.ids.empty()) return nullptr;
+  auto score = [&](const std::vector<std::string>& ids) {
+    long kept = 0, near = 0;
+    for (const auto& id : ids) {
+      kept += std::find(c.cites.begin(), c.cites.end(), id) != c.cites.end();
+      if (const Claim* r = find_claim(id)) near += r->section == c.section;
+    }
+    return 10 * kept + near;
+  };
+  const auto best = std::max_element(found.ids.begin(), found.ids.end(),
+                                     [&](const auto& x, const auto& y) { return score(x) < score(y); });
+  auto corrected = std::make_shared<Claim>(c);
+  corrected->cites = *best;
+  return corrected;
 }
 
 ClaimResult citation_check(const Claim& c, const CheckContext&) {
@@ -83,21 +116,25 @@ ClaimResult citation_check(const Claim& c, const CheckContext&) {
                              ") into " + cite(b) + " (" + to_string(into) + ")";
     if (contains && same(result, given_value(yields, y)))
       return holds(what + " gives " + to_string(result) + ", exactly " + cite(yields));
-    const std::string right = substitutions_giving(yields, y);
-    return erratum(what + (contains ? " gives " + to_string(result)
-                                    : " changes nothing (" + cite(b) + " does not contain " + a.defines + "): it stays " +
-                                          to_string(result)) +
-                       ", not " + cite(yields) + " = " + to_string(given_value(yields, y)),
-                   right.empty() ? "no pair of the catalogue's printed equations gives " + cite(yields) + " by substitution"
-                                 : cite(yields) + " follows by substituting " + right,
-                   "wrong citation");
+    const Found right = substitutions_giving(yields, y);
+    ClaimResult r = erratum(what + (contains ? " gives " + to_string(result)
+                                             : " changes nothing (" + cite(b) + " does not contain " + a.defines +
+                                                   "): it stays " + to_string(result)) +
+                                ", not " + cite(yields) + " = " + to_string(given_value(yields, y)),
+                            right.text.empty() ? "no pair of the catalogue's printed equations gives " + cite(yields) + " by substitution"
+                                               : cite(yields) + " follows by substituting " + right.text,
+                            "wrong citation");
+    r.corrected = recited(c, right);
+    return r;
   }
   if (c.operation == "solve") {
-    // The cited system is the printed condition C = 0 and, as the paper
-    // prints it on the second line, dC/dxi = 0. Solving it means both lines.
+    // The cited system is its printed condition and its later printed lines
+    // (forms): solving it means every line.
     const Claim& a = *cited[0];
     const ex solved = given_value(a, y);
-    const ex tangency = normal(y.d_dxi(printed_condition(a, y)).subs(defined_symbol(a, y) == solved));
+    ex tangency = 0;
+    for (const auto& form : a.forms)
+      if (tangency.is_zero()) tangency = normal(parse_printed(a, form, "form", y).subs(defined_symbol(a, y) == solved));
     const bool first_gives = same(solved, given_value(yields, y));
     std::string system = "the first line alone, " + a.condition + " = 0, solved for " + a.defines + " gives " +
                          to_string(solved);
@@ -116,17 +153,23 @@ ClaimResult citation_check(const Claim& c, const CheckContext&) {
     }
     if (first_gives && tangency.is_zero())
       return holds("GiNaC: " + system + ", exactly " + cite(yields) + ", and the second line holds on it identically");
-    if (first_gives)
-      return erratum("GiNaC: solving the printed " + cite(a) + " (both lines) does not give " + cite(yields) + ": " + system +
+    if (first_gives) {
+      // Holds once the cited system reads as its own correction (qwell verify --mutations checks that).
+      ClaimResult r = erratum("GiNaC: solving the printed " + cite(a) + " (both lines) does not give " + cite(yields) + ": " + system +
                          ", which is " + cite(yields) + pinned + "; the citation holds only after the correction of " +
                          a.id + " (drop the second line)",
                      cite(yields) + " follows by solving the first line of " + cite(a) + ", C = 0, the condition that "
                      "remains after " + a.id + "'s correction", "wrong citation");
-    const std::string right = conditions_giving(yields, y);
-    return erratum("GiNaC: " + system + pinned + "; neither is " + cite(yields) + " = " + to_string(given_value(yields, y)),
-                   right.empty() ? "no printed condition of the catalogue solves to " + cite(yields)
-                                 : cite(yields) + " follows by solving " + right,
-                   "wrong citation");
+      r.corrected = std::make_shared<Claim>(c);
+      return r;
+    }
+    const Found right = conditions_giving(yields, y);
+    ClaimResult r = erratum("GiNaC: " + system + pinned + "; neither is " + cite(yields) + " = " + to_string(given_value(yields, y)),
+                            right.text.empty() ? "no printed condition of the catalogue solves to " + cite(yields)
+                                               : cite(yields) + " follows by solving " + right.text,
+                            "wrong citation");
+    r.corrected = recited(c, right);
+    return r;
   }
   if (c.operation == "equate") {
     const ex difference = normal(given_value(*cited[0], y) - given_value(*cited[1], y));

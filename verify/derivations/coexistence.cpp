@@ -1,6 +1,8 @@
 // Sec. 5.3: where MM0 and SM coexist (Eqs. (31), (32)).
 #include <ginac/ginac.h>
 
+#include <stdexcept>
+
 #include "check_support.hpp"
 #include "qwell/model/constants.hpp"
 #include "qwell/model/mechanisms.hpp"
@@ -64,13 +66,19 @@ ClaimResult coexistence_cardano(const Claim& record, const CheckContext& context
                context.digits);
 }
 
-ClaimResult coexistence_amplitude(const Claim&, const CheckContext&) {
+// Eq. (32): f* = f_s(Omega*), with f_s the amplitude of the stationary point
+// on nu = pi solved from Eq. (17) (System (19), not the printed Eq. (22)) and
+// Omega* the printed Cardano value of Eq. (31) (eq31-cardano, checked by its
+// own record), against the printed closed form.
+ClaimResult coexistence_amplitude(const Claim& c, const CheckContext&) {
   Symbols y;
-  realsymbol yy("y");  // y = c/2 - 1/(2c), Omega* = 3y/beta
-  const ex f_s = 8 * pow(y.beta * y.Omega, 3) / (27 * y.alpha);
-  if (!symbolically_zero(f_s.subs(y.Omega == 3 * yy / y.beta) - 8 / y.alpha * pow(yy, 3)))
-    return erratum("f_s(Omega*) differs from (8/alpha) y^3", "", "wrong claim");
-  return holds("GiNaC: f_s(3y/beta) = (8/alpha) y^3 exactly, y = cbrt(1+sqrt2)/2 - 1/(2 cbrt(1+sqrt2))");
+  const auto point = stationary_point_on_line(y, Pi);
+  if (!point) throw std::runtime_error("no stationary point on nu = pi");
+  const ex Omega_star = printed_closed_form(referenced(c, "eq31-cardano"), y);
+  const ex derived = normal(point->second.subs(y.Omega == Omega_star));
+  return compare_closed_form(c, y, derived,
+                             "GiNaC: f_s(Omega) = " + to_string(point->second) + " from System (19) at the printed "
+                             "Omega* of Eq. (31) equals the printed Eq. (32) exactly");
 }
 
 }  // namespace

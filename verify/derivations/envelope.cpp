@@ -49,23 +49,48 @@ ClaimResult envelope_max_formula(const Claim& c, const CheckContext& context) {
                  context.digits);
 }
 
-ClaimResult envelope_minimum(const Claim&, const CheckContext& context) {
+// The coexistence frequency a record names: Omega* (MM0 meets SM, Eq. (31))
+// or Omega_hat (SM meets MMpi, Eq. (21)).
+Interval named_coexistence(const Claim& c) {
+  if (c.coexistence == "Omega_star") return constant_value(Constant::Omega_star);
+  if (c.coexistence == "Omega_hat") return constant_value(Constant::Omega_hat);
+  throw std::runtime_error("record " + c.id + " names no coexistence frequency");
+}
+
+// The envelope at the record's coexistence frequency: its certified difference
+// quotients over h on each side, and (`global`) its values on a grid of
+// Omega = 0.3, 0.4, ..., 3: a sharp minimum there needs left < 0 < right, and
+// a global one every grid value above it. No slope formula, no mechanism label.
+ClaimResult envelope_shape(const Claim& c, const CheckContext& context, bool global) {
   PrecisionScope scope(bits_for_digits(context.digits));
   const WellParameters w = well_parameters();
-  const Interval star = coexistence_frequency(w.beta);
-  // Left of Omega*: f_m0, slope -2 beta/alpha. Right: f_s, slope 8 beta^3 Omega^2/(9 alpha).
-  const Interval left = -2 * w.beta / w.alpha;
-  const Interval right = 8 * w.beta * w.beta * w.beta * star * star / (9 * w.alpha);
-  const Interval d = dec("0.001");
-  const bool shape = escape_amplitude(star - d, w).mechanism == Mechanism::maximum_zero &&
-                     escape_amplitude(star + d, w).mechanism == Mechanism::saddle &&
-                     certified_compare(left, Interval(0), "left slope") < 0 &&
-                     certified_compare(right, Interval(0), "right slope") > 0;
-  if (!shape) return erratum("no corner minimum at Omega*", "", "wrong claim");
-  return holds("the envelope decreases along f_m0 (slope " + show(left) + ") up to Omega* = " + show(star) +
-                   " and increases along f_s (slope " + show(right) + ") after it: a corner minimum, f* = f_s(Omega*)",
+  const Interval at = named_coexistence(c);
+  const Interval h = rational(1, 100000);
+  // Both curves meet at a coexistence frequency, and the saddle's is one of them at either.
+  const Interval f0 = critical_amplitude_saddle(at, w.beta, w.alpha);
+  const Interval left = (f0 - escape_amplitude(at - h, w).f) / h;
+  const Interval right = (escape_amplitude(at + h, w).f - f0) / h;
+  const std::string slopes = "certified difference quotients of the envelope over h = 1e-5 at " + c.coexistence + " = " +
+                             show(at, 8) + ": " + show(left, 6) + " (left) and " + show(right, 6) + " (right)";
+  if (certified_compare(left, Interval(0), "left slope") >= 0 || certified_compare(right, Interval(0), "right slope") <= 0)
+    return erratum(slopes + ": not a minimum there", "", "wrong claim", context.digits);
+  std::string grid;
+  if (global) {
+    for (int k = 3; k <= 30; ++k) {
+      const Interval Omega = rational(k, 10);
+      if (overlaps(Omega, at)) continue;
+      if (certified_compare(escape_amplitude(Omega, w).f, f0, "the envelope against its value at the corner") <= 0)
+        return erratum(slopes + "; at Omega = " + show(Omega, 2) + " the envelope is lower: not its minimum", "",
+                       "wrong claim", context.digits);
+    }
+    grid = "; the envelope at Omega = 0.3, 0.4, ..., 3 lies above f = " + show(f0, 8) + " there: the global minimum";
+  }
+  return holds(slopes + ": the slope jumps by " + show(right - left, 6) +
+                   ", a corner where two mechanisms' curves intersect, not a smooth minimum" + grid,
                context.digits);
 }
+
+ClaimResult envelope_minimum(const Claim& c, const CheckContext& context) { return envelope_shape(c, context, true); }
 
 // Sec. 6: the branches on either side of the jump, by the traced LPT (the
 // line it turns on), not by the model's branch rule.
@@ -169,21 +194,7 @@ ClaimResult three_mechanisms(const Claim&, const CheckContext& context) {
 }
 
 // Abstract: the minimum is sharp (a corner where MM0 and SM intersect).
-ClaimResult envelope_corner(const Claim&, const CheckContext& context) {
-  PrecisionScope scope(bits_for_digits(context.digits));
-  const WellParameters w = well_parameters();
-  const Interval star = constant_value(Constant::Omega_star);
-  const Interval h = rational(1, 100000);
-  const Interval f0 = critical_amplitude_saddle(star, w.beta, w.alpha);  // = f_m0(Omega*), Eq. (31)
-  const Interval left = (f0 - escape_amplitude(star - h, w).f) / h;
-  const Interval right = (escape_amplitude(star + h, w).f - f0) / h;
-  if (certified_compare(left, Interval(0), "left slope") >= 0 || certified_compare(right, Interval(0), "right slope") <= 0)
-    return erratum("no corner at Omega*", "", "wrong claim", context.digits);
-  return holds("certified difference quotients of the envelope over h = 1e-5 at Omega* are " + show(left, 6) + " (left, "
-               "on MM0) and " + show(right, 6) + " (right, on SM): the slope jumps by " + show(right - left, 6) +
-               " at the minimum, a corner where two mechanisms intersect, not a smooth minimum",
-               context.digits);
-}
+ClaimResult envelope_corner(const Claim& c, const CheckContext& context) { return envelope_shape(c, context, false); }
 
 // Sec. 5.3: the dip lies to the right of Omega = 1 (the record's Omega), and
 // hardening puts it there: the free frequency omega(xi) = (pi/K) xi^(1/4) of

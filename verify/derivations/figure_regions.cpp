@@ -107,7 +107,7 @@ Interval corner_t() {
 
 // Fig. 8: the minimum of each iso-energy line is where its MM0 part
 // f_m0(Omega | xi) meets f_s; it moves right with xi and is Omega* at xi = 1.
-ClaimResult isoline_minimum_shift(const Claim&, const CheckContext& context) {
+ClaimResult isoline_minimum_shift(const Claim& c, const CheckContext& context) {
   Symbols y;
   realsymbol t("t");  // beta Omega = s / t
   const ex f_m0 = 2 / y.alpha * (pow(y.s, 3) - y.beta * y.Omega * pow(y.s, 2));
@@ -119,33 +119,60 @@ ClaimResult isoline_minimum_shift(const Claim&, const CheckContext& context) {
   const Interval tt = corner_t(), beta = constant_value(Constant::beta);
   const Interval at_one = 1 / (tt * beta);
   const long agree = agreement_digits(at_one, constant_value(Constant::Omega_star), context.digits);
-  return holds("GiNaC: with beta Omega = xi^(1/4)/t, f_m0(Omega | xi) = f_s(Omega) becomes " + to_string(meet) +
-                   " = 0 for every xi, so the corner of the iso-energy line xi (descending f_m0 to its left, the "
-                   "increasing f_s to its right) is at Omega_min(xi) = xi^(1/4)/(t beta), t = " + show(tt, 10) +
-                   ": it moves right as xi grows; at xi = 1 it is 1/(t beta) = " + show(at_one, 10) +
-                   ", agreeing with the certified Omega* to " +
-                   asserted_agreement(agree, context.digits - 2, "1/(t beta) and Omega*"),
-               context.digits);
+  // The corner at xi = 1/16, 1/4, 1: where f_m0(Omega | xi) = f_s(Omega), certified at each.
+  std::string corners;
+  std::vector<Interval> at;
+  for (const Interval& xi : {rational(1, 16), rational(1, 4), Interval(1)}) {
+    const Interval s4 = sqrt(sqrt(xi));
+    const Interval Omega_min = s4 / (tt * beta);
+    const WellParameters w = well_parameters();
+    const Interval gap = critical_amplitude_maximum_zero(Omega_min, xi, w.beta, w.alpha) -
+                         critical_amplitude_saddle(Omega_min, w.beta, w.alpha);
+    if (!overlaps(gap, Interval(0))) throw std::runtime_error("f_m0 and f_s do not meet at the computed corner");
+    at.push_back(Omega_min);
+    corners += (corners.empty() ? "" : ", ") + show(Omega_min, 8);
+  }
+  const bool increasing = certified_compare(at[0], at[1], "corner") < 0 && certified_compare(at[1], at[2], "corner") < 0;
+  const bool decreasing = certified_compare(at[0], at[1], "corner") > 0 && certified_compare(at[1], at[2], "corner") > 0;
+  const std::string evidence =
+      "GiNaC: with beta Omega = xi^(1/4)/t, f_m0(Omega | xi) = f_s(Omega) becomes " + to_string(meet) +
+      " = 0 for every xi, so the corner of the iso-energy line xi (descending f_m0 to its left, the increasing f_s to its "
+      "right) is at Omega_min(xi) = xi^(1/4)/(t beta), t = " + show(tt, 10) + "; certified at xi = 1/16, 1/4, 1 (f_m0 = f_s "
+      "there): Omega_min = " + corners + ", " + (increasing ? "increasing" : decreasing ? "decreasing" : "not monotone") +
+      " in xi; at xi = 1 it is 1/(t beta) = " + show(at_one, 10) + ", agreeing with the certified Omega* to " +
+      asserted_agreement(agree, context.digits - 2, "1/(t beta) and Omega*");
+  if ((c.direction == "increasing" && increasing) || (c.direction == "decreasing" && decreasing))
+    return holds(evidence + ": the minimum shifts to the right as the energy grows", context.digits);
+  return erratum(evidence, "the minimum of the iso-energy lines moves to the right (increasing Omega) as the energy grows",
+                 "wrong claim", context.digits);
 }
 
-// Fig. 8's caption: the level line xi_tilde = 1 is the escape curve.
-ClaimResult escape_level_line(const Claim&, const CheckContext& context) {
+// Fig. 8's caption: the level line xi_tilde = L (the record's `printed`) is
+// the escape curve. At 12 frequencies, from the LPT traced along C = 0
+// (independent_routes; xi_tilde = min(s^4, 1)): below L at 0.999 f_esc and at
+// L at 1.001 f_esc.
+ClaimResult escape_level_line(const Claim& c, const CheckContext& context) {
   PrecisionScope scope(bits_for_digits(context.digits));
   const WellParameters w = well_parameters();
+  const Interval level = decimal_interval(c, c.printed);
+  auto xi_tilde = [&](const Interval& Omega, const Interval& f) {
+    const LptTurn t = lpt_first_turn(Omega, f, w);
+    return lpt_escapes(Omega, f, w) ? Interval(1) : t.s * t.s * t.s * t.s;
+  };
   long n = 0;
   for (int k = 1; k <= 12; ++k) {
     const Interval Omega = rational(k, 5);  // 0.2 ... 2.4
     const Interval f_esc = escape_amplitude(Omega, w).f;
-    const bool below = !maximal_transient_energy(Omega, f_esc * rational(999, 1000), w).escaped;
-    const bool above = maximal_transient_energy(Omega, f_esc * rational(1001, 1000), w).escaped;
-    if (!below || !above)
-      return erratum("at Omega = " + show(Omega, 3) + " the level xi_tilde = 1 does not begin at the envelope", "",
-                     "wrong claim", context.digits);
+    const Interval below = xi_tilde(Omega, f_esc * rational(999, 1000)), above = xi_tilde(Omega, f_esc * rational(1001, 1000));
+    if (certified_compare(below, level, "xi_tilde below the envelope against the level") >= 0 || !overlaps(above, level))
+      return erratum("at Omega = " + show(Omega, 3) + " the traced xi_tilde is " + show(below, 6) + " at 0.999 f_esc and " +
+                         show(above, 6) + " at 1.001 f_esc: the level xi_tilde = " + c.printed + " does not begin at the envelope",
+                     "the level line xi_tilde = 1 is the escape envelope", "wrong claim", context.digits);
     ++n;
   }
-  return holds("at " + std::to_string(n) + " frequencies Omega = 0.2, 0.4, ..., 2.4 the certified xi_tilde(Omega, f) is "
-               "below 1 at 0.999 f_esc(Omega) and equal to 1 at 1.001 f_esc(Omega): the level set xi_tilde = 1 starts "
-               "exactly at the escape envelope",
+  return holds("at " + std::to_string(n) + " frequencies Omega = 0.2, 0.4, ..., 2.4 the LPT traced along C = 0 reaches "
+               "xi_tilde < " + c.printed + " at 0.999 f_esc(Omega) and xi_tilde = " + c.printed + " (escape) at 1.001 "
+               "f_esc(Omega): the level set xi_tilde = " + c.printed + " starts exactly at the escape envelope",
                context.digits);
 }
 

@@ -1,6 +1,8 @@
 // Secs. 4.2-5.2: the maximum mechanisms MM0 and MMpi (Eqs. (24)-(30)).
 #include <ginac/ginac.h>
 
+#include <memory>
+
 #include "check_support.hpp"
 #include "independent_routes.hpp"
 #include "qwell/model/constants.hpp"
@@ -25,32 +27,51 @@ ex solved_amplitude(const Symbols& y, int sign) {
   return lsolve(y.C(angle, y.f) == 0, y.f);
 }
 
-// Eq. (24) (sign +1, nu = 0) or (26) (sign -1, nu = pi): the first equation
-// gives the amplitude; the second must then hold too, but does not.
+// Eq. (24) (sign +1, nu = 0) or (26) (sign -1, nu = pi): the printed first
+// line (condition) must be Eq. (17) on that line; the later lines (forms) the
+// printed dC/dxi there. The first line gives the amplitude; every later line
+// must then hold on it too. Tangency in nu is automatic: dC/dnu =
+// (f/2) a_1 sin(nu) vanishes on both lines.
 ClaimResult tangency_conditions(const Claim& c, int sign) {
   Symbols y;
   const ex angle = sign > 0 ? ex(0) : ex(Pi);
+  const std::string line = sign > 0 ? "nu = 0" : "nu = pi";
   const ex C = y.C(angle, y.f);
   if (!symbolically_zero(printed_condition(c, y) - C))
-    return erratum("GiNaC: the printed first condition " + c.condition + " differs from Eq. (17) at " +
-                       (sign > 0 ? "nu = 0" : "nu = pi") + ", " + to_string(C),
+    return erratum("GiNaC: the printed first condition " + c.condition + " differs from Eq. (17) at " + line + ", " + to_string(C),
                    to_string(C) + " = 0", "typo");
   const ex f_solved = solved_amplitude(y, sign);
-  const ex second = normal(y.d_dxi(C).subs(y.f == f_solved));
-  const ex expected = numeric(3, 4) - y.beta * y.Omega / (2 * y.s);
-  if (!symbolically_zero(second - expected)) return erratum("GiNaC: dC/dxi on the solution = " + to_string(second), "", "wrong claim");
+  if (c.forms.empty())
+    return holds("GiNaC: the printed condition is Eq. (17) at " + line + "; solved for f it gives Eq. (" +
+                 std::string(sign > 0 ? "25" : "27") + "); dC/dnu = (f/2) a_1 sin(nu) vanishes there identically, so "
+                 "the LPT C = 0 is tangent to xi = xi_tilde at " + line);
+  std::string lines;
+  bool all_hold = true;
+  for (std::size_t i = 0; i < c.forms.size(); ++i) {
+    const ex printed = parse_printed(c, c.forms[i], "form", y);
+    const bool is_derivative = symbolically_zero(printed - y.d_dxi(C));
+    const ex on_solution = normal(printed.subs(y.f == f_solved));
+    all_hold = all_hold && on_solution.is_zero();
+    lines += "; line " + std::to_string(i + 2) + " (" + (is_derivative ? "dC/dxi" : "not dC/dxi") + ") on that solution is " +
+             to_string(on_solution);
+  }
+  if (all_hold) return holds("GiNaC: the printed first line gives Eq. (" + std::string(sign > 0 ? "25" : "27") + ")" + lines);
   // Its value at xi = 1, Omega = 1, with the certified beta.
   PrecisionScope scope(bits_for_digits(30));
   const Interval residual = Interval(3) / 4 - well_parameters().beta / 2;
-  const std::string line = sign > 0 ? "nu = 0" : "nu = pi";
-  return erratum("GiNaC: the first condition alone gives Eq. (" + std::string(sign > 0 ? "25" : "27") +
-                     "); on that solution dC/dxi = 3/4 - beta Omega/(2 xi^(1/4)) (e.g. 3/4 - beta/2 = " +
-                     format_real(midpoint(residual), 8) + " at xi = 1, Omega = 1), zero only at the saddle energy xi = (2 beta Omega/3)^4: the two "
-                     "conditions hold together only at a stationary point, not along the mechanism",
-                 "the LPT is tangent to xi = xi_tilde at " + line +
-                     " when C = 0 and dC/dnu = 0; dC/dnu = (f/2) a_1 sin(nu) vanishes there identically, so the "
-                     "condition is C(" + (sign > 0 ? std::string("0") : std::string("pi")) +
-                     ", xi_tilde) = 0 alone", "wrong claim");
+  ClaimResult r = erratum(
+      "GiNaC: the first condition alone gives Eq. (" + std::string(sign > 0 ? "25" : "27") + ")" + lines +
+          ", not zero (e.g. 3/4 - beta/2 = " + format_real(midpoint(residual), 8) +
+          " at xi = 1, Omega = 1 for dC/dxi), zero only at the saddle energy xi = (2 beta Omega/3)^4: the "
+          "conditions hold together only at a stationary point, not along the mechanism",
+      "the LPT is tangent to xi = xi_tilde at " + line +
+          " when C = 0 and dC/dnu = 0; dC/dnu = (f/2) a_1 sin(nu) vanishes there identically, so the condition is C(" +
+          (sign > 0 ? std::string("0") : std::string("pi")) + ", xi_tilde) = 0 alone",
+      "wrong claim");
+  auto corrected = std::make_shared<Claim>(c);
+  corrected->forms.clear();
+  r.corrected = corrected;
+  return r;
 }
 
 ClaimResult mm0_conditions(const Claim& c, const CheckContext&) { return tangency_conditions(c, +1); }

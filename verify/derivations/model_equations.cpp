@@ -2,6 +2,7 @@
 // first integral and the resonance manifold (Eqs. (1)-(3), (7), (11), (17), (18)).
 #include <ginac/ginac.h>
 
+#include <memory>
 #include <stdexcept>
 #include <vector>
 
@@ -79,13 +80,31 @@ ClaimResult eom_from_hamiltonian(const Claim& c, const CheckContext&) {
                        : "", fixed ? "typo" : "wrong claim");
 }
 
-ClaimResult escape_criterion(const Claim&, const CheckContext&) {
+// Eq. (3): max |q| = 1 (the record's `printed` edge) is where the printed
+// U(q) of Eq. (1) inside the well (closed form) reaches its truncation level
+// 1: U(q) - 1 = (q^2 - edge^2) * Q(q) with Q free of real roots (an even
+// polynomial with positive coefficients), so U = 1 exactly at q = +-edge.
+ClaimResult escape_criterion(const Claim& c, const CheckContext&) {
   Symbols y;
-  // U(q) = q^4 reaches 1 exactly at |q| = 1 (and U = 1 beyond): max|q| = 1 <=> U = 1.
-  const ex roots = pow(y.q, 4) - 1;
-  if (!symbolically_zero(factor(roots) - (y.q - 1) * (y.q + 1) * (pow(y.q, 2) + 1)))
-    return erratum("q^4 - 1 does not factor as expected", "", "wrong claim");
-  return holds("GiNaC: q^4 - 1 = (q-1)(q+1)(q^2+1) has the real roots q = +-1 only, so U(q) = 1 <=> |q| = 1");
+  const ex U = printed_closed_form(c, y);
+  const ex edge = numeric(c.printed.c_str());
+  const ex level = U - 1;
+  const ex divisor = pow(y.q, 2) - pow(edge, 2);
+  if (!U.is_polynomial(y.q)) throw std::runtime_error("the closed form of " + c.id + " is not a polynomial in q");
+  const ex remainder = rem(expand(level), expand(divisor), y.q), quotient = quo(expand(level), expand(divisor), y.q);
+  bool positive = remainder.is_zero();
+  for (int k = 0; positive && k <= quotient.degree(y.q); ++k) {
+    const ex coefficient = quotient.coeff(y.q, k);
+    positive = k % 2 == 0 ? is_a<numeric>(coefficient) && !ex_to<numeric>(coefficient).is_negative() : coefficient.is_zero();
+  }
+  positive = positive && is_a<numeric>(quotient.coeff(y.q, 0)) && ex_to<numeric>(quotient.coeff(y.q, 0)).is_positive();
+  if (!positive)
+    return erratum("GiNaC: U(q) - 1 = " + to_string(factor(level)) + " does not vanish exactly at |q| = " + c.printed +
+                       " (remainder " + to_string(remainder) + " modulo q^2 - " + to_string(pow(edge, 2)) + ")",
+                   "", "wrong claim");
+  return holds("GiNaC: U(q) - 1 = " + to_string(factor(level)) + " = (q^2 - " + to_string(pow(edge, 2)) + ")(" +
+               to_string(quotient) + "), the second factor positive for real q: U(q) = 1 exactly at |q| = " + c.printed +
+               ", so max |q| = " + c.printed + " <=> U(q) reaches 1");
 }
 
 // Eq. (7)'s printed summand (the record's closed form, in q_n and n) for the
@@ -208,31 +227,74 @@ ClaimResult angle_frequency(const Claim& c, const CheckContext&) {
 }
 
 // Eq. (9) from the corrected Eq. (7) for a two-term orbit q = u(I) e^{i theta}
-// + v(I) e^{-i theta} (generic u, v), exponentials kept symbolic.
-ClaimResult hamilton_equations_fourier(const Claim&, const CheckContext&) {
+// + v(I) e^{-i theta} (generic u, v), exponentials kept symbolic. The record's
+// forms are the printed summands of the first line (I') and of the second
+// (the angle's rate, `variable`), and the second line's part outside the sum,
+// in q_n, dq_n (= dq_n/dI), dH_0 (= dH0/dI) and the exponents' index as printed.
+ClaimResult hamilton_equations_fourier(const Claim& c, const CheckContext&) {
   Symbols y;
   realsymbol action("I"), phase("phi");  // phi = Omega tau
+  realsymbol n("n"), m("m");
+  symbol qn_symbol("q_n"), dqn_symbol("dq_n"), dH0_symbol("dH_0");
   symbol u0("u0"), u1("u1"), v0("v0"), v1("v1");
-  auto qn = [&](int n) { return n == 1 ? u0 + u1 * action : v0 + v1 * action; };
-  auto e = [&](int n, int m) { return exp(GiNaC::I * (n * y.theta + m * phase)); };
+  if (c.forms.size() != 3) throw std::runtime_error("record " + c.id + " needs three forms (I' summand, rate summand, rest)");
+  const symtab names = {{"q_n", qn_symbol}, {"dq_n", dqn_symbol}, {"dH_0", dH0_symbol}, {"n", n}, {"m", m}};
+  const ex printed_I_summand = parse_printed(c, c.forms[0], "form 1", y, names);
+  const ex printed_rate_summand = parse_printed(c, c.forms[1], "form 2", y, names);
+  const ex printed_rest = parse_printed(c, c.forms[2], "form 3", y, names);
+  auto qn = [&](int k) { return k == 1 ? u0 + u1 * action : v0 + v1 * action; };
+  auto e = [&](int k, int sign) { return exp(GiNaC::I * (k * y.theta + sign * phase)); };
   const ex H0 = pow(action / y.beta, numeric(4, 3));
-  ex H1 = 0, printed_I = 0, printed_theta = 0;
-  for (int n : {-1, 1}) {
-    H1 += GiNaC::I * y.f / 2 * qn(n) * (e(n, 1) - e(n, -1));
-    printed_I += y.f / 2 * n * qn(n) * (e(n, 1) - e(n, -1));  // m read as n
-    printed_theta += GiNaC::I * y.f / 2 * diff(qn(n), action) * (e(n, 1) - e(n, -1));
+  ex H1 = 0, printed_I = 0, printed_rate = 0;
+  for (int k : {-1, 1}) {
+    H1 += GiNaC::I * y.f / 2 * qn(k) * (e(k, 1) - e(k, -1));
+    const lst at = {n == k, qn_symbol == qn(k), dqn_symbol == diff(qn(k), action), y.tau == phase / y.Omega};
+    printed_I += printed_I_summand.subs(at);
+    printed_rate += printed_rate_summand.subs(at);
   }
-  printed_theta += diff(H0, action) - y.Omega;
+  printed_rate += printed_rest.subs(lst{dH0_symbol == diff(H0, action)});
+  auto corrected = std::make_shared<Claim>(c);
+  corrected->variable = "nu";
+  for (auto& form : corrected->forms)
+    for (std::size_t at = form.find("m*theta"); at != std::string::npos; at = form.find("m*theta", at)) form.replace(at, 1, "n");
+  const std::string correction =
+      "I' = (f/2) sum_n n q_n (e^{i(n theta + Omega tau)} - e^{i(n theta - Omega tau)}), theta' = dH0/dI + "
+      "(i f/2) sum_n dq_n/dI (e^{i(n theta + Omega tau)} - e^{i(n theta - Omega tau)}), and nu' = theta' - Omega";
+  if (printed_I.has(m) || printed_rate.has(m)) {
+    // The index read as n, to say what else the lines get wrong.
+    ex I_as_n = 0, rate_as_n = 0;
+    for (int k : {-1, 1}) {
+      const lst at = {n == k, m == k, qn_symbol == qn(k), dqn_symbol == diff(qn(k), action), y.tau == phase / y.Omega};
+      I_as_n += printed_I_summand.subs(at);
+      rate_as_n += printed_rate_summand.subs(at);
+    }
+    rate_as_n += printed_rest.subs(lst{dH0_symbol == diff(H0, action)});
+    const ex H = H0 + H1;
+    const bool first_as_n = symbolically_zero(I_as_n + diff(H, y.theta));
+    const ex gap = normal(expand(rate_as_n - diff(H, action)));
+    ClaimResult r = erratum(
+        "GiNaC: the exponents use an index m that nothing binds (the sums run over n); with m read as n the first line " +
+            std::string(first_as_n ? "is exactly" : "differs from") + " -dH/dtheta of Eq. (7) with e^{i(n theta - Omega tau)}; "
+            "the second line minus dH/dI is " + to_string(gap) +
+            (c.variable == "theta" && gap.is_equal(-y.Omega) ? ": it is nu' = theta' - Omega, not theta'" : ""),
+        correction, "typo");
+    r.corrected = corrected;
+    return r;
+  }
   const ex H = H0 + H1;
   const bool first = symbolically_zero(printed_I + diff(H, y.theta));
-  const ex second_gap = normal(expand(printed_theta - diff(H, action)));
-  if (!first) return erratum("GiNaC: the first line differs from -dH/dtheta even with m = n", "", "wrong claim");
-  if (symbolically_zero(second_gap)) return erratum("the exponents use an unbound index m; with m = n both lines hold", "", "wrong claim");
-  return erratum("GiNaC: with m read as n (the exponents use an index m that nothing binds) the first line is exactly "
-                     "-dH/dtheta of Eq. (7) with e^{i(n theta - Omega tau)}; the second line minus dH/dI is " +
-                     to_string(second_gap) + ": it is nu' = theta' - Omega, not theta'",
-                 "I' = (f/2) sum_n n q_n (e^{i(n theta + Omega tau)} - e^{i(n theta - Omega tau)}), theta' = dH0/dI + "
-                 "(i f/2) sum_n dq_n/dI (e^{i(n theta + Omega tau)} - e^{i(n theta - Omega tau)}), and nu' = theta' - Omega", "typo");
+  const ex second_gap = normal(expand(printed_rate - diff(H, action)));
+  // theta' = dH/dI; nu = theta - Omega tau has nu' = dH/dI - Omega.
+  const ex expected_gap = c.variable == "nu" ? ex(-y.Omega) : ex(0);
+  if (!first) return erratum("GiNaC: the first line differs from -dH/dtheta of Eq. (7)", "", "wrong claim");
+  if (symbolically_zero(second_gap - expected_gap))
+    return holds("GiNaC: the first line is exactly -dH/dtheta of Eq. (7) and the second dH/dI " +
+                 std::string(c.variable == "nu" ? "- Omega = nu'" : "= theta'") + " (n = +-1, generic q_n(I))");
+  ClaimResult r = erratum("GiNaC: the first line is exactly -dH/dtheta of Eq. (7); the second line minus dH/dI is " +
+                              to_string(second_gap) + (c.variable == "theta" ? ": it is nu' = theta' - Omega, not theta'" : ""),
+                          correction, "typo");
+  r.corrected = corrected;
+  return r;
 }
 
 // Eq. (10): keep the terms of Eq. (9) (n = +-1, with the index of its
@@ -325,15 +387,22 @@ ClaimResult lpt_zero_level(const Claim& c, const CheckContext&) {
                "trajectory from rest stays on that level line");
 }
 
-// Sec. 8: the reduced resonance manifold lives on a cylinder.
+// Sec. 8: the reduced resonance manifold lives on a cylinder: the printed
+// Eq. (17) is periodic in nu with the record's period (closed form), each
+// cos(nu + P) expanded as cos(nu) cos(P) - sin(nu) sin(P).
 ClaimResult cylindrical_manifold(const Claim& c, const CheckContext&) {
   Symbols y;
   const Claim& rm = referenced(c, "eq17-resonance-manifold");
   const ex C = printed_closed_form(rm, y);
-  const ex shifted = C.subs(y.nu == y.nu + 2 * Pi).subs(cos(wild(0) + 2 * Pi) == cos(wild(0)));
-  if (!symbolically_zero(shifted - C)) return erratum("C(nu + 2 pi) != C(nu)", "", "wrong claim");
-  return holds("GiNaC: the printed Eq. (17) depends on nu only through cos(nu), so C(nu + 2 pi, xi) = C(nu, xi): the "
-               "phase space of the slow flow is the cylinder (nu mod 2 pi) x xi");
+  const ex period = printed_closed_form(c, y);
+  const ex shifted = expand(C.subs(y.nu == y.nu + period))
+                         .subs(cos(y.nu + wild(0)) == cos(y.nu) * cos(wild(0)) - sin(y.nu) * sin(wild(0)));
+  if (!symbolically_zero(shifted - C))
+    return erratum("GiNaC: C(nu + " + c.closed_form + ", xi) - C(nu, xi) = " + to_string(normal(shifted - C)) +
+                       ": the printed Eq. (17) does not have period " + c.closed_form + " in nu",
+                   "", "wrong claim");
+  return holds("GiNaC: the printed Eq. (17) satisfies C(nu + " + c.closed_form + ", xi) = C(nu, xi) (it depends on nu "
+               "only through cos(nu)): the phase space of the slow flow is the cylinder (nu mod " + c.closed_form + ") x xi");
 }
 
 }  // namespace

@@ -4,6 +4,10 @@
 // At forcing f the curve jumps at Omega_jump(f), where f = f_s (Eq. (22)).
 // Left of it the MM0 branch rises with Omega up to the MM0 root at the jump;
 // right of it the MMpi branch falls from the saddle energy xi_s(Omega_jump).
+#include <algorithm>
+#include <map>
+#include <memory>
+
 #include "check_support.hpp"
 #include "independent_routes.hpp"
 #include "qwell/model/frequency_response.hpp"
@@ -74,8 +78,10 @@ ClaimResult response_curve(const Claim& c, const CheckContext& context) {
   const WellParameters w = well_parameters();
   std::string evidence, correction;
   long present = 0, wrong = 0, only_label = 0;
+  std::map<std::pair<std::string, std::string>, std::vector<std::string>> found;  // (bifurcation, mechanism) -> amplitudes
   for (const std::string& amplitude : c.amplitudes) {
     const Intersection x = classify(c, decimal_interval(c, amplitude), w, context);
+    if (x.exists && x.bifurcation != "none") found[{x.bifurcation, x.mechanism}].push_back(amplitude);
     std::string line = "f = " + amplitude + ": ";
     if (!x.exists) {
       line += "no intersection, " + x.where;
@@ -106,7 +112,18 @@ ClaimResult response_curve(const Claim& c, const CheckContext& context) {
   if (c.line == "vertical" && c.branch == "right")
     correction += "; the right (MMpi) branch meets the vertical line at the saddle energy xi_s(Omega_jump) < 1: it "
                   "reaches xi_tilde = 1 only for f >= f_hat";
-  return erratum(evidence, correction, "wrong claim", context.digits);
+  ClaimResult r = erratum(evidence, correction, "wrong claim", context.digits);
+  // The statement that holds for most of the record's amplitudes, restricted to them.
+  const auto most = std::max_element(found.begin(), found.end(),
+                                     [](const auto& a, const auto& b) { return a.second.size() < b.second.size(); });
+  if (most != found.end()) {
+    auto corrected = std::make_shared<Claim>(c);
+    corrected->bifurcation = most->first.first;
+    corrected->mechanism = most->first.second;
+    corrected->amplitudes = most->second;
+    r.corrected = corrected;
+  }
+  return r;
 }
 
 }  // namespace

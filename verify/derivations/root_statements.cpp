@@ -2,6 +2,8 @@
 // LPT reaches, the saddle it meets, and the "injective mapping".
 #include <ginac/ginac.h>
 
+#include <memory>
+
 #include "check_support.hpp"
 #include "independent_routes.hpp"
 #include "qwell/model/constants.hpp"
@@ -71,62 +73,104 @@ ClaimResult root_statement(const Claim& c, const CheckContext& context) {
                  "wrong claim", context.digits);
 }
 
-// xi_tilde(Omega, f) is single-valued, and constant on iso-energy lines.
-ClaimResult energy_map_not_injective(const Claim&, const CheckContext& context) {
-  Symbols y;
-  // xi = 1/16 (s = 1/2) solves the minus-sign Eq. (28) exactly on the whole
-  // line f = f_m0(Omega | 1/16) of Eq. (25).
-  const ex s0 = numeric(1, 2);
-  const ex line = 2 / y.alpha * (pow(s0, 3) - y.beta * y.Omega * pow(s0, 2));
-  const ex residual = (pow(y.s, 3) - y.beta * y.Omega * pow(y.s, 2) - y.alpha * y.f / 2).subs(y.f == line).subs(y.s == s0);
-  if (!symbolically_zero(residual)) throw std::runtime_error("xi = 1/16 does not solve Eq. (28) on its level line");
+// Sec. 4.3's "injective mapping" (the record's `mapping`) between (Omega, f)
+// and xi_tilde, from the LPT traced along C = 0 (independent_routes): one
+// first turn for each (Omega, f), so the map is single-valued; and xi = 1/16
+// (s = 1/2) is reached at two distinct (Omega, f) on its level line
+// f = f_m0(Omega | 1/16), and xi_tilde = 1 at every point above the envelope,
+// so it is not injective.
+ClaimResult energy_map_not_injective(const Claim& c, const CheckContext& context) {
   PrecisionScope scope(bits_for_digits(context.digits));
   const WellParameters w = well_parameters();
-  const Interval level = rational(1, 16);
+  const Interval level_s = rational(1, 2);
   std::string values;
+  long same_level = 0;
   for (const Interval& Omega : {rational(3, 10), rational(1, 2)}) {
-    const Interval f = critical_amplitude_maximum_zero(Omega, level, w.beta, w.alpha);
-    const MaximalEnergy m = maximal_transient_energy(Omega, f, w);
-    if (m.mechanism != Mechanism::maximum_zero || !overlaps(m.xi, level))
-      throw std::runtime_error("the level line xi = 1/16 is not where expected");
-    values += (values.empty() ? "" : ", ") + std::string("(") + show(Omega, 3) + ", " + show(f, 8) + ")";
+    const Interval f = critical_amplitude_maximum_zero(Omega, rational(1, 16), w.beta, w.alpha);
+    const LptTurn turn = lpt_first_turn(Omega, f, w);
+    if (turn.at_zero && overlaps(turn.s, level_s)) ++same_level;
+    values += (values.empty() ? "" : ", ") + std::string("(") + show(Omega, 3) + ", " + show(f, 8) + "): turn at nu = " +
+              (turn.at_zero ? "0" : "pi") + ", s = " + show(turn.s, 10);
   }
-  const Interval one(1);  // left of Omega*, where the MM0 sets the threshold
-  const EscapeThreshold t = escape_amplitude(one, w);
-  const bool both_escape = maximal_transient_energy(one, 2 * t.f, w).escaped && maximal_transient_energy(one, 3 * t.f, w).escaped;
-  if (!both_escape) throw std::runtime_error("points above the envelope do not escape");
-  return erratum("GiNaC: xi_tilde = 1/16 solves Eq. (28) exactly along f = f_m0(Omega | 1/16), e.g. at (Omega, f) = " +
-                     values + " (certified xi_tilde enclosures contain 1/16); above the envelope xi_tilde = 1 "
-                     "everywhere (e.g. at Omega = 1 with f = 2 and 3 times f_esc(1) = " + show(t.f, 6) + "): distinct parameters, one energy",
-                 "the maximal energy level is a single-valued function xi_tilde(Omega, f) of the excitation parameters "
-                 "(one root of Eq. (28) chosen for each (Omega, f)); it is not injective: each level is taken along a "
-                 "whole iso-energy line, and xi_tilde = 1 on the whole escape region",
+  const Interval one(1);
+  const Interval f_esc = escape_amplitude(one, w).f;
+  const bool both_escape = lpt_escapes(one, 2 * f_esc, w) && lpt_escapes(one, 3 * f_esc, w);
+  const bool injective = same_level < 2 && !both_escape;
+  const std::string evidence = "the LPT traced along C = 0 (one first turn for each (Omega, f): single-valued): on the "
+                               "level line f = f_m0(Omega | 1/16) at (Omega, f) = " + values + " (" +
+                               std::to_string(same_level) + " of 2 reach xi = 1/16 exactly); at Omega = 1 with f = 2 and 3 "
+                               "times f_esc(1) = " + show(f_esc, 6) + " it " + (both_escape ? "escapes both times" : "does not escape both times") +
+                               ": " + (injective ? "no two points found with one energy" : "distinct parameters, one energy");
+  if (c.mapping == "single-valued") return holds(evidence, context.digits);
+  if (c.mapping != "injective") throw std::runtime_error("record " + c.id + " names no mapping");
+  if (injective) return undecided(evidence + "; a search over more level lines would decide", context.digits);
+  ClaimResult r = erratum(evidence,
+                          "the maximal energy level is a single-valued function xi_tilde(Omega, f) of the excitation "
+                          "parameters (one root of Eq. (28) chosen for each (Omega, f)); it is not injective: each level is "
+                          "taken along a whole iso-energy line, and xi_tilde = 1 on the whole escape region",
+                          "wrong claim", context.digits);
+  auto corrected = std::make_shared<Claim>(c);
+  corrected->mapping = "single-valued";
+  r.corrected = corrected;
+  return r;
+}
+
+// Sec. 4.3: on the record's side of f_s (`region`), the LPT traced along C = 0
+// first meets nu = pi below the saddle s_c = 2 beta Omega / 3: the MMpi takes
+// place there, xi_tilde < xi_s(Omega). At Omega = 0.5, 1, 1.3 and f = (1/4,
+// 1/2, 0.99) f_s (f < f_s) or (1.01, 1.5, 2) f_s (f > f_s).
+ClaimResult sub_saddle_root(const Claim& c, const CheckContext& context) {
+  PrecisionScope scope(bits_for_digits(context.digits));
+  const WellParameters w = well_parameters();
+  const bool below = c.region == "f<f_s";
+  if (!below && c.region != "f>f_s") throw std::runtime_error("record " + c.id + " names no side of f_s");
+  const std::vector<std::pair<long, long>> fractions =
+      below ? std::vector<std::pair<long, long>>{{1, 4}, {1, 2}, {99, 100}} : std::vector<std::pair<long, long>>{{101, 100}, {3, 2}, {2, 1}};
+  long under = 0, points = 0;
+  std::string turns;
+  for (const Interval& Omega : {rational(1, 2), Interval(1), rational(13, 10)}) {
+    const Interval s_c = 2 * w.beta * Omega / 3;
+    const Interval f_s = critical_amplitude_saddle(Omega, w.beta, w.alpha);
+    for (const auto& [p, q] : fractions) {
+      const LptTurn t = lpt_first_turn(Omega, f_s * rational(p, q), w);
+      ++points;
+      under += !t.at_zero && certified_compare(t.s, s_c, "the turn against the saddle") < 0;
+    }
+    const LptTurn last = lpt_first_turn(Omega, f_s * rational(fractions.back().first, fractions.back().second), w);
+    turns += (turns.empty() ? "" : "; ") + std::string("Omega = ") + show(Omega, 2) + ": at " +
+             std::to_string(fractions.back().first) + "/" + std::to_string(fractions.back().second) + " f_s the turn is at nu = " +
+             (last.at_zero ? "0" : "pi") + ", s = " + show(last.s, 6) + " (saddle s_c = " + show(s_c, 6) + ")";
+  }
+  const std::string evidence = "the LPT traced along C = 0 with " + c.region + ": it first meets nu = pi below the saddle at " +
+                               std::to_string(under) + " of " + std::to_string(points) + " points (" + turns + ")";
+  if (under == points) return holds(evidence + ": xi_tilde < xi_s(Omega)", context.digits);
+  return erratum(evidence, "for f < f_s the MMpi takes place below the saddle; for f > f_s the LPT passes it and ends at nu = 0",
                  "wrong claim", context.digits);
 }
 
-// Sec. 4.3: for f < f_s the root the LPT reaches lies below the saddle.
-ClaimResult sub_saddle_root(const Claim&, const CheckContext&) {
+// Sec. 4.1 / Fig. 5: at the record's amplitude (`amplitude`: f_s, or any f)
+// both branches of C = 0 on nu = pi meet at the stationary point: the LPT's
+// cubic s^3 - beta Omega s^2 + alpha f/2 has a double root there. f_s and the
+// point come from System (19) solved from Eq. (17) (stationary_point_on_line).
+ClaimResult lpt_double_root_at_saddle(const Claim& c, const CheckContext& context) {
   Symbols y;
-  const ex s_c = 2 * y.beta * y.Omega / 3;
-  const ex f_s = 8 * pow(y.beta * y.Omega, 3) / (27 * y.alpha);
-  const ex p = pow(y.s, 3) - y.beta * y.Omega * pow(y.s, 2) + y.alpha * y.f / 2;  // plus sign
-  const ex at_saddle = p.subs(y.s == s_c);
-  if (!symbolically_zero(at_saddle - y.alpha / 2 * (y.f - f_s)))
-    return erratum("GiNaC: Eq. (28) at the saddle is " + to_string(at_saddle), "", "wrong claim");
-  return holds("GiNaC: the plus-sign Eq. (28) is alpha f/2 > 0 at s = 0 and (alpha/2)(f - f_s) < 0 at the saddle "
-               "s = 2 beta Omega/3 for f < f_s, so its lower root, where the LPT first meets nu = pi, lies in "
-               "(0, xi_s^(1/4)): xi_tilde < xi_s(Omega) for every Omega");
-}
-
-// Sec. 4.1 / Fig. 5: at f = f_s both branches of C = 0 meet at the saddle.
-ClaimResult lpt_double_root_at_saddle(const Claim&, const CheckContext& context) {
-  Symbols y;
+  const auto point = stationary_point_on_line(y, Pi);
+  if (!point) throw std::runtime_error("no stationary point on nu = pi");
+  const auto& [s_c, f_s] = *point;
   const ex x = y.beta * y.Omega;
-  const ex f_s = 8 * pow(x, 3) / (27 * y.alpha);
+  std::vector<std::pair<std::string, ex>> amplitudes = {{"f_s", f_s}};
+  if (c.amplitude == "any") amplitudes.insert(amplitudes.end(), {{"f_s/2", f_s / 2}, {"2 f_s", 2 * f_s}});
+  else if (c.amplitude != "f_s") throw std::runtime_error("record " + c.id + " names no amplitude");
+  for (const auto& [name, f] : amplitudes) {
+    const ex on_pi = pow(y.s, 3) - x * pow(y.s, 2) + y.alpha * f / 2;
+    const bool double_root = symbolically_zero(on_pi.subs(y.s == s_c)) && symbolically_zero(diff(on_pi, y.s).subs(y.s == s_c));
+    if (!double_root)
+      return erratum("GiNaC: at f = " + name + " the LPT on nu = pi, " + to_string(on_pi) + ", is " +
+                         to_string(normal(on_pi.subs(y.s == s_c))) + " at the stationary point s = " + to_string(s_c) +
+                         ": no double root, the branches do not meet there",
+                     "only at f = f_s do both branches of the LPT meet at the saddle", "wrong claim");
+  }
   const ex on_pi = pow(y.s, 3) - x * pow(y.s, 2) + y.alpha * f_s / 2;
-  const ex double_root = pow(y.s - 2 * x / 3, 2) * (y.s + x / 3);
-  if (!symbolically_zero(on_pi - double_root))
-    return erratum("GiNaC: the LPT at nu = pi, f = f_s is " + to_string(factor(on_pi)), "", "wrong claim");
   // Above the saddle the LPT continues to nu = 0 at the root of
   // s^3 - x s^2 - alpha f_s/2, i.e. s = t x with t^3 - t^2 - 4/27 = 0.
   realsymbol t("t");
@@ -135,11 +179,12 @@ ClaimResult lpt_double_root_at_saddle(const Claim&, const CheckContext& context)
   const Interval star = constant_value(Constant::Omega_star), beta = constant_value(Constant::beta);
   const Interval top = branch_root(star, critical_amplitude_saddle(star, beta, constant_value(Constant::alpha)),
                                    Mechanism::maximum_zero, well_parameters());
-  return holds("GiNaC: at f = f_s the LPT on nu = pi is s^3 - beta Omega s^2 + alpha f_s/2 = (s - 2 beta Omega/3)^2 "
-               "(s + beta Omega/3): a double root at the saddle xi_s, where both branches meet; above it the LPT "
-               "runs to nu = 0 at s = t beta Omega with " + to_string(on_zero) + " = 0 (t = " +
-                   show(top / (beta * star), 10) + "), which reaches the top xi = 1 exactly when Omega >= Omega* "
-                   "(type I) and stays below it otherwise (type II); at Omega* the certified root is s = " + show(top, 12),
+  return holds("GiNaC: System (19) from Eq. (17) gives the stationary point s = " + to_string(s_c) + ", f_s = " +
+                   to_string(f_s) + "; there the LPT on nu = pi is " + to_string(factor(on_pi)) +
+                   ": a double root at the saddle xi_s, where both branches meet; above it the LPT runs to nu = 0 at "
+                   "s = t beta Omega with " + to_string(on_zero) + " = 0 (t = " + show(top / (beta * star), 10) +
+                   "), which reaches the top xi = 1 exactly when Omega >= Omega* (type I) and stays below it otherwise "
+                   "(type II); at Omega* the certified root is s = " + show(top, 12),
                context.digits);
 }
 

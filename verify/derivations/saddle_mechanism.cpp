@@ -51,30 +51,45 @@ ClaimResult saddle_system(const Claim& c, const CheckContext&) {
   Symbols y;
   const ex C = y.C(Pi, y.f);
   const ex printed_C = printed_condition(c, y);
-  const ex printed_dC = 1 + y.f / 2 * y.d_dxi(y.a1()) - y.Omega * y.d_dxi(y.J());
+  if (c.forms.size() != 1) throw std::runtime_error("record " + c.id + " needs its second line as its one form");
+  const ex printed_dC = parse_printed(c, c.forms[0], "form 1", y);  // the second line, dC/dxi(pi, xi)
   if (!symbolically_zero(C - printed_C) || !symbolically_zero(y.d_dxi(C) - printed_dC))
     return erratum("GiNaC: C(pi, xi) or its xi-derivative differs from (19)", "", "wrong claim");
   return holds("GiNaC: Eq. (17) at nu = pi (cos(pi) = -1) and its xi-derivative are exactly the two lines of (19)");
 }
 
-ClaimResult saddle_type(const Claim&, const CheckContext&) {
+// The stationary points of the RM on the record's line (nu = 0 or pi), from
+// Eq. (17) alone (stationary_point_on_line), typed by the Hessian of C in
+// (nu, xi): a negative determinant is a saddle, a positive one a centre. The
+// record states how many of each lie there (`saddles`, `centres`).
+ClaimResult saddle_type(const Claim& c, const CheckContext&) {
   Symbols y;
-  const ex s_c = 2 * y.beta * y.Omega / 3;
-  const ex f_s = 8 * pow(y.beta * y.Omega, 3) / (27 * y.alpha);
-  const ex C = y.C(y.nu, y.f);
-  const ex c_nn = diff(C, y.nu, 2).subs(y.nu == Pi);
-  const ex c_xx = y.d_dxi(y.d_dxi(C)).subs(y.nu == Pi);
-  const ex c_nx = y.d_dxi(diff(C, y.nu)).subs(y.nu == Pi);
-  const ex c_nn_at = normal(c_nn.subs(y.f == f_s).subs(y.s == s_c));
-  const ex c_xx_at = normal(c_xx.subs(y.f == f_s).subs(y.s == s_c));
-  // c_nn = -(f/2) alpha s < 0, and c_xx * s^7 must be a positive constant.
-  const ex scaled = normal(c_xx_at * pow(s_c, 7));
-  if (!symbolically_zero(c_nx) || !symbolically_zero(scaled - pow(y.beta * y.Omega, 3) / 18))
-    return erratum("GiNaC: Hessian at the stationary point: C_nunu = " + to_string(c_nn_at) + ", C_xixi = " +
-                       to_string(c_xx_at),
-                   "", "wrong claim");
-  return holds("GiNaC: at nu = pi, xi = xi_s, f = f_s: C_nunu = " + to_string(c_nn_at) +
-               " < 0, C_nuxi = 0, C_xixi = (beta Omega)^3 / (18 s^7) > 0: the Hessian determinant is negative, a saddle");
+  const ex angle = c.line == "0" ? ex(0) : c.line == "pi" ? ex(Pi) : throw std::runtime_error("record " + c.id + " names no line");
+  const auto point = stationary_point_on_line(y, angle);
+  long saddles = 0, centres = 0;
+  std::string found = "GiNaC: C = 0 and dC/dxi = 0 on nu = " + c.line + " have no solution with s > 0 and f > 0";
+  if (point) {
+    const auto& [s_point, f_point] = *point;
+    const ex C = y.C(y.nu, y.f);
+    const lst at = {y.nu == angle, y.f == f_point, y.s == s_point};
+    const ex c_nn = normal(diff(C, y.nu, 2).subs(at));
+    const ex c_xx = normal(y.d_dxi(y.d_dxi(C)).subs(at));
+    const ex c_nx = normal(y.d_dxi(diff(C, y.nu)).subs(at));
+    const ex determinant = normal(c_nn * c_xx - pow(c_nx, 2));
+    if ((-determinant).info(info_flags::positive)) ++saddles;
+    else if (determinant.info(info_flags::positive)) ++centres;
+    else return undecided("GiNaC: the Hessian determinant " + to_string(determinant) + " has no evident sign");
+    found = "GiNaC: on nu = " + c.line + " the one stationary point is s = xi^(1/4) = " + to_string(s_point) + ", f = " +
+            to_string(f_point) + "; there C_nunu = " + to_string(c_nn) + ", C_nuxi = " + to_string(c_nx) +
+            ", C_xixi = " + to_string(c_xx) + ", Hessian determinant " + to_string(determinant) +
+            (saddles ? " < 0: a saddle" : " > 0: a centre");
+  }
+  const bool right = c.saddles.value_or(0) == saddles && (!c.centres || *c.centres == centres);
+  if (right) return holds(found);
+  return erratum(found + "; the record states " + std::to_string(c.saddles.value_or(0)) + " saddle(s)" +
+                     (c.centres ? " and " + std::to_string(*c.centres) + " centre(s)" : ""),
+                 "on nu = " + c.line + ": " + std::to_string(saddles) + " saddle(s), " + std::to_string(centres) + " centre(s)",
+                 "wrong claim");
 }
 
 ClaimResult saddle_vanishing_frequency(const Claim& c, const CheckContext&) {
