@@ -6,7 +6,7 @@
 # 500, 1000 and the escape verdict.
 #
 # usage: examples/scipy_trajectory.sh QWELL [T]   (T: horizon, default 100;
-#        the findings in the README used 2000)
+#        the example in docs/check.md used 2000)
 #
 # On Debian 12 python3-scipy cannot be installed beside Boost 1.81 (it pulls
 # libboost1.74-dev through pythran), so scipy comes from a private unpack of

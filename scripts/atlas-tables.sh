@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Regenerates the committed escape atlas, tables/atlas/ (README, "The escape atlas").
+# Regenerates the committed escape atlas, tables/atlas/ (docs/atlas.md).
 #   scripts/atlas-tables.sh [QWELL] [OUT]   defaults: build/qwell, tables/atlas
 # Restartable: the run uses --resume, so a killed generation continues where it
 # stopped (and a finished OUT is only re-assembled). To start afresh, remove OUT.

@@ -2,7 +2,7 @@
 # Regenerates tables/simulation/ (expensive: reference runs to T = 2000; run
 # on a quiet machine, ~1 h on 2 cores). Usage: scripts/simulation-tables.sh QWELL_BINARY [OUT_DIR] [STAGE...]
 # Stages: histories escapes grid300 grid1000 grid2000 response peers disagreement robustness grid300sin
-# grid1000sin response_robustness averaged (default: all). The last five are the robustness sets of issue 24 (README).
+# grid1000sin response_robustness averaged (default: all). The last five are the robustness sets of issue 24 (tables/simulation/README.md).
 set -euo pipefail
 # Exit code 1 from a scan means some points are unresolved: a result, kept in the table.
 run() { "$@" || [ $? -eq 1 ]; }
@@ -10,7 +10,7 @@ qwell=${1:?usage: simulation-tables.sh QWELL_BINARY [OUT_DIR] [STAGE...]}
 out=${2:-tables/simulation}
 shift $(( $# >= 2 ? 2 : 1 ))
 stages=${*:-histories escapes grid300 grid1000 grid2000 response peers disagreement robustness grid300sin grid1000sin response_robustness averaged}
-# The robustness samples of Figs. 13-14 (README, "Robustness sets"): the box the printed digits allow, both ends
+# The robustness samples of Figs. 13-14 (tables/simulation/README.md, "Robustness sets"): the box the printed digits allow, both ends
 # and the middle, in Omega and f, under both forcing conventions.
 box_fig13=(--Omega 1.1145:1.1155:3 --f 0.2185:0.2195:3)
 box_fig14=(--Omega 1.1835:1.1845:3 --f 0.245:0.255:3)

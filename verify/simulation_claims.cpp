@@ -151,7 +151,7 @@ bool in_set(const Claim& c, const std::string& name) {
   return std::find(c.robustness.begin(), c.robustness.end(), name) != c.robustness.end();
 }
 
-// Threshold families (factor 2 each way; README "Robustness sets").
+// Threshold families (factor 2 each way; tables/simulation/README.md, "Robustness sets").
 const std::vector<double> kToleranceFactors = {0.5, 1, 2};       // tolerance = factor * f (first-order averaging, O(f))
 const std::vector<double> kBandWidths = {0.5, 1, 2};             // plateau band [xi_s / (1 + w), (1 + w) xi_s]
 const std::vector<double> kPlateauRatios = {0.5, 1, 2};          // jump when plateau >= ratio * rise
@@ -207,7 +207,7 @@ ClaimResult from_set(const std::string& evidence, std::vector<Perturbation> set,
 
 // ---- Figs. 13-14 ---------------------------------------------------------------------------------------------
 
-// The escape classification rule (README), on the slow energy E (H0 with its first-order fast part removed,
+// The escape classification rule (tables/simulation/README.md), on the slow energy E (H0 with its first-order fast part removed,
 // dynamics/averaged_energy.hpp; `H0_averaged` in the histories) instead of a moving average: with xi_s the saddle
 // energy Eq. (20) and a band [xi_s / (1 + w), (1 + w) xi_s], t_up is the last time before the escape t_e with
 // E <= (1 + w) xi_s; the rise lasts t_e - t_up; the plateau is the stretch ending at t_up with E in the band.

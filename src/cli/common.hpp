@@ -9,7 +9,7 @@
 
 namespace qwell::cli {
 
-// Exit codes, the same for every subcommand (README).
+// Exit codes, the same for every subcommand (docs/exit-codes.md).
 constexpr int kExitOk = 0;
 constexpr int kExitCheckFailed = 1;
 constexpr int kExitBadInput = 2;

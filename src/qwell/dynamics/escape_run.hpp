@@ -23,7 +23,7 @@ struct EscapeProblem {
 enum class Integrator { reference, taylor_double, dopri5, rkf78 };
 std::string integrator_name(Integrator i);  // "reference", "taylor-double", "dopri5", "rkf78"
 
-// How far a result can be trusted (README, "verdict classes"):
+// How far a result can be trusted (docs/dynamics.md, "Verdict classes"):
 //   converged  - the reference mode: two runs, the second at about twice the
 //                digits, agree on the verdict and on every number to the tolerance;
 //   unresolved - the reference mode ran out of its digit budget without that;
