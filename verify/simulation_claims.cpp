@@ -528,12 +528,20 @@ struct ResponseSet {
   std::string label, phase;
   std::vector<std::string> amplitudes;
 };
+// The record's printed forcing amplitudes (Fig. 15(b)'s curves), and the ends of the boxes their digits allow.
 std::vector<ResponseSet> response_sets(const Claim& c) {
-  std::vector<ResponseSet> sets = {{"printed f, cos", "cos", {"0.1", "0.25", "0.5"}}};
-  if (in_set(c, "phase")) sets.push_back({"printed f, sin", "sin", {"0.1", "0.25", "0.5"}});
+  if (c.amplitudes.empty()) throw std::runtime_error("record " + c.id + " names no forcing amplitudes");
+  std::vector<std::string> low, high;
+  for (const auto& f : c.amplitudes) {
+    const auto box = printed_box(f);
+    low.push_back(box[0]);
+    high.push_back(box[2]);
+  }
+  std::vector<ResponseSet> sets = {{"printed f, cos", "cos", c.amplitudes}};
+  if (in_set(c, "phase")) sets.push_back({"printed f, sin", "sin", c.amplitudes});
   if (in_set(c, "box")) {
-    sets.push_back({"low ends of the printed f's boxes, cos", "cos", {"0.05", "0.245", "0.45"}});
-    sets.push_back({"high ends of the printed f's boxes, cos", "cos", {"0.15", "0.255", "0.55"}});
+    sets.push_back({"low ends of the printed f's boxes, cos", "cos", low});
+    sets.push_back({"high ends of the printed f's boxes, cos", "cos", high});
   }
   return sets;
 }
