@@ -297,9 +297,9 @@ ClaimResult hamilton_equations_fourier(const Claim& c, const CheckContext&) {
   return r;
 }
 
-// Eq. (10): keep the terms of Eq. (9) (n = +-1, with the index of its
-// exponents read as n and e^{i(n theta - Omega tau)}, as eq9's correction
-// says) that do not oscillate in tau once theta = nu + Omega tau: with
+// Eq. (10): keep the terms of the printed Eq. (9) (n = +-1, with the index of
+// its exponents read as n, as eq9's correction says) that do not oscillate in
+// tau once theta = nu + Omega tau: with
 // X = e^{i nu}, T = e^{i Omega tau}, the T^0 coefficient; against the printed
 // J' (closed form) and the forcing part of the printed nu' (condition, less
 // dH0/dJ - Omega).
@@ -307,13 +307,25 @@ ClaimResult slow_flow_average(const Claim& c, const CheckContext&) {
   Symbols y;
   symbol X("X"), T("T"), q1("q1"), q1bar("q1bar"), dq1("dq1"), dq1bar("dq1bar"), dH0("dH0");
   const symtab names = {{"q_1", q1}, {"qbar_1", q1bar}, {"dq_1", dq1}, {"dqbar_1", dq1bar}, {"dH_0", dH0}};
-  auto e = [&](int n, int m) { return pow(X * T, n) * pow(T, m); };  // e^{i(n theta + m Omega tau)}
+  // Eq. (9) as printed (eq9-equations-of-motion's forms), its unbound exponent
+  // index read as n -- the correction that record states -- and theta = nu + Omega tau.
+  const Claim& eq9 = referenced(c, "eq9-equations-of-motion");
+  realsymbol n9("n"), m9("m");
+  symbol qn9("q_n"), dqn9("dq_n"), dH9("dH_0");
+  const symtab names9 = {{"q_n", qn9}, {"dq_n", dqn9}, {"dH_0", dH9}, {"n", n9}, {"m", m9}};
+  auto printed9 = [&](std::size_t i) {
+    if (eq9.forms.size() < 2) throw std::runtime_error("record " + eq9.id + " has no printed summands");
+    return parse_printed(eq9, eq9.forms[i], "form", y, names9).subs(m9 == n9);
+  };
+  const ex I_summand = printed9(0), rate_summand = printed9(1);
+  const std::vector<Phase> slow_and_fast = {{y.nu, 1, X}, {y.tau, y.Omega, T}};
   ex I_dot = 0, theta_wave = 0;
   for (int n : {-1, 1}) {
     const ex qn = n == 1 ? ex(q1) : ex(q1bar);
     const ex dqn = n == 1 ? ex(dq1) : ex(dq1bar);
-    I_dot += y.f / 2 * n * qn * (e(n, 1) - e(n, -1));
-    theta_wave += GiNaC::I * y.f / 2 * dqn * (e(n, 1) - e(n, -1));
+    const lst at = {n9 == n, qn9 == qn, dqn9 == dqn};
+    I_dot += exponentials_as_powers(I_summand.subs(at).subs(y.theta == y.nu + y.Omega * y.tau), slow_and_fast);
+    theta_wave += exponentials_as_powers(rate_summand.subs(at).subs(y.theta == y.nu + y.Omega * y.tau), slow_and_fast);
   }
   auto average = [&](const ex& x) { return expand(x * pow(T, 2)).coeff(T, 2); };
   const ex J_dot = exponentials_as_powers(parse_printed(c, c.closed_form, "closed form", y, names), {{y.nu, 1, X}});
