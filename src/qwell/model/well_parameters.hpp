@@ -21,8 +21,13 @@ enum class Mechanism { none, maximum_zero, saddle, maximum_pi };
 // "none", "MM0", "SM", "MMpi": the paper's abbreviations.
 std::string mechanism_name(Mechanism m);
 
-// Domain checks shared by the model functions; throw std::domain_error
-// naming the argument.
+// Domain checks shared by the model functions: preconditions, not input
+// validation. Every input is validated where it enters, naming the input
+// (exit 2): the function catalogue's validators for `eval`, `check` and the
+// Python module, the options of `escape`, `escape-scan`, `response`,
+// `simulate` and `atlas`. A violation here is therefore a bug in qwell: they
+// throw std::domain_error (a std::logic_error) naming the argument, which
+// `qwell` reports as an internal error, exit 3.
 void require_positive(const Interval& x, const char* name);
 void require_nonnegative(const Interval& x, const char* name);
 void require_energy_in_well(const Interval& xi);

@@ -1,6 +1,7 @@
 #include "qwell/precision/certified_root.hpp"
 
 #include <algorithm>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -18,8 +19,6 @@ Interval at_precision(const Interval& x, long bits) {
 }
 
 namespace {
-
-constexpr long kHalvingLadderBits = 32768;
 
 const mpfr_t& lo_of(const Interval& x) { return reinterpret_cast<const mpfr_t&>(x.backend().data()->left); }
 const mpfr_t& hi_of(const Interval& x) { return reinterpret_cast<const mpfr_t&>(x.backend().data()->right); }
@@ -78,11 +77,8 @@ struct Search {
   // bits - log2(|m|/width(Y)) bits of its own for the step to be as tight as
   // at full precision (the residual g(m) is still evaluated at `bits`).
   // Outward rounding at any precision keeps N(Y) an enclosure.
-  bool cheap_slope = false;
-
-  long slope_bits(const Interval& y) const {
-    return cheap_slope ? std::clamp(bits + relative_exponent(y) + 64, 128L, bits) : bits;
-  }
+  // Never below 128 bits, nor above the working precision.
+  long slope_bits(const Interval& y) const { return std::min(bits, std::max(128L, bits + relative_exponent(y) + 64)); }
 
   // An enclosure of g' over y, at slope_bits(y).
   Interval slope_of(const Interval& y) const {
@@ -96,7 +92,7 @@ struct Search {
   Interval newton(const Real& m, const Interval& slope) const {
     const Interval residual = g(point(m), bits);
     const auto low = static_cast<long>(mpfi_get_prec(slope.backend().data()));
-    if (!cheap_slope || low >= bits) return point(m) - residual / slope;
+    if (low >= bits) return point(m) - residual / slope;
     Interval quotient;
     {
       PrecisionScope scope(low);
@@ -136,8 +132,7 @@ struct Search {
     // more than 2^64 below where the bracket began, and the search keeps
     // doubling instead (2^-2, 2^-4, 2^-8, ... of the upper end), so a root
     // 10^-50000 below its bracket's end is reached in tens of probes rather
-    // than hundreds of thousands. The committed tables' roots are all reached
-    // before that point, by the same steps as ever.
+    // than hundreds of thousands.
     constexpr long kRestartedProbes = 32;
     long restarts = 0;
     for (int iteration = 0; iteration < 20000; ++iteration) {
@@ -152,8 +147,12 @@ struct Search {
         Interval n = newton(m, slope);
         Interval next;
         mpfi_intersect(next.backend().data(), n.backend().data(), x.backend().data());
+        // N(x) holds every root in x, and x holds one (a proved sign change of
+        // a continuous g, kept by every step): empty means g or g' is not an
+        // enclosure. A bug, which more bits would only hide.
         if (mpfi_is_empty(next.backend().data()))
-          throw PrecisionTooLow(std::string("no root of ") + what + " where the bracket says");
+          throw std::logic_error(std::string("certified_root: an empty interval Newton step for ") + what +
+                                 " (g or its derivative is not an enclosure)");
         x = next;
         if (relative_width_exponent(x) < before) continue;  // at least halved: Newton is converging
       }
@@ -167,8 +166,9 @@ struct Search {
     return x;
   }
 
-  // Existence and uniqueness: an epsilon-inflated Y with N(Y) inside Y.
-  Interval prove(const Interval& x) const {
+  // Existence and uniqueness: an epsilon-inflated Y with N(Y) inside Y;
+  // nothing when this precision cannot show it.
+  std::optional<Interval> prove(const Interval& x) const {
     for (long k = 0; k < 4; ++k) {
       Real w;
       mpfr_set_prec(w.backend().data(), 64);
@@ -183,67 +183,72 @@ struct Search {
       Interval n = newton(m, slope);
       if (strictly_inside(n, y)) return n;
     }
-    throw PrecisionTooLow(std::string("cannot yet prove a unique root of ") + what);
+    return std::nullopt;
   }
 };
 
 }  // namespace
 
-Interval certified_root(const BitsFunction& g, const BitsFunction& dg, const Interval& bracket, const char* what) {
-  const long target = current_bits();
-  Interval x = bracket;
-  int sign_lo = 0;  // the sign of g left of the root, once the bracket's ends decide it
-  // The precision ladder: doubling from 64 bits. At high precision the rungs
-  // are target / 2^k instead, so the last-but-one level has half the bits (a
-  // doubling ladder can end at 262144 then 332264 bits: two levels of nearly
-  // full cost). Below kHalvingLadderBits the committed tables record the
-  // doubling ladder's enclosures.
-  std::vector<long> ladder;
-  if (target >= kHalvingLadderBits) {
+EnclosureOutcome certified_root_outcome(const BitsFunction& g, const BitsFunction& dg, const Interval& bracket,
+                                        const char* what) {
+  try {
+    const long target = current_bits();
+    Interval x = bracket;
+    int sign_lo = 0;  // the sign of g left of the root, once the bracket's ends decide it
+    // The precision ladder: target / 2^k down to 64 bits, so the last-but-one
+    // level has half the bits (a doubling ladder can end at 262144 then 332264
+    // bits: two levels of nearly full cost); at 64 bits or less, one level.
+    std::vector<long> ladder;
     for (long b = target; b > 64; b = (b + 1) / 2) ladder.push_back(b);
+    if (ladder.empty()) ladder.push_back(target);
     std::reverse(ladder.begin(), ladder.end());
-  } else {
-    for (long b = std::min(64L, target);; b = std::min(2 * b, target)) {
-      ladder.push_back(b);
-      if (b == target) break;
-    }
-  }
-  for (const long bits : ladder) {
-    PrecisionScope scope(bits);
-    // From 10^4 digits up (the halving ladder) slopes and quotients run at
-    // the precision each step needs, and the last level proves straight from
-    // the previous level's enclosure (one full-precision residual instead of
-    // narrowing first). Below, the committed tables record the full-precision
-    // steps' enclosures.
-    const bool halving = target >= kHalvingLadderBits;
-    const Search search{g, dg, what, bits, halving};
-    Interval level = at_precision(x, bits);
-    if (sign_lo == 0) {
-      const int at_lo = search.sign_at(endpoint(lo_of(level)));
-      const int at_hi = search.sign_at(endpoint(hi_of(level)));
-      if (at_lo != 0 && at_lo == at_hi)
-        throw PrecisionTooLow(std::string("no sign change of ") + what + " across its bracket");
-      if (at_lo == 0 || at_hi == 0) {
-        // An end too close to a root to tell at this precision: try the next.
-        if (bits == target) throw PrecisionTooLow(std::string("cannot yet bracket ") + what);
-        continue;
+    for (std::size_t level_index = 0; level_index < ladder.size(); ++level_index) {
+      const long bits = ladder[level_index];
+      PrecisionScope scope(bits);
+      // Slopes and quotients run at the precision each step needs.
+      const Search search{g, dg, what, bits};
+      Interval level = at_precision(x, bits);
+      if (sign_lo == 0) {
+        // At the bracket's own ends (exact points; `level` is rounded outward):
+        // a decided sign is proved there, and no precision changes it.
+        const int at_lo = search.sign_at(endpoint(lo_of(bracket)));
+        const int at_hi = search.sign_at(endpoint(hi_of(bracket)));
+        if (at_lo != 0 && at_lo == at_hi)
+          return EnclosureOutcome::refuted(std::string("no sign change of ") + what + " across its bracket");
+        if (at_lo == 0 || at_hi == 0) {
+          // An end too close to a root to tell at this precision: try the next.
+          if (bits == target) return EnclosureOutcome::needs_more_bits(std::string("cannot yet bracket ") + what);
+          continue;
+        }
+        sign_lo = at_lo;
       }
-      sign_lo = at_lo;
-    }
-    // Every step of narrow keeps the root, so the next level starts from x.
-    if (halving && bits == target && &bits != &ladder.front() && relative_exponent(level) < 64 - bits / 2) {
-      try {
-        Interval proved = search.prove(level);
-        if (relative_exponent(proved) < 32 - bits) return proved;
-      } catch (const PrecisionTooLow&) {
+      // Every step of narrow keeps the root, so the next level starts from x.
+      // The last level proves straight from the previous level's enclosure
+      // when it is already narrow (one full-precision residual instead of
+      // narrowing first).
+      if (bits == target && level_index > 0 && relative_exponent(level) < 64 - bits / 2) {
+        if (auto proved = search.prove(level); proved && relative_exponent(*proved) < 32 - bits)
+          return EnclosureOutcome::enclosed(*proved);
+        // Not proved, or proved too wide to pin the root to the working
+        // precision: narrow at full precision first.
       }
-      // Not proved, or proved too wide to pin the root to the working
-      // precision: narrow at full precision first, as below 10^4 digits.
+      x = search.narrow(level, sign_lo);
+      if (bits == target) {
+        if (auto proved = search.prove(x)) return EnclosureOutcome::enclosed(*proved);
+        return EnclosureOutcome::needs_more_bits(std::string("cannot yet prove a unique root of ") + what);
+      }
     }
-    x = search.narrow(level, sign_lo);
-    if (bits == target) return search.prove(x);
+  } catch (const PrecisionTooLow& e) {  // from g or dg: the same outcome
+    return EnclosureOutcome::needs_more_bits(e.what());
   }
   throw std::logic_error("certified_root: the ladder ends below the working precision");
+}
+
+Interval certified_root(const BitsFunction& g, const BitsFunction& dg, const Interval& bracket, const char* what) {
+  const EnclosureOutcome root = certified_root_outcome(g, dg, bracket, what);
+  if (root.kind() == EnclosureOutcome::Kind::refuted)
+    throw std::logic_error("certified_root: " + root.reason() + " (the caller's bracket is wrong: a bug)");
+  return root.value();
 }
 
 }  // namespace qwell

@@ -7,6 +7,7 @@
 #include <functional>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include "qwell/precision/types.hpp"
 
@@ -14,9 +15,40 @@ namespace qwell {
 
 // Thrown by an evaluation that cannot decide a comparison (which side of a
 // threshold, which root) at the current precision; the certify loop retries
-// at a higher precision.
+// at a higher precision. It means that and nothing else: a premise found
+// false (a bracket without a sign change) is EnclosureOutcome::refuted, a
+// broken invariant std::logic_error (exit 3).
 struct PrecisionTooLow : std::runtime_error {
   using std::runtime_error::runtime_error;
+};
+
+// What one evaluation at one working precision established: an enclosure of
+// the value; that this precision cannot decide it (more bits may); or that
+// the computation's premise is false, with the reason (more bits cannot help).
+class EnclosureOutcome {
+ public:
+  enum class Kind { enclosure, needs_more_bits, refuted };
+
+  static EnclosureOutcome enclosed(Interval x) { return {Kind::enclosure, std::move(x), {}}; }
+  static EnclosureOutcome needs_more_bits(std::string reason) { return {Kind::needs_more_bits, {}, std::move(reason)}; }
+  static EnclosureOutcome refuted(std::string reason) { return {Kind::refuted, {}, std::move(reason)}; }
+
+  Kind kind() const { return kind_; }
+  bool has_enclosure() const { return kind_ == Kind::enclosure; }
+  const Interval& enclosure() const;  // std::logic_error unless has_enclosure()
+  const std::string& reason() const { return reason_; }
+
+  // For callers whose premise is a theorem (a bracket they proved): the
+  // enclosure; PrecisionTooLow when more bits are needed; std::logic_error
+  // when refuted, since then the caller's proof is wrong (a bug in qwell).
+  Interval value() const;
+
+ private:
+  EnclosureOutcome(Kind kind, Interval x, std::string reason)
+      : kind_(kind), enclosure_(std::move(x)), reason_(std::move(reason)) {}
+  Kind kind_;
+  Interval enclosure_;
+  std::string reason_;
 };
 
 struct CertifiedValue {
@@ -24,6 +56,7 @@ struct CertifiedValue {
   std::string radius;   // the true value lies in [value - radius, value + radius]
   bool certified = false;
   bool enclosed = false;  // an enclosure was obtained (value and radius are set)
+  bool refuted = false;   // the evaluation refuted its premise (not retried)
   std::string reason;     // why not certified, when not
   long bits = 0;        // working precision of the final attempt
   Interval enclosure;   // the final enclosure (at `bits`), when enclosed
@@ -35,15 +68,18 @@ struct CertifiedValue {
 constexpr int kPrecisionAttempts = 6;
 constexpr long kPrecisionBudgetExtraBits = 21824;
 
-// `evaluate` is called inside a PrecisionScope and must return an enclosure of
-// the same true value at every precision. Never throws PrecisionTooLow: past
-// the budget the result is not certified and `reason` says why.
-CertifiedValue certify(const std::function<Interval()>& evaluate, long digits);
+// `attempt` is called inside a PrecisionScope and must enclose the same true
+// value at every precision. Only needs_more_bits is retried (and an enclosure
+// that does not decide the rounding); a refuted premise ends the loop at once,
+// not certified, with refuted set and the reason. Past the budget the result
+// is not certified and `reason` says why.
+CertifiedValue certify(const std::function<EnclosureOutcome()>& attempt, long digits);
 
-// From this many digits on, describe decides the rounding and the radius in
-// one pass (round_with_radius); below it, as round_to_digits and
-// radius_string, whose outputs the committed tables record.
-constexpr long kOnePassRoundingDigits = 5000;
+// The same for an evaluation that returns its enclosure and throws
+// PrecisionTooLow for needs_more_bits (as may `attempt` above: either way it
+// is never propagated from here); anything else thrown (std::logic_error for
+// a bug) propagates.
+CertifiedValue certify(const std::function<Interval()>& evaluate, long digits);
 
 // Rounds an enclosure already in hand (no retry).
 CertifiedValue describe(const Interval& enclosure, long digits);
