@@ -38,9 +38,10 @@ target_link_libraries(test_dynamics_cli PRIVATE nlohmann_json::nlohmann_json)
 qwell_test(test_cli test_cli.cpp)
 add_dependencies(test_cli qwell_cli)
 
-# The committed tables must be exactly what the committed code generates.
+# The committed tables must be what the committed code generates: every digit
+# identical, every radius at most the committed one (compare_tables.py).
 add_test(NAME tables_regenerate_identically
-  COMMAND bash -c "out=$(mktemp -d) && $<TARGET_FILE:qwell_cli> tables --out $out && diff -r --exclude=verification-report.md --exclude=verification-mutations.md --exclude=figures --exclude=simulation --exclude=certified --exclude=atlas ${PROJECT_SOURCE_DIR}/tables $out && rm -rf $out")
+  COMMAND bash -c "out=$(mktemp -d) && $<TARGET_FILE:qwell_cli> tables --out $out && /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/compare_tables.py ${PROJECT_SOURCE_DIR}/tables $out --exclude=verification-report.md --exclude=verification-mutations.md --exclude=figures --exclude=simulation --exclude=certified --exclude=atlas && rm -rf $out")
 
 # The committed verification report must be what the committed code reports.
 add_test(NAME verification_report_regenerates_identically

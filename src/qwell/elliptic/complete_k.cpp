@@ -34,17 +34,12 @@ Interval complete_k_inv_sqrt2_theta() {
 // a_j / a_(j+1) for a_(j+1) = (a_j + b_j)/2, b_(j+1) = sqrt(a_j b_j): the
 // product telescopes to 1 / a_J. Each step halves the series' exponent range
 // (sqrt(2^J) times fewer terms) for one interval square root; the route never
-// calls mpfr_agm. J = 5 from 10^4 digits (where the series' cost matters):
-// theta_3(e^-32pi) - 1 ~ 2.5e-44, so the J steps fix the first 43 digits and
-// the series, still 15 terms or more, every later one. Below, J = 0: the
-// plain series at e^-pi, as the committed tables record it.
+// calls mpfr_agm. J = 5: theta_3(e^-32pi) - 1 ~ 2.5e-44, so the J steps fix
+// the first 43 digits and the series, still 15 terms or more from 10^4 digits
+// (where its cost matters), every later one.
 Interval complete_k_inv_sqrt2_theta_from_exp_half_pi(const Interval& exp_minus_half_pi) {
-  const int gauss_steps = mpfi_get_prec(exp_minus_half_pi.backend().data()) >= 32768 ? 5 : 0;
+  constexpr int gauss_steps = 5;
   Interval q = exp_minus_half_pi * exp_minus_half_pi;  // e^-pi
-  if (gauss_steps == 0) {
-    Interval t = theta3(q);
-    return pi_interval() / 2 * t * t;
-  }
   Interval a(1), b = 1 / sqrt(Interval(2));
   for (int j = 0; j < gauss_steps; ++j) {
     q = q * q;
