@@ -23,6 +23,26 @@ constexpr long kDigits = 60;
 
 Interval dec(const char* s) { return ExactDecimal::parse(s)->to_interval(); }
 
+double width_of(const Interval& x) { return Real(boost::multiprecision::upper(x) - boost::multiprecision::lower(x)).convert_to<double>(); }
+
+// x encloses 0, and tightly: zero_in alone passes for any wide enclosure.
+void expect_zero(const Interval& x, double max_width, const std::string& what) {
+  EXPECT_TRUE(boost::multiprecision::zero_in(x)) << what;
+  EXPECT_LT(width_of(x), max_width) << what;
+}
+
+// A zero of xi -> C(nu, xi) within eps of xi: C has opposite proved signs at
+// xi - eps and xi + eps (nu fixed). Needs C only, not the formula that gave xi.
+void expect_zero_of_C_near(const Interval& nu, const Interval& xi, const Interval& Omega, const Interval& f,
+                           const WellParameters& w, const std::string& what) {
+  const Interval eps = xi * dec("1e-45");
+  const Interval below = resonance_manifold(nu, xi - eps, Omega, f, w), above = resonance_manifold(nu, xi + eps, Omega, f, w);
+  const bool below_negative = boost::multiprecision::upper(below) < 0, below_positive = boost::multiprecision::lower(below) > 0;
+  const bool above_negative = boost::multiprecision::upper(above) < 0, above_positive = boost::multiprecision::lower(above) > 0;
+  EXPECT_TRUE((below_negative && above_positive) || (below_positive && above_negative))
+      << what << ": C(nu, xi -+ eps) = " << lower_string(below, 10) << ", " << lower_string(above, 10);
+}
+
 void expect_same(const Interval& a, const Interval& b, long digits, const std::string& what) {
   EXPECT_TRUE(overlaps(a, b)) << what << ": " << lower_string(a, 30) << " vs " << lower_string(b, 30);
   EXPECT_GE(agreement_digits(a, b, digits), digits - 8) << what;
@@ -56,8 +76,8 @@ TEST(Mechanisms, SaddleEnergyAndAmplitudeSolveSystem19) {
     const auto [xi_s, f_s] = verify::saddle_by_root_of_system19(Omega, w);
     expect_same(xi_s, saddle_energy(Omega, w.beta), kDigits, "xi_s");
     expect_same(f_s, critical_amplitude_saddle(Omega, w.beta, w.alpha), kDigits, "f_s");
-    // The LPT passes through it: C(pi, xi_s) = 0.
-    EXPECT_TRUE(boost::multiprecision::zero_in(resonance_manifold(pi, xi_s, Omega, f_s, w)));
+    // The LPT passes through it: C(pi, xi_s) = 0, to the working precision.
+    expect_zero(resonance_manifold(pi, xi_s, Omega, f_s, w), 1e-50, "C(pi, xi_s)");
   }
 }
 
@@ -78,7 +98,7 @@ TEST(MaximalEnergy, LiesOnTheLptAndMatchesTheCubicFormulas) {
     EXPECT_EQ(m.mechanism, c.expected);
     ASSERT_FALSE(m.escaped);
     const Interval nu = c.expected == Mechanism::maximum_pi ? pi : Interval(0);
-    EXPECT_TRUE(boost::multiprecision::zero_in(resonance_manifold(nu, m.xi, Omega, f, w)));
+    expect_zero(resonance_manifold(nu, m.xi, Omega, f, w), 1e-50, "C(nu, xi_tilde)");
     const Interval b = w.beta * Omega;
     const Interval s = c.expected == Mechanism::maximum_pi ? smaller_positive_root_three_real(b, w.alpha * f / 2)
                                                            : single_real_root(b, -w.alpha * f / 2);
@@ -123,15 +143,21 @@ TEST(Envelope, MechanismsChangeAtTheSpecialPointsAndTheCurveIsContinuous) {
 }
 
 TEST(ResonanceManifold, LptPointsAreOnTheZeroLevel) {
+  // The LPT's points come from cos(nu) solved in terms of s = xi^(1/4); here
+  // each is checked on C itself, in the other variable: at the point's nu,
+  // C(nu, .) changes sign within 1e-45 (relative) of the point's xi.
   PrecisionScope scope(bits_for_digits(kDigits));
   const WellParameters w = well_parameters();
   for (auto [omega, f] : {std::pair{"1.184", "0.25"}, std::pair{"1.0", "0.1"}}) {
     const Interval Omega = dec(omega), F = dec(f);
     auto lpt = limiting_phase_trajectory(Omega, F, 40, w);
     ASSERT_EQ(lpt.size(), 41U);
-    for (const auto& p : lpt)
-      EXPECT_TRUE(boost::multiprecision::zero_in(resonance_manifold(p.nu, p.xi, Omega, F, w)))
-          << omega << ", " << f << " at nu " << lower_string(p.nu, 20);
+    // From rest: the first point is xi = 0 exactly, where C = 0 for every nu.
+    EXPECT_EQ(width_of(lpt.front().xi), 0.0);
+    EXPECT_TRUE(boost::multiprecision::lower(lpt.front().xi) == 0);
+    for (std::size_t j = 1; j < lpt.size(); ++j)
+      expect_zero_of_C_near(lpt[j].nu, lpt[j].xi, Omega, F, w,
+                            std::string(omega) + ", " + f + " at nu " + lower_string(lpt[j].nu, 20));
   }
 }
 
@@ -143,7 +169,12 @@ TEST(ResonanceManifold, StationaryPointsOfFigure5IncludeTheSaddle) {
   bool found = false;
   for (const auto& p : points) {
     const Interval nu = p.at_pi ? pi_interval() : Interval(0);
-    EXPECT_TRUE(boost::multiprecision::zero_in(resonance_manifold_dxi(nu, p.xi, Omega, f, w)));
+    // dC/dxi = 0 there, by a central difference of C itself (not the
+    // derivative formula the points are roots of): O(h^2) + O(10^-60 / h).
+    const Interval h = dec("1e-20");
+    const Interval slope =
+        (resonance_manifold(nu, p.xi + h, Omega, f, w) - resonance_manifold(nu, p.xi - h, Omega, f, w)) / (2 * h);
+    EXPECT_LT(boost::multiprecision::upper(abs(slope)), Real("1e-30")) << "at xi " << lower_string(p.xi, 20);
     if (p.at_pi && p.saddle && overlaps(p.xi, saddle_energy(Omega, w.beta))) found = true;
   }
   EXPECT_TRUE(found) << "no saddle at xi_s on nu = pi";

@@ -7,6 +7,9 @@
 
 #include <random>
 #include <string>
+#include <vector>
+
+#include <mpfr.h>
 
 #include "qwell/model/function_catalogue.hpp"
 #include "qwell/model/maximal_energy.hpp"
@@ -85,6 +88,9 @@ void expect_xi_tilde_matches(const std::string& Omega, const std::string& f, lon
   EXPECT_TRUE(overlaps(v.enclosure, reference)) << v.value;
   const Interval printed = ball(Real(v.value), Real(v.radius));
   EXPECT_TRUE(overlaps(printed, reference)) << v.value << " radius " << v.radius;
+  // And tight: the radius (enclosure plus rounding) within one unit of the
+  // last printed digit, so overlapping the reference says something.
+  EXPECT_LE(Real(v.radius), abs(Real(v.value)) * pow(Real(10), Real(1 - digits))) << v.value << " radius " << v.radius;
 }
 
 // The first `n` significant digits of a certified value, as a decimal.
@@ -141,15 +147,20 @@ TEST(CertifiedRoots, RandomPointsNearTheSaddleAmplitude) {
   // a simple one above.
   std::mt19937_64 rng(20261214);
   std::uniform_int_distribution<int> mantissa(50, 199), exponent(10, 60), side(0, 1), digits(15, 40);
-  long tried = 0;
+  int below = 0, above = 0;  // the branch each point is on, by its certified mechanism
   for (int i = 0; i < 40; ++i) {
     const std::string Omega = std::to_string(mantissa(rng)) + "e-2";
     const int k = exponent(rng);
     const std::string f_s = digits_of("f_s(" + Omega + ")", k + 30);
-    expect_xi_tilde_matches(Omega, perturbed(f_s, side(rng) ? 1 : -1, k, k + 30), digits(rng));
-    ++tried;
+    const std::string f = perturbed(f_s, side(rng) ? 1 : -1, k, k + 30);
+    expect_xi_tilde_matches(Omega, f, digits(rng));
+    const std::string mechanism = evaluate_call(parse_call("xi_tilde(" + Omega + ", " + f + ")"), 15).mechanism;
+    (mechanism == "MMpi" ? below : above) += 1;
   }
-  EXPECT_EQ(tried, 40);
+  // Both sides of the nearly double root were reached (the nearly double
+  // one, MMpi, and the simple one beyond f_s).
+  EXPECT_GE(below, 10);
+  EXPECT_GE(above, 10);
 }
 
 TEST(CertifiedRoots, RandomPointsAcrossTheDomain) {
@@ -171,8 +182,73 @@ TEST(CertifiedRoots, IntervalNewtonProvesUniqueness) {
   const Interval root = certified_root(g, dg, hull(Interval(1), Interval(2)), "sqrt 2");
   EXPECT_TRUE(overlaps(root, sqrt(Interval(2))));
   EXPECT_GE(accurate_digits(root, 100), 95);
-  // No sign change: a refusal the certify loop understands, not a crash.
-  EXPECT_THROW(certified_root(g, dg, hull(Interval(2), Interval(3)), "no root"), PrecisionTooLow);
+}
+
+TEST(CertifiedRoots, OutcomesSeparateMoreBitsFromRefutedAndFromBugs) {
+  PrecisionScope scope(bits_for_digits(30));
+  auto g = [](const Interval& s, long) -> Interval { return s * s - 2; };
+  auto dg = [](const Interval& s, long) -> Interval { return 2 * s; };
+  // No sign change: refuted (more bits cannot help), and for a caller whose
+  // bracket is supposed to be proved, a bug (std::logic_error, exit 3).
+  const EnclosureOutcome none = certified_root_outcome(g, dg, hull(Interval(2), Interval(3)), "no root");
+  EXPECT_EQ(none.kind(), EnclosureOutcome::Kind::refuted);
+  EXPECT_NE(none.reason().find("no sign change"), std::string::npos) << none.reason();
+  EXPECT_THROW(certified_root(g, dg, hull(Interval(2), Interval(3)), "no root"), std::logic_error);
+  // A root exactly at an end: its sign is 0 at every precision, needs more bits.
+  auto h = [](const Interval& s, long) -> Interval { return s - 1; };
+  auto dh = [](const Interval&, long) -> Interval { return Interval(1); };
+  const EnclosureOutcome at_end = certified_root_outcome(h, dh, hull(Interval(1), Interval(2)), "root at an end");
+  EXPECT_EQ(at_end.kind(), EnclosureOutcome::Kind::needs_more_bits);
+  EXPECT_THROW(certified_root(h, dh, hull(Interval(1), Interval(2)), "root at an end"), PrecisionTooLow);
+  // A derivative that is not an enclosure of g' (wrong sign): Newton steps
+  // leave the root and an intersection comes out empty, a broken invariant.
+  auto wrong = [](const Interval& s, long) -> Interval { return -2 * s; };
+  EXPECT_THROW(certified_root_outcome(g, wrong, hull(Interval(1), Interval(2)), "sqrt 2"), std::logic_error);
+}
+
+TEST(CertifyLoop, RetriesOnlyWhenMoreBitsCanHelp) {
+  auto g = [](const Interval& s, long) -> Interval { return s * s - 2; };
+  auto dg = [](const Interval& s, long) -> Interval { return 2 * s; };
+  auto h = [](const Interval& s, long) -> Interval { return s - 1; };
+  auto dh = [](const Interval&, long) -> Interval { return Interval(1); };
+  int calls = 0;
+  const CertifiedValue refuted = certify(
+      [&] {
+        ++calls;
+        return certified_root_outcome(g, dg, hull(Interval(2), Interval(3)), "no root");
+      },
+      20);
+  EXPECT_EQ(calls, 1);  // refuted at the first precision: not retried
+  EXPECT_FALSE(refuted.certified);
+  EXPECT_TRUE(refuted.refuted);
+  EXPECT_EQ(refuted.reason.find("budget"), std::string::npos) << refuted.reason;
+  calls = 0;
+  std::vector<long> bits;
+  const CertifiedValue undecided = certify(
+      [&] {
+        ++calls;
+        bits.push_back(current_bits());
+        return certified_root_outcome(h, dh, hull(Interval(1), Interval(2)), "root at an end");
+      },
+      20);
+  EXPECT_GT(calls, 1);  // retried, each time with more bits, until the budget ends
+  for (std::size_t i = 1; i < bits.size(); ++i) EXPECT_GT(bits[i], bits[i - 1]);
+  EXPECT_FALSE(undecided.certified);
+  EXPECT_FALSE(undecided.refuted);
+  EXPECT_NE(undecided.reason.find("budget"), std::string::npos) << undecided.reason;
+  // And a root that is there is certified: sqrt 2 to 20 digits, as MPFR has it.
+  const CertifiedValue root = certify([&] { return certified_root_outcome(g, dg, hull(Interval(1), Interval(2)), "sqrt 2"); }, 20);
+  ASSERT_TRUE(root.certified) << root.reason;
+  mpfr_t two;
+  mpfr_init2(two, 200);
+  mpfr_set_ui(two, 2, MPFR_RNDN);
+  mpfr_sqrt(two, two, MPFR_RNDN);
+  char* text = nullptr;
+  mpfr_asprintf(&text, "%.19Re", two);  // 20 significant digits
+  const std::string expected = std::string(text).substr(0, 21);  // the mantissa, 1.41...
+  mpfr_free_str(text);
+  mpfr_clear(two);
+  EXPECT_EQ(root.value, expected);
 }
 
 TEST(CertifiedRoots, HalvingLadderWithLowPrecisionSlopesStaysTight) {
