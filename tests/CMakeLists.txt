@@ -42,6 +42,9 @@ add_dependencies(test_cli qwell_cli)
 # identical, every radius at most the committed one (compare_tables.py).
 add_test(NAME tables_regenerate_identically
   COMMAND bash -c "out=$(mktemp -d) && $<TARGET_FILE:qwell_cli> tables --out $out && /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/compare_tables.py ${PROJECT_SOURCE_DIR}/tables $out --exclude=verification-report.md --exclude=verification-mutations.md --exclude=figures --exclude=simulation --exclude=certified --exclude=atlas && rm -rf $out")
+# ... and that comparison refuses a changed digit and a grown radius.
+add_test(NAME compare_tables_can_fail
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/compare_tables_selftest.sh ${PROJECT_SOURCE_DIR})
 
 # The committed verification report must be what the committed code reports.
 add_test(NAME verification_report_regenerates_identically
