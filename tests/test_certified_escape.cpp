@@ -1,15 +1,22 @@
 // The certified escape verdict (certified_escape.hpp) against facts from
-// outside it: a higher-precision Taylor run (a different, non-interval code
-// path), the free period 2 K(1/sqrt2) xi^(-1/4) from the certified elliptic
-// constants (Eq. (13)), exact conservation of H0 when f = 0, and the proof
-// machinery broken on purpose (ProofMutation), which must make them fail.
+// outside it: Boost.Odeint's Bulirsch-Stoer integrator in 50-digit floating
+// point (a route that shares no code with ours), the free period
+// 2 K(1/sqrt2) xi^(-1/4) from the certified elliptic constants (Eq. (13)),
+// exact conservation of H0 when f = 0, and the proof machinery broken on
+// purpose (ProofMutation), which must make them fail. A 70-digit point Taylor
+// run is used besides: the same recurrences (TaylorSeries) without intervals,
+// a check of the interval machinery, not an independent route.
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <random>
 #include <sstream>
 #include <string>
+
+#include <boost/multiprecision/cpp_bin_float.hpp>
+#include <boost/numeric/odeint.hpp>
 
 #include "qwell/dynamics/certified_escape.hpp"
 #include "qwell/dynamics/reference_run.hpp"
@@ -36,7 +43,8 @@ qwell::EscapeProblem problem(const char* Omega, const char* f, const char* T) {
 bool contains(const Interval& x, const Real& v) { return lower(x) <= v && v <= upper(x); }
 double width(const Interval& x) { return Real(upper(x) - lower(x)).convert_to<double>(); }
 
-// The point Taylor integrator at `digits` (an independent, non-interval run).
+// The point Taylor integrator at `digits`: the certified run's recurrences
+// without intervals (not independent of them; see odeint_run for that).
 qwell::Trajectory<Real> point_run(const qwell::EscapeProblem& p, long digits) {
   qwell::Forcing<Real> forcing{qwell::midpoint(p.Omega.to_interval()), qwell::midpoint(p.f.to_interval()), Real(0)};
   qwell::IntegrationOptions o;
@@ -45,6 +53,60 @@ qwell::Trajectory<Real> point_run(const qwell::EscapeProblem& p, long digits) {
 }
 
 constexpr long kHigh = 70;  // digits of the comparison runs, far beyond the certified runs'
+
+// Eq. (2) from rest by Boost.Odeint's Bulirsch-Stoer method with dense output
+// (interpolation error controlled too), in 50-digit binary floating point:
+// to T, or to the first |q| = 1, located by bisection on the dense output.
+// An estimate; its error is set by `tolerance` (absolute and relative).
+using Float50 = boost::multiprecision::number<boost::multiprecision::cpp_bin_float<50>, boost::multiprecision::et_off>;
+}  // namespace
+// Odeint cannot find a multiprecision number's norm type by itself
+// (boostorg/odeint#75): it is the number.
+template <>
+struct boost::numeric::odeint::detail::extract_value_type<Float50, void> {
+  using type = Float50;
+};
+namespace {
+struct OdeintRun {
+  bool escaped = false;
+  Float50 t_end, q_end, p_end;
+};
+OdeintRun odeint_run(const char* Omega, const char* f, const char* T, double tolerance) {
+  using State = std::array<Float50, 2>;
+  const Float50 W(Omega), F(f), end(T);
+  auto rhs = [&](const State& x, State& dxdt, const Float50& t) {
+    dxdt[0] = x[1];
+    dxdt[1] = -4 * x[0] * x[0] * x[0] + F * cos(W * t);
+  };
+  boost::numeric::odeint::bulirsch_stoer_dense_out<State, Float50> stepper{Float50(tolerance), Float50(tolerance), 1, 1, true};
+  stepper.initialize(State{0, 0}, Float50(0), Float50("0.01"));
+  State x;
+  while (true) {
+    stepper.do_step(rhs);
+    const Float50 t = stepper.current_time();
+    if (abs(stepper.current_state()[0]) >= 1 && stepper.previous_time() < end) {
+      // |q| < 1 at the step's start, >= 1 at its end: bisect the dense output.
+      Float50 lo = stepper.previous_time(), hi = t;
+      for (int i = 0; i < 200 && hi - lo > Float50("1e-45"); ++i) {
+        const Float50 mid = (lo + hi) / 2;
+        stepper.calc_state(mid, x);
+        (abs(x[0]) >= 1 ? hi : lo) = mid;
+      }
+      if (hi <= end) {
+        stepper.calc_state(hi, x);
+        return {true, hi, x[0], x[1]};
+      }
+    }
+    if (t >= end) break;
+  }
+  stepper.calc_state(end, x);
+  return {false, end, x[0], x[1]};
+}
+
+bool near(const Interval& x, const Float50& v, double tol) {
+  const Real value(v.str(60));
+  return Real(lower(x) - tol) <= value && value <= Real(upper(x) + tol);
+}
 
 }  // namespace
 
@@ -58,10 +120,15 @@ TEST(CertifiedEscape, EarlyEscapeEnclosesTheHigherPrecisionRunAndTightensWithDig
   const auto low = qwell::certified_escape(p, o);
   o.digits = 35;
   const auto high = qwell::certified_escape(p, o);
+  // Odeint's run, at a tolerance of 1e-32: its escape time agrees to 1e-24
+  // (measured: inside the 35-digit enclosure, width 3e-26).
+  const OdeintRun odeint = odeint_run("1.1", "0.225", "40", 1e-32);
+  ASSERT_TRUE(odeint.escaped);
   for (const auto* r : {&low, &high}) {
     ASSERT_EQ(r->verdict, CertifiedVerdict::escape) << r->reason;
     EXPECT_TRUE(r->escape_unique);
     EXPECT_TRUE(contains(r->t_escape, reference.t_end));
+    EXPECT_TRUE(near(r->t_escape, odeint.t_end, 1e-24)) << odeint.t_end.str(30);
   }
   EXPECT_LT(width(high.t_escape), width(low.t_escape) * 1e-10);
   EXPECT_LT(width(high.t_escape), 1e-25);
@@ -80,6 +147,11 @@ TEST(CertifiedEscape, NoEscapeEnclosesTheStateAndMaximaOfTheHigherPrecisionRun) 
   EXPECT_EQ(lower(r.enclosed_until), 30);
   EXPECT_TRUE(contains(r.q_end, reference.q_end));
   EXPECT_TRUE(contains(r.p_end, reference.p_end));
+  // Odeint's state at T agrees to 1e-24 (measured: inside the enclosure).
+  const OdeintRun odeint = odeint_run("1.184", "0.19", "30", 1e-32);
+  ASSERT_FALSE(odeint.escaped);
+  EXPECT_TRUE(near(r.q_end, odeint.q_end, 1e-24)) << odeint.q_end.str(30);
+  EXPECT_TRUE(near(r.p_end, odeint.p_end, 1e-24)) << odeint.p_end.str(30);
   EXPECT_LT(width(r.q_end), 1e-20);
   // The reference's maxima are taken at turning points and forcing zeros only: attained values.
   EXPECT_GE(upper(r.max_abs_q), reference.max_abs_q);
@@ -210,8 +282,8 @@ bool near(const Interval& x, double v, double tol) {
 
 // Points drawn from a fixed seed (std::mt19937's sequence is fixed by the
 // standard): early escapes (t < 60) and no-escape runs to T = 100, each
-// against the converged reference run (reference_run.hpp, a different code
-// path: point MPFR Taylor at P and 2P digits) and a 70-digit point run. The
+// against the converged reference run (reference_run.hpp: point MPFR Taylor at
+// P and 2P digits, the same recurrences without intervals) and a 70-digit point run. The
 // tolerance is the reference's own agreement (at least a double's rounding).
 TEST(CertifiedEscape, RandomPointsAgreeWithTheReferenceRun) {
   qwell::PrecisionScope scope(qwell::bits_for_digits(kHigh));
