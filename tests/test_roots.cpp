@@ -252,9 +252,9 @@ TEST(CertifyLoop, RetriesOnlyWhenMoreBitsCanHelp) {
 }
 
 TEST(CertifiedRoots, HalvingLadderWithLowPrecisionSlopesStaysTight) {
-  // From 10^4 digits the slope and quotient run below the working precision
-  // and the last level proves from the previous one: the enclosure must
-  // still hold cbrt(3) (computed by MPFR, not by Newton) to the working precision.
+  // At 2 10^4 digits the slope and quotient run far below the working
+  // precision and the last level proves from the previous one: the enclosure
+  // must still hold cbrt(3) (computed by MPFR, not by Newton) to the working precision.
   constexpr long digits = 20000;
   PrecisionScope scope(bits_for_digits(digits));
   auto g = [](const Interval& s, long) -> Interval { return s * s * s - 3; };
