@@ -99,6 +99,13 @@ add_library(qwell
   src/qwell/figures/frequency_response_figure.cpp
   src/qwell/figures/simulation_figures.cpp
   src/qwell/figures/atlas_figure.cpp
+  # Services of the dynamics commands (issue 23): the escape report (analysis, run,
+  # certified verdict), its text/CSV and JSON serializers, and the one parallel map.
+  src/qwell/dynamics/escape_analysis.cpp
+  src/qwell/dynamics/escape_report.cpp
+  src/qwell/io/escape_report_text.cpp
+  src/qwell/io/escape_report_json.cpp
+  src/qwell/parallel/parallel_map.cpp
 )
 add_library(qwell::qwell ALIAS qwell)
 target_include_directories(qwell PUBLIC
@@ -107,10 +114,11 @@ target_include_directories(qwell PUBLIC
 target_compile_features(qwell PUBLIC cxx_std_20)
 target_link_libraries(qwell PUBLIC Boost::headers MPFI::MPFI MPFR::MPFR GMP::GMP PRIVATE nlohmann_json::nlohmann_json)
 # Threads for `qwell constants --threads` (ConstantEngine::precompute) and the
-# atlas's chunk queue: only those files are compiled with OpenMP.
+# atlas's chunk queue, and the commands' parallel map: only those files are compiled with OpenMP.
 find_package(OpenMP REQUIRED)
 set_source_files_properties(src/qwell/model/constants.cpp src/qwell/atlas/chunk_distribution.cpp
   PROPERTIES COMPILE_OPTIONS "${OpenMP_CXX_FLAGS}")
+set_source_files_properties(src/qwell/parallel/parallel_map.cpp PROPERTIES COMPILE_OPTIONS "${OpenMP_CXX_FLAGS}")
 target_link_libraries(qwell PRIVATE $<LINK_ONLY:OpenMP::OpenMP_CXX>)
 if(QWELL_MPI)
   # The C API, found through the CXX component (the project enables only C++).

@@ -12,6 +12,7 @@
 #include <string>
 
 #include "qwell/dynamics/certified_escape.hpp"
+#include "qwell/dynamics/escape_report.hpp"
 #include "qwell/dynamics/reference_run.hpp"
 #include "qwell/dynamics/taylor_integrator.hpp"
 #include "qwell/elliptic/complete_k.hpp"
@@ -197,7 +198,7 @@ std::string thousandths(unsigned k) {
 // The certified run at the digits `qwell escape --certify` chooses from the reference run.
 qwell::CertifiedEscapeResult certified_like_the_cli(const qwell::EscapeProblem& p, const qwell::EscapeResult& reference) {
   qwell::CertifiedEscapeOptions o;
-  o.digits = qwell::certified_digits_for_growth(reference.log10_variational_growth);
+  o.digits = qwell::certified_digits_for_reference(reference);  // the library's rule, the command's choice
   return qwell::certified_escape(p, o);
 }
 

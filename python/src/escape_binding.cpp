@@ -1,10 +1,8 @@
 #include "escape_binding.hpp"
 
-#include <algorithm>
-#include <cmath>
 #include <stdexcept>
 
-#include "qwell/dynamics/odeint_peers.hpp"
+#include "qwell/dynamics/escape_report.hpp"
 #include "qwell/dynamics/slow_flow.hpp"
 #include "qwell/model/function_catalogue.hpp"
 #include "qwell/model/maximal_energy.hpp"
@@ -84,16 +82,11 @@ EscapeOutcome run_escape(const EscapeRequest& request) {
     out.first_beat_end = lpt_first_beat_duration(flow);
   }
   out.problem.first_beat_end = out.first_beat_end;
-  switch (request.integrator) {
-    case Integrator::reference: out.result = reference_escape(out.problem, request.reference); break;
-    case Integrator::taylor_double: out.result = taylor_double_escape(out.problem); break;
-    case Integrator::dopri5:
-    case Integrator::rkf78: out.result = odeint_escape(out.problem, request.integrator); break;
-  }
+  out.result = escape_point(out.problem, EscapeRunOptions{request.integrator, request.reference});
   if (request.certify) {
-    const long digits = request.certify_digits > 0
-                            ? request.certify_digits
-                            : std::max(30L, 25 + static_cast<long>(std::ceil(out.result.log10_variational_growth)));
+    // auto: the library's rule from the decades of growth (not capped at the command's 2000 digits).
+    const long digits =
+        request.certify_digits > 0 ? request.certify_digits : certified_digits_for_growth(out.result.log10_variational_growth);
     PrecisionScope scope(bits_for_digits(digits));
     CertifiedEscapeOptions options;
     options.digits = digits;

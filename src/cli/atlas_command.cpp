@@ -17,6 +17,7 @@
 #include "qwell/atlas/atlas_manifest.hpp"
 #include "qwell/atlas/chunk_distribution.hpp"
 #include "qwell/atlas/chunk_store.hpp"
+#include "qwell/io/escape_report_text.hpp"
 #include "qwell/precision/working_precision.hpp"
 
 namespace qwell::cli {
@@ -122,12 +123,11 @@ int run_atlas_refusing(const AtlasOptions& o) {
   }
   {
     // Serially: the constants cache is not for worker threads.
-    PrecisionScope scope(bits_for_digits(30));
-    const WellParameters w = well_parameters();
     for (const auto& Omega : spec.Omegas)
       for (const auto& f : spec.fs) {
-        const AnalysisColumns a = analysis_at(Omega, f, w);
-        inputs.analysis.push_back({a.xi_tilde, a.f_esc, a.mechanism, a.first_beat_end});
+        const EscapeAnalysis a = escape_analysis(Omega, f);
+        const EscapeAnalysisText text = escape_analysis_text(a);
+        inputs.analysis.push_back({text.xi_tilde, text.f_esc, text.mechanism, a.first_beat_end});
       }
   }
   const auto chunks = atlas::atlas_chunks(spec);

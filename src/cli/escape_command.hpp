@@ -1,7 +1,8 @@
 // `qwell escape`: does the particle starting from rest leave the well before
 // T (Eq. (2), criterion Eq. (3))? The reference verdict by default, with the
-// analysis of Secs. 4-5 beside it. Also the pieces escape-scan and response
-// share: the integration settings, the analytic columns, the output row.
+// analysis of Secs. 4-5 beside it (the library's escape report,
+// dynamics/escape_report.hpp, written by io/escape_report_{text,json}.hpp).
+// Also the options every dynamics command shares and their limits.
 #pragma once
 
 #include <string>
@@ -10,10 +11,7 @@
 
 #include <CLI/CLI.hpp>
 
-#include "qwell/dynamics/escape_run.hpp"
-#include "qwell/dynamics/reference_run.hpp"
-#include "qwell/model/well_parameters.hpp"
-#include "qwell/tables/csv.hpp"
+#include "qwell/dynamics/escape_report.hpp"
 
 namespace qwell::cli {
 
@@ -24,10 +22,9 @@ struct DynamicsOptions {
 };
 void add_dynamics_options(CLI::App& app, DynamicsOptions& options, bool with_integrator = true);
 
-struct DynamicsSettings {
+// The integrator and the reference mode's settings (EscapeRunOptions), and the problem's common part.
+struct DynamicsSettings : EscapeRunOptions {
   EscapeProblem base;  // Omega and f filled per point
-  Integrator integrator = Integrator::reference;
-  ReferenceOptions reference;
 };
 DynamicsSettings parse_dynamics_settings(const DynamicsOptions& options);  // throws UsageError
 
@@ -38,7 +35,7 @@ DynamicsSettings parse_dynamics_settings(const DynamicsOptions& options);  // th
 // The certified run at D digits holds interval series and a Lohner set (about
 // 1 GB at 20000 digits, growing): at most kMaxCertifyDigits.
 constexpr long kMaxReferenceDigits = 4000;
-constexpr long kMaxCertifyDigits = 2000;
+constexpr long kMaxCertifyDigits = kMaxCertifiedEscapeDigits;
 // The forcing's phase Omega T + phi: the Taylor steps are at most about one
 // radian of it (the forcing's coefficients grow like Omega^k / k!), so Omega T
 // bounds the step count (about 0.8 Omega T; the reference pair at Omega T =
@@ -68,38 +65,6 @@ ExactDecimal parse_positive_decimal(const std::string& text, const std::string& 
 // such runs would only come back unresolved after hours).
 constexpr long kMaxHorizon = 100000;
 ExactDecimal parse_horizon(const std::string& text, const std::string& option);
-
-// The analysis at one point (certified, printed to 10 digits, each through the
-// certify loop: "NOT CERTIFIED (reason)" in its field past the precision
-// budget, never an exception), and the first-beat duration of the LPT for
-// first_beat_max_energy (an estimate; -1 with first_beat_note saying why
-// where none can be made). Uses the constants cache: call serially, never
-// from worker threads. The well's constants are taken at each precision the
-// certify loop tries; the argument is kept for the callers.
-struct AnalysisColumns {
-  std::string xi_tilde, f_esc, mechanism;
-  double first_beat_end = -1;
-  bool certified = true;        // xi_tilde and f_esc both certified (else the run exits 1)
-  std::string first_beat_note;  // why first_beat_end is not estimated, when it is not
-};
-AnalysisColumns analysis_at(const ExactDecimal& Omega, const ExactDecimal& f, const WellParameters& w);
-
-// One point, by the chosen integrator. Thread-safe (plain data in, its own precision scopes).
-EscapeResult escape_point(const EscapeProblem& problem, const DynamicsSettings& settings);
-
-// The JSON fields of `escape`, in order, and one point's values as text.
-std::vector<std::string> escape_fields();
-std::vector<std::string> escape_values(const EscapeProblem& problem, const EscapeResult& r, const AnalysisColumns& a);
-
-// --certify: the names of the certified columns, in order (a fixed list: a
-// header never depends on the data).
-std::vector<std::string> certified_fields();
-
-// --certify: the certified verdict's columns (certified_escape.hpp) for one
-// point whose reference result is r, as (field, text). digits_text: "auto" or
-// digits (validate with parse_digits first). Thread-safe.
-std::vector<std::pair<std::string, std::string>> certified_columns(const EscapeProblem& problem, const EscapeResult& r,
-                                                                   const std::string& digits_text);
 
 struct EscapeOptions {
   std::string Omega, f, format = "text";

@@ -3,8 +3,10 @@
 #include <fmt/format.h>
 #include <gmp.h>
 #include <omp.h>
+
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <iostream>
 #include <cstdlib>
@@ -13,7 +15,8 @@
 #include <sstream>
 
 #include "common.hpp"
-#include "qwell/precision/working_precision.hpp"
+#include "qwell/io/escape_report_text.hpp"
+#include "qwell/parallel/parallel_map.hpp"
 #include "qwell/tables/csv.hpp"
 
 namespace qwell::cli {
@@ -83,10 +86,8 @@ Shard parse_shard(const std::string& text) {
 }
 
 // --certify: the certified verdict of a point ("escape", "no-escape", "undecided").
-std::string certified_verdict_of(const std::vector<std::pair<std::string, std::string>>& columns) {
-  for (const auto& [name, value] : columns)
-    if (name == "certified_verdict") return value;
-  return "undecided";
+std::string certified_verdict_of(const EscapeReport& report) {
+  return certified_verdict_name(report.certified ? report.certified->verdict : CertifiedVerdict::undecided);
 }
 
 }  // namespace
@@ -174,68 +175,42 @@ int run_escape_scan(const EscapeScanOptions& o) {
     check_work_limits(largest);
   }
   // Serially: the constants cache is not for worker threads. Workers get plain data.
-  std::vector<EscapeProblem> problems(static_cast<std::size_t>(count));
-  std::vector<AnalysisColumns> analysis(static_cast<std::size_t>(count));
-  {
-    PrecisionScope scope(bits_for_digits(30));
-    const WellParameters w = well_parameters();
-    for (long j = begin; j < end; ++j) {
-      EscapeProblem p = settings.base;
-      p.Omega = Omegas[static_cast<std::size_t>(j) / fs.size()];
-      p.f = fs[static_cast<std::size_t>(j) % fs.size()];
-      auto& a = analysis[static_cast<std::size_t>(j - begin)];
-      a = analysis_at(p.Omega, p.f, w);
-      p.first_beat_end = a.first_beat_end;
-      problems[static_cast<std::size_t>(j - begin)] = p;
-    }
+  std::vector<EscapeReport> reports;
+  reports.reserve(static_cast<std::size_t>(count));
+  for (long j = begin; j < end; ++j) {
+    EscapeProblem p = settings.base;
+    p.Omega = Omegas[static_cast<std::size_t>(j) / fs.size()];
+    p.f = fs[static_cast<std::size_t>(j) % fs.size()];
+    reports.push_back(prepare_escape_report(p));
   }
+  std::optional<long> certify_digits;
+  if (o.certify) certify_digits = parse_certify_digits(o.certify_digits);  // 0: auto
 
-  std::vector<EscapeResult> results(static_cast<std::size_t>(count));
-  std::vector<std::vector<std::pair<std::string, std::string>>> certified(static_cast<std::size_t>(o.certify ? count : 0));
   const bool progress = !o.quiet && isatty(STDERR_FILENO);
   const auto start = std::chrono::steady_clock::now();
-  long done = 0;
-  std::string failure;
-#pragma omp parallel for num_threads(threads) schedule(dynamic, 1)
-  for (long j = 0; j < count; ++j) {
-    try {
-      results[static_cast<std::size_t>(j)] = escape_point(problems[static_cast<std::size_t>(j)], settings);
-      if (o.certify)
-        certified[static_cast<std::size_t>(j)] = certified_columns(problems[static_cast<std::size_t>(j)],
-                                                                   results[static_cast<std::size_t>(j)], o.certify_digits);
-    } catch (const std::exception& e) {
-#pragma omp critical(qwell_scan_failure)
-      failure = e.what();
-    }
-#pragma omp critical(qwell_scan_progress)
-    {
-      ++done;
-      if (progress) {
-        const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        const double rate = static_cast<double>(done) / std::max(seconds, 1e-9);
-        std::cerr << fmt::format("\r{}/{} points, {:.2f} points/s, {:.0f} s left   ", done, count, rate,
-                                 static_cast<double>(count - done) / rate)
-                  << std::flush;
-      }
-    }
+  try {
+    parallel_for_index(
+        count, threads,
+        [&](long j) { run_escape_report(reports[static_cast<std::size_t>(j)], settings, certify_digits); },
+        [&](long done) {
+          if (!progress) return;
+          const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+          const double rate = static_cast<double>(done) / std::max(seconds, 1e-9);
+          std::cerr << fmt::format("\r{}/{} points, {:.2f} points/s, {:.0f} s left   ", done, count, rate,
+                                   static_cast<double>(count - done) / rate)
+                    << std::flush;
+        });
+  } catch (const std::exception& e) {
+    if (progress) std::cerr << "\n";
+    throw std::runtime_error("escape-scan: " + std::string(e.what()));
   }
   if (progress) std::cerr << "\n";
-  if (!failure.empty()) throw std::runtime_error("escape-scan: " + failure);
 
-  auto header = escape_fields();
-  if (o.certify)
-    for (const auto& name : certified_fields()) header.push_back(name);
-  std::string rows = csv_line(header);
-  long unresolved = 0;
-  for (long j = 0; j < count; ++j) {
-    const auto k = static_cast<std::size_t>(j);
-    auto values = escape_values(problems[k], results[k], analysis[k]);
-    if (o.certify)
-      for (const auto& column : certified[k]) values.push_back(column.second);
-    rows += csv_line(values);
-    unresolved += results[k].result_class == ResultClass::unresolved;
-    unresolved += !analysis[k].certified;  // as `escape`: an uncertified analysis column exits 1
-    if (o.certify) unresolved += certified_verdict_of(certified[k]) == "undecided";  // as `escape --certify`: exit 1
+  std::string rows = escape_report_csv_header(o.certify);
+  long unanswered = 0;  // as `escape`: an unresolved run, an uncertified analysis or an undecided proof exits 1
+  for (const EscapeReport& report : reports) {
+    rows += escape_report_csv_row(report);
+    unanswered += !escape_report_answered(report);
   }
   if (o.out.empty()) std::cout << rows;
   else write_output_file(o.out, rows, "--out");
@@ -253,24 +228,24 @@ int run_escape_scan(const EscapeScanOptions& o) {
     std::string summary = csv_line(summary_header);
     for (long j = 0; j < count;) {
       const auto k0 = static_cast<std::size_t>(j);
-      const std::string Omega = problems[k0].Omega.text();
+      const std::string Omega = reports[k0].problem.Omega.text();
       std::string lowest, highest, lowest_proved, highest_proved;
       long alternations = 0, points = 0, open = 0, proved_alternations = 0, unproved_alternations = 0;
       int previous = -1;
       std::map<std::string, long> classes, verdicts;
-      for (; j < count && problems[static_cast<std::size_t>(j)].Omega.text() == Omega; ++j) {
+      for (; j < count && reports[static_cast<std::size_t>(j)].problem.Omega.text() == Omega; ++j) {
         const auto k = static_cast<std::size_t>(j);
-        const auto& r = results[k];
+        const auto& r = reports[k].result;
         ++points;
         ++classes[result_class_name(r.result_class)];
         if (o.certify) {
-          const std::string v = certified_verdict_of(certified[k]);
+          const std::string v = certified_verdict_of(reports[k]);
           ++verdicts[v];
-          if (v == "escape" && lowest_proved.empty()) lowest_proved = problems[k].f.text();
-          if (v == "no-escape") highest_proved = problems[k].f.text();
+          if (v == "escape" && lowest_proved.empty()) lowest_proved = reports[k].problem.f.text();
+          if (v == "no-escape") highest_proved = reports[k].problem.f.text();
           if (j > static_cast<long>(k0)) {  // the point below in f, on this Omega
-            const std::string u = certified_verdict_of(certified[k - 1]);
-            const auto& q = results[k - 1];
+            const std::string u = certified_verdict_of(reports[k - 1]);
+            const auto& q = reports[k - 1].result;
             const bool proved = u != "undecided" && v != "undecided" && u != v;
             const bool reference = q.result_class != ResultClass::unresolved && r.result_class != ResultClass::unresolved &&
                                    q.escaped != r.escaped;
@@ -282,8 +257,8 @@ int run_escape_scan(const EscapeScanOptions& o) {
           ++open;
           continue;
         }
-        if (r.escaped && lowest.empty()) lowest = problems[k].f.text();
-        if (!r.escaped) highest = problems[k].f.text();
+        if (r.escaped && lowest.empty()) lowest = reports[k].problem.f.text();
+        if (!r.escaped) highest = reports[k].problem.f.text();
         if (previous >= 0 && previous != static_cast<int>(r.escaped)) ++alternations;
         previous = static_cast<int>(r.escaped);
       }
@@ -292,8 +267,14 @@ int run_escape_scan(const EscapeScanOptions& o) {
         for (const auto& [name, n] : m) text += (text.empty() ? "" : " ") + name + ":" + std::to_string(n);
         return text;
       };
-      std::vector<std::string> cells{Omega,  lowest, highest, std::to_string(alternations), analysis[k0].f_esc,
-                                     std::to_string(points), std::to_string(open), counts_text(classes)};
+      std::vector<std::string> cells{Omega,
+                                     lowest,
+                                     highest,
+                                     std::to_string(alternations),
+                                     escape_analysis_text(reports[k0].analysis).f_esc,
+                                     std::to_string(points),
+                                     std::to_string(open),
+                                     counts_text(classes)};
       if (o.certify)
         for (const std::string& cell : {std::to_string(proved_alternations), std::to_string(unproved_alternations),
                                         lowest_proved, highest_proved, counts_text(verdicts)})
@@ -302,7 +283,7 @@ int run_escape_scan(const EscapeScanOptions& o) {
     }
     write_output_file(o.summary, summary, "--summary");
   }
-  return unresolved == 0 ? kExitOk : kExitCheckFailed;
+  return unanswered == 0 ? kExitOk : kExitCheckFailed;
 }
 
 }  // namespace qwell::cli

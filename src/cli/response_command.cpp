@@ -8,15 +8,11 @@
 
 #include "common.hpp"
 #include "escape_scan_command.hpp"
-#include "qwell/precision/working_precision.hpp"
+#include "qwell/io/escape_report_text.hpp"
+#include "qwell/parallel/parallel_map.hpp"
 #include "qwell/tables/csv.hpp"
 
 namespace qwell::cli {
-
-namespace {
-// A first beat with a finite, non-negative end (analysis_at leaves -1 and a note otherwise).
-bool estimated(const AnalysisColumns& a) { return std::isfinite(a.first_beat_end) && a.first_beat_end >= 0; }
-}  // namespace
 
 void setup_response(CLI::App& app, ResponseOptions& o) {
   app.add_option("--f", o.f, "forcing amplitude, a positive decimal")->required();
@@ -49,52 +45,45 @@ int run_response(const ResponseOptions& o) {
     check_work_limits(largest);
   }
   std::vector<EscapeProblem> problems(Omegas.size());
-  std::vector<AnalysisColumns> analysis(Omegas.size());
-  {
-    PrecisionScope scope(bits_for_digits(30));
-    const WellParameters w = well_parameters();
-    for (std::size_t i = 0; i < Omegas.size(); ++i) {
-      analysis[i] = analysis_at(Omegas[i], f, w);
-      EscapeProblem p = settings.base;
-      p.Omega = Omegas[i];
-      p.f = f;
-      p.first_beat_end = analysis[i].first_beat_end;
-      // Integrate over the first beat only (rounded up to 0.001): that is all the column needs.
-      // A first beat that is not estimated gives no horizon: the row says so and is never run.
-      if (estimated(analysis[i]))
-        p.T = *ExactDecimal::parse(fmt::format("{:.3f}", std::ceil(analysis[i].first_beat_end * 1000) / 1000));
-      problems[i] = p;
-    }
+  std::vector<EscapeAnalysis> analysis(Omegas.size());
+  for (std::size_t i = 0; i < Omegas.size(); ++i) {  // serially: the constants cache is not for worker threads
+    analysis[i] = escape_analysis(Omegas[i], f);
+    EscapeProblem p = settings.base;
+    p.Omega = Omegas[i];
+    p.f = f;
+    p.first_beat_end = analysis[i].first_beat_end;
+    // Integrate over the first beat only (rounded up to 0.001): that is all the column needs.
+    // A first beat that is not estimated gives no horizon: the row says so and is never run.
+    if (analysis[i].first_beat_estimated())
+      p.T = *ExactDecimal::parse(fmt::format("{:.3f}", std::ceil(analysis[i].first_beat_end * 1000) / 1000));
+    problems[i] = p;
   }
-  std::vector<EscapeResult> results(Omegas.size());
-  std::string failure;
-#pragma omp parallel for num_threads(threads) schedule(dynamic, 1)
-  for (long i = 0; i < n; ++i) {
-    if (!estimated(analysis[static_cast<std::size_t>(i)])) continue;
-    try {
-      results[static_cast<std::size_t>(i)] = escape_point(problems[static_cast<std::size_t>(i)], settings);
-    } catch (const std::exception& e) {
-#pragma omp critical(qwell_response_failure)
-      failure = e.what();
-    }
+  std::vector<EscapeResult> results;
+  try {
+    results = parallel_map<EscapeResult>(n, threads, [&](long i) {
+      const auto k = static_cast<std::size_t>(i);
+      return analysis[k].first_beat_estimated() ? escape_point(problems[k], settings) : EscapeResult{};
+    });
+  } catch (const std::exception& e) {
+    throw std::runtime_error("response: " + std::string(e.what()));
   }
-  if (!failure.empty()) throw std::runtime_error("response: " + failure);
   std::string rows = "Omega,f,first_beat_end,first_beat_max_energy,escaped_in_first_beat,class,digits_used,xi_tilde,mechanism,jump\n";
   long unresolved = 0;
   for (std::size_t i = 0; i < Omegas.size(); ++i) {
     const auto& r = results[i];
-    const bool jump = i > 0 && analysis[i].mechanism != analysis[i - 1].mechanism;
-    if (!estimated(analysis[i])) {  // no horizon: not run, and exit 1 (a row without its answer)
+    const EscapeAnalysisText a = escape_analysis_text(analysis[i]);
+    const bool jump = i > 0 && a.mechanism != escape_analysis_text(analysis[i - 1]).mechanism;
+    if (!analysis[i].first_beat_estimated()) {  // no horizon: not run, and exit 1 (a row without its answer)
       ++unresolved;
       const std::string& note = analysis[i].first_beat_note;
-      rows += csv_line({Omegas[i].text(), f.text(), note, note, "not estimated", "not estimated", "", analysis[i].xi_tilde,
-                        analysis[i].mechanism, jump ? "jump" : ""});
+      rows += csv_line({Omegas[i].text(), f.text(), note, note, "not estimated", "not estimated", "", a.xi_tilde,
+                        a.mechanism, jump ? "jump" : ""});
       continue;
     }
     unresolved += r.result_class == ResultClass::unresolved;
     rows += fmt::format("{},{},{},{},{},{},{},{},{},{}\n", Omegas[i].text(), f.text(), number_text(analysis[i].first_beat_end),
                         number_text(r.first_beat_max_energy), r.escaped ? "true" : "false",
-                        result_class_name(r.result_class), r.digits_used, analysis[i].xi_tilde, analysis[i].mechanism,
+                        result_class_name(r.result_class), r.digits_used, a.xi_tilde, a.mechanism,
                         jump ? "jump" : "");
   }
   if (o.out.empty()) std::cout << rows;

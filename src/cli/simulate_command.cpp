@@ -14,6 +14,7 @@
 #include "qwell/model/maximal_energy.hpp"
 #include "qwell/precision/interval_ops.hpp"
 #include "qwell/precision/working_precision.hpp"
+#include "qwell/tables/csv.hpp"
 
 namespace qwell::cli {
 
