@@ -17,6 +17,11 @@ qwell_test(test_constants test_constants.cpp)
 qwell_test(test_model test_model.cpp)
 qwell_test(test_roots test_roots.cpp)
 qwell_test(test_threads test_threads.cpp)
+# The commands' parallel map (issue 23): input order, every index once, the lowest failure rethrown.
+qwell_test(test_parallel_map test_parallel_map.cpp)
+# The escape report's text/CSV and JSON serializers write one report alike (issue 23).
+qwell_test(test_escape_report test_escape_report.cpp)
+target_link_libraries(test_escape_report PRIVATE nlohmann_json::nlohmann_json)
 qwell_test(test_domain_sweep test_domain_sweep.cpp)
 qwell_test(test_verify test_verify.cpp)
 
