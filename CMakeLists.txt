@@ -30,15 +30,58 @@ find_package(nlohmann_json 3 REQUIRED)
 # (GCC bug 105329).
 set(QWELL_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion -Wno-restrict)
 
-# ---- the library: the mathematics ----
-add_library(qwell
+# ---- the library: one target per layer ----
+# The layering is the link graph: a layer links the layers below it, and its headers
+# are reachable only through its own include root, build/layers/<target>, in which
+# qwell/<folder> is a link to src/qwell/<folder>. So a file sees the headers of its own
+# layer and of the layers it links, and an include of a higher layer's header does not
+# compile (tests/CMakeLists.txt: layer_probe_*; includes are "qwell/<folder>/...",
+# never relative: layer_includes_are_rooted).
+#
+#   io                                 (no qwell dependency)
+#   precision -> elliptic -> model -> dynamics -> tables_check (tables, check)
+#   tables_check -> figures;  tables_check + io -> atlas -> atlas_threads | atlas_mpi
+#   tables_check -> catalogue -> verify (verify/);  all of them -> the command (src/cli)
+include(GNUInstallDirs)
+set_property(GLOBAL PROPERTY QWELL_LAYER_TARGETS "")
+function(qwell_layer target)
+  cmake_parse_arguments(PARSE_ARGV 1 layer "" "" "FOLDERS;SOURCES;LINKS")
+  set(root ${PROJECT_BINARY_DIR}/layers/${target})
+  file(MAKE_DIRECTORY ${root}/qwell)
+  foreach(folder ${layer_FOLDERS})
+    file(CREATE_LINK ${PROJECT_SOURCE_DIR}/src/qwell/${folder} ${root}/qwell/${folder} SYMBOLIC)
+  endforeach()
+  add_library(${target} ${layer_SOURCES})
+  string(REGEX REPLACE "^qwell_" "" name ${target})
+  add_library(qwell::${name} ALIAS ${target})
+  target_include_directories(${target} PUBLIC
+    $<BUILD_INTERFACE:${root}>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  target_link_libraries(${target} PUBLIC ${layer_LINKS})
+  target_compile_features(${target} PUBLIC cxx_std_20)
+  target_compile_options(${target} PRIVATE ${QWELL_WARNINGS})
+  set_target_properties(${target} PROPERTIES EXPORT_NAME ${name} POSITION_INDEPENDENT_CODE ON)
+  set_property(GLOBAL APPEND PROPERTY QWELL_LAYER_TARGETS ${target})
+endfunction()
+
+# Threads for `qwell constants --threads` (ConstantEngine::precompute) and the
+# atlas's chunk queue: only those files are compiled with OpenMP.
+find_package(OpenMP REQUIRED)
+set_source_files_properties(src/qwell/model/constants.cpp src/qwell/atlas/chunk_distribution.cpp
+  PROPERTIES COMPILE_OPTIONS "${OpenMP_CXX_FLAGS}")
+
+qwell_layer(qwell_io FOLDERS io SOURCES
   src/qwell/io/output_file.cpp
+)
+qwell_layer(qwell_precision FOLDERS precision LINKS Boost::headers MPFI::MPFI MPFR::MPFR GMP::GMP SOURCES
   src/qwell/precision/working_precision.cpp
   src/qwell/precision/interval_ops.cpp
   src/qwell/precision/exact_decimal.cpp
   src/qwell/precision/decimal_output.cpp
   src/qwell/precision/certify.cpp
   src/qwell/precision/certified_root.cpp
+)
+qwell_layer(qwell_elliptic FOLDERS elliptic LINKS qwell::precision SOURCES
   src/qwell/elliptic/agm.cpp
   src/qwell/elliptic/theta3.cpp
   src/qwell/elliptic/complete_k.cpp
@@ -46,6 +89,8 @@ add_library(qwell
   src/qwell/elliptic/complex_interval.cpp
   src/qwell/elliptic/nome.cpp
   src/qwell/elliptic/nome_series.cpp
+)
+qwell_layer(qwell_model FOLDERS model LINKS qwell::elliptic SOURCES
   src/qwell/model/action_angle.cpp
   src/qwell/model/quadrature_estimates.cpp
   src/qwell/model/mechanisms.cpp
@@ -60,7 +105,10 @@ add_library(qwell
   src/qwell/model/frequency_response.cpp
   src/qwell/model/call_syntax.cpp
   src/qwell/model/function_catalogue.cpp
-  src/qwell/dynamics/free_orbit.cpp
+  src/qwell/model/free_orbit.cpp
+)
+target_link_libraries(qwell_model PRIVATE $<LINK_ONLY:OpenMP::OpenMP_CXX>)
+qwell_layer(qwell_dynamics FOLDERS dynamics LINKS qwell::model SOURCES
   src/qwell/dynamics/taylor_integrator.cpp
   src/qwell/dynamics/reference_run.cpp
   src/qwell/dynamics/slow_flow.cpp
@@ -70,15 +118,8 @@ add_library(qwell
   src/qwell/dynamics/certified_escape.cpp
   src/qwell/dynamics/validated_step.cpp
   src/qwell/dynamics/averaged_energy.cpp
-  src/qwell/atlas/chunk_distribution.cpp
-  src/qwell/atlas/atlas_grid.cpp
-  src/qwell/atlas/atlas_layers.cpp
-  src/qwell/atlas/atlas_manifest.cpp
-  src/qwell/atlas/atlas_assembly.cpp
-  src/qwell/atlas/chunk_store.cpp
-  src/qwell/atlas/phase_ensemble.cpp
-  src/qwell/atlas/escape_set_lines.cpp
-  src/qwell/atlas/box_counting.cpp
+)
+qwell_layer(qwell_tables_check FOLDERS tables check LINKS qwell::dynamics SOURCES
   src/qwell/tables/table_layout.cpp
   src/qwell/tables/csv.cpp
   src/qwell/tables/reference_tables.cpp
@@ -89,6 +130,9 @@ add_library(qwell
   src/qwell/check/ulp_summary.cpp
   src/qwell/check/trajectory_input.cpp
   src/qwell/check/trajectory_check.cpp
+)
+target_link_libraries(qwell_tables_check PRIVATE nlohmann_json::nlohmann_json)
+qwell_layer(qwell_figures FOLDERS figures LINKS qwell::tables_check SOURCES
   src/qwell/figures/figure_support.cpp
   src/qwell/figures/figure_catalogue.cpp
   src/qwell/figures/action_angle_figures.cpp
@@ -100,65 +144,67 @@ add_library(qwell
   src/qwell/figures/simulation_figures.cpp
   src/qwell/figures/atlas_figure.cpp
 )
+qwell_layer(qwell_atlas FOLDERS atlas LINKS qwell::tables_check qwell::io SOURCES
+  src/qwell/atlas/chunk_distribution.cpp
+  src/qwell/atlas/atlas_grid.cpp
+  src/qwell/atlas/atlas_layers.cpp
+  src/qwell/atlas/atlas_manifest.cpp
+  src/qwell/atlas/atlas_assembly.cpp
+  src/qwell/atlas/chunk_store.cpp
+  src/qwell/atlas/phase_ensemble.cpp
+  src/qwell/atlas/escape_set_lines.cpp
+  src/qwell/atlas/box_counting.cpp
+)
+target_link_libraries(qwell_atlas PRIVATE $<LINK_ONLY:OpenMP::OpenMP_CXX> nlohmann_json::nlohmann_json)
+# The atlas's distribution entry points (chunk_distribution.hpp), one backend per executable:
+# threads here (in qwell::qwell); MPI ranks in qwell_atlas_mpi (-DQWELL_MPI=ON, below).
+qwell_layer(qwell_atlas_threads LINKS qwell::atlas SOURCES
+  src/qwell/atlas/chunk_distribution_threads.cpp
+)
+
+# qwell::qwell: every layer (and the threaded atlas backend), for the tests, the
+# benchmarks, the Python module and the installed package.
+add_library(qwell INTERFACE)
 add_library(qwell::qwell ALIAS qwell)
-target_include_directories(qwell PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/src>
-  $<INSTALL_INTERFACE:include>)
-target_compile_features(qwell PUBLIC cxx_std_20)
-target_link_libraries(qwell PUBLIC Boost::headers MPFI::MPFI MPFR::MPFR GMP::GMP PRIVATE nlohmann_json::nlohmann_json)
-# Threads for `qwell constants --threads` (ConstantEngine::precompute) and the
-# atlas's chunk queue: only those files are compiled with OpenMP.
-find_package(OpenMP REQUIRED)
-set_source_files_properties(src/qwell/model/constants.cpp src/qwell/atlas/chunk_distribution.cpp
-  PROPERTIES COMPILE_OPTIONS "${OpenMP_CXX_FLAGS}")
-target_link_libraries(qwell PRIVATE $<LINK_ONLY:OpenMP::OpenMP_CXX>)
-if(QWELL_MPI)
-  # The C API, found through the CXX component (the project enables only C++).
-  set(MPI_CXX_SKIP_MPICXX ON)
-  find_package(MPI REQUIRED COMPONENTS CXX)
-  target_sources(qwell PRIVATE src/qwell/atlas/mpi_session.cpp src/qwell/atlas/mpi_manager_worker.cpp)
-  set_source_files_properties(src/qwell/atlas/mpi_manager_worker.cpp PROPERTIES COMPILE_OPTIONS "${OpenMP_CXX_FLAGS}")
-  set_source_files_properties(src/qwell/atlas/chunk_distribution.cpp PROPERTIES COMPILE_DEFINITIONS QWELL_WITH_MPI)
-  target_link_libraries(qwell PRIVATE $<LINK_ONLY:MPI::MPI_CXX>)
-endif()
-target_compile_options(qwell PRIVATE ${QWELL_WARNINGS})
-set_target_properties(qwell PROPERTIES EXPORT_NAME qwell POSITION_INDEPENDENT_CODE ON)
+target_link_libraries(qwell INTERFACE qwell::io qwell::precision qwell::elliptic qwell::model qwell::dynamics
+                      qwell::tables_check qwell::figures qwell::atlas qwell::atlas_threads)
+set_target_properties(qwell PROPERTIES EXPORT_NAME qwell)
 
 # ---- the claims catalogue and the checker ----
-file(READ ${CMAKE_CURRENT_SOURCE_DIR}/verify/claims.json QWELL_CLAIMS_JSON)
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS verify/claims.json)
-configure_file(verify/claims_data.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/claims_data.cpp @ONLY)
-# The catalogue reader (no GiNaC): qwell check and qwell tables use only this.
-add_library(qwell_catalogue verify/catalogue.cpp ${CMAKE_CURRENT_BINARY_DIR}/generated/claims_data.cpp)
-add_library(qwell::catalogue ALIAS qwell_catalogue)
-target_include_directories(qwell_catalogue PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/verify>)
-target_link_libraries(qwell_catalogue PUBLIC qwell::qwell PRIVATE nlohmann_json::nlohmann_json)
-target_compile_options(qwell_catalogue PRIVATE ${QWELL_WARNINGS})
-
-# The committed reference runs of Sec. 7, compiled in so that verify reads no files.
+# Data compiled in so that verify reads no files: the catalogue, the committed reference
+# runs of Sec. 7 and the committed certified verdicts (issue 13). The sources are written
+# at build time (cmake/embed_files.cmake), so a changed data file recompiles one source;
+# the globs re-run the configure step only when a file is added or removed.
+function(qwell_embed output template variable mode)
+  string(JOIN "|" files ${ARGN})
+  add_custom_command(OUTPUT ${output}
+    COMMAND ${CMAKE_COMMAND} -DTEMPLATE=${template} -DOUTPUT=${output} -DVARIABLE=${variable} -DMODE=${mode}
+            "-DFILES=${files}" -P ${PROJECT_SOURCE_DIR}/cmake/embed_files.cmake
+    DEPENDS ${ARGN} ${template} ${PROJECT_SOURCE_DIR}/cmake/embed_files.cmake
+    COMMENT "Embedding ${variable} in ${output}"
+    VERBATIM)
+endfunction()
+set(QWELL_GENERATED ${CMAKE_CURRENT_BINARY_DIR}/generated)
+qwell_embed(${QWELL_GENERATED}/claims_data.cpp ${CMAKE_CURRENT_SOURCE_DIR}/verify/claims_data.cpp.in
+            QWELL_CLAIMS_JSON text ${CMAKE_CURRENT_SOURCE_DIR}/verify/claims.json)
 file(GLOB QWELL_SIMULATION_TABLES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tables/simulation/*.csv)
-set(QWELL_SIMULATION_ENTRIES "")
-foreach(table ${QWELL_SIMULATION_TABLES})
-  get_filename_component(table_name ${table} NAME)
-  file(READ ${table} table_content)
-  string(APPEND QWELL_SIMULATION_ENTRIES "    {\"${table_name}\", R\"qwelltable(${table_content})qwelltable\"},\n")
-  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${table})
-endforeach()
-configure_file(verify/simulation_tables_data.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/simulation_tables_data.cpp @ONLY)
+qwell_embed(${QWELL_GENERATED}/simulation_tables_data.cpp ${CMAKE_CURRENT_SOURCE_DIR}/verify/simulation_tables_data.cpp.in
+            QWELL_SIMULATION_ENTRIES entries ${QWELL_SIMULATION_TABLES})
 # The histories are longer than the 64 KiB literal ISO C++ guarantees; GCC has no such limit.
-set_source_files_properties(${CMAKE_CURRENT_BINARY_DIR}/generated/simulation_tables_data.cpp PROPERTIES
+set_source_files_properties(${QWELL_GENERATED}/simulation_tables_data.cpp PROPERTIES
   COMPILE_OPTIONS -Wno-overlength-strings)
-# The committed certified verdicts (tables/certified/*.json, *_summary.csv; issue 13), compiled in the same way.
 file(GLOB QWELL_CERTIFIED_TABLES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tables/certified/*.json
      ${CMAKE_CURRENT_SOURCE_DIR}/tables/certified/*_summary.csv)
-set(QWELL_CERTIFIED_ENTRIES "")
-foreach(table ${QWELL_CERTIFIED_TABLES})
-  get_filename_component(table_name ${table} NAME)
-  file(READ ${table} table_content)
-  string(APPEND QWELL_CERTIFIED_ENTRIES "    {\"${table_name}\", R\"qwelltable(${table_content})qwelltable\"},\n")
-  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${table})
-endforeach()
-configure_file(verify/certified_tables_data.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/certified_tables_data.cpp @ONLY)
+qwell_embed(${QWELL_GENERATED}/certified_tables_data.cpp ${CMAKE_CURRENT_SOURCE_DIR}/verify/certified_tables_data.cpp.in
+            QWELL_CERTIFIED_ENTRIES entries ${QWELL_CERTIFIED_TABLES})
+
+# The catalogue reader (no GiNaC): qwell check and qwell tables use only this.
+add_library(qwell_catalogue verify/catalogue.cpp ${QWELL_GENERATED}/claims_data.cpp)
+add_library(qwell::catalogue ALIAS qwell_catalogue)
+target_include_directories(qwell_catalogue PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/verify>)
+target_link_libraries(qwell_catalogue PUBLIC qwell::tables_check PRIVATE nlohmann_json::nlohmann_json)
+target_compile_options(qwell_catalogue PRIVATE ${QWELL_WARNINGS})
+
 add_library(qwell_verify
   verify/check_support.cpp
   verify/checker.cpp
@@ -167,8 +213,8 @@ add_library(qwell_verify
   verify/printed_numbers.cpp
   verify/report.cpp
   verify/simulation_claims.cpp
-  ${CMAKE_CURRENT_BINARY_DIR}/generated/simulation_tables_data.cpp
-  ${CMAKE_CURRENT_BINARY_DIR}/generated/certified_tables_data.cpp
+  ${QWELL_GENERATED}/simulation_tables_data.cpp
+  ${QWELL_GENERATED}/certified_tables_data.cpp
   verify/derivations/model_equations.cpp
   verify/derivations/action_angle.cpp
   verify/derivations/saddle_mechanism.cpp
@@ -186,11 +232,14 @@ add_library(qwell_verify
 )
 add_library(qwell::verify ALIAS qwell_verify)
 target_include_directories(qwell_verify PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/verify>)
-target_link_libraries(qwell_verify PUBLIC qwell::qwell qwell::catalogue GiNaC::GiNaC PRIVATE nlohmann_json::nlohmann_json fmt::fmt)
+target_link_libraries(qwell_verify PUBLIC qwell::catalogue qwell::dynamics GiNaC::GiNaC PRIVATE nlohmann_json::nlohmann_json fmt::fmt)
 target_compile_options(qwell_verify PRIVATE ${QWELL_WARNINGS})
 
 # ---- the command line ----
-add_executable(qwell_cli
+# The command's objects, compiled once: linked into `qwell` (threads) and, with
+# -DQWELL_MPI=ON, into build/mpi/qwell (MPI ranks under mpirun), which differ only in
+# the atlas backend they link.
+add_library(qwell_command OBJECT
   src/cli/main.cpp
   src/cli/common.cpp
   src/cli/staged_folder.cpp
@@ -208,26 +257,47 @@ add_executable(qwell_cli
   src/cli/simulate_command.cpp
   src/cli/atlas_command.cpp
 )
-target_link_libraries(qwell_cli PRIVATE qwell::qwell qwell::catalogue qwell::verify CLI11::CLI11 fmt::fmt
-                      nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX)
-target_compile_options(qwell_cli PRIVATE ${QWELL_WARNINGS})
-set_target_properties(qwell_cli PROPERTIES OUTPUT_NAME qwell)
+target_link_libraries(qwell_command PUBLIC qwell::figures qwell::atlas qwell::io qwell::catalogue qwell::verify
+                      CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX)
+target_compile_options(qwell_command PRIVATE ${QWELL_WARNINGS})
 # One version for `qwell --version` and the atlas manifest: the project's.
-target_compile_definitions(qwell_cli PRIVATE QWELL_VERSION="${PROJECT_VERSION}")
+target_compile_definitions(qwell_command PRIVATE QWELL_VERSION="${PROJECT_VERSION}")
+add_executable(qwell_cli)
+target_link_libraries(qwell_cli PRIVATE qwell_command qwell::atlas_threads)
+set_target_properties(qwell_cli PROPERTIES OUTPUT_NAME qwell)
+
+# ---- the atlas over MPI ranks (-DQWELL_MPI=ON): a backend and an executable, over the same library ----
+if(QWELL_MPI)
+  # The C API, found through the CXX component (the project enables only C++).
+  set(MPI_CXX_SKIP_MPICXX ON)
+  find_package(MPI REQUIRED COMPONENTS CXX)
+  add_library(qwell_atlas_mpi STATIC
+    src/qwell/atlas/chunk_distribution_mpi.cpp
+    src/qwell/atlas/mpi_session.cpp
+    src/qwell/atlas/mpi_manager_worker.cpp
+  )
+  add_library(qwell::atlas_mpi ALIAS qwell_atlas_mpi)
+  set_source_files_properties(src/qwell/atlas/mpi_manager_worker.cpp PROPERTIES COMPILE_OPTIONS "${OpenMP_CXX_FLAGS}")
+  target_link_libraries(qwell_atlas_mpi PUBLIC qwell::atlas PRIVATE MPI::MPI_CXX $<LINK_ONLY:OpenMP::OpenMP_CXX>)
+  target_compile_options(qwell_atlas_mpi PRIVATE ${QWELL_WARNINGS})
+  add_executable(qwell_mpi)
+  target_link_libraries(qwell_mpi PRIVATE qwell_command qwell::atlas_mpi)
+  set_target_properties(qwell_mpi PROPERTIES OUTPUT_NAME qwell RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/mpi)
+endif()
 
 # ---- install and export ----
-include(GNUInstallDirs)
+# qwell::qwell and one target per layer (qwell::precision, qwell::model, ...); no MPI.
 include(CMakePackageConfigHelpers)
-install(TARGETS qwell EXPORT qwellTargets
+get_property(QWELL_LAYER_TARGETS GLOBAL PROPERTY QWELL_LAYER_TARGETS)
+install(TARGETS qwell ${QWELL_LAYER_TARGETS} EXPORT qwellTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS qwell_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+if(QWELL_MPI)
+  install(PROGRAMS $<TARGET_FILE:qwell_mpi> DESTINATION ${CMAKE_INSTALL_BINDIR} RENAME qwell-mpi)
+endif()
 install(DIRECTORY src/qwell DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.hpp")
 install(EXPORT qwellTargets NAMESPACE qwell:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/qwell)
-set(QWELL_CONFIG_MPI "")
-if(QWELL_MPI)
-  set(QWELL_CONFIG_MPI "find_dependency(MPI COMPONENTS CXX)")
-endif()
 configure_package_config_file(cmake/qwellConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/qwellConfig.cmake
   INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/qwell)
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/qwellConfigVersion.cmake COMPATIBILITY SameMajorVersion)

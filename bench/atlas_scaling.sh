@@ -2,7 +2,7 @@
 # The atlas's work distribution: cost per point class, scaling 1 -> 2 ranks,
 # and the manager's overhead per chunk against a median point's cost.
 #   bench/atlas_scaling.sh BUILD_MPI [CLASSES]
-# BUILD_MPI: a -DQWELL_MPI=ON build dir (qwell, tests/mpi_distribution_probe).
+# BUILD_MPI: the MPI executables of a -DQWELL_MPI=ON build (build/mpi: qwell, tests/mpi_distribution_probe).
 # CLASSES (default "early no-escape-300"; add late-2000 for a converged T = 2000
 # run, ~1 min): each is one grid point run alone on one thread (escape-scan).
 # State the machine's load (printed) with any figure: 2 shared cores here.

@@ -66,12 +66,12 @@ add_dependencies(test_tables_atomic qwell_cli)
 # The example implementation in another language, checked as a maintainer
 # would in their CI: a correct run passes, a perturbed one fails.
 add_test(NAME python_example_passes_check
-  COMMAND bash -c "out=$(mktemp -d) && python3 ${PROJECT_SOURCE_DIR}/examples/python/quartic_well.py rows > $out/rows.csv && python3 ${PROJECT_SOURCE_DIR}/examples/python/quartic_well.py envelope > $out/envelope.csv && $<TARGET_FILE:qwell_cli> check $out/rows.csv --digits 12 && $<TARGET_FILE:qwell_cli> check $out/envelope.csv --digits 12 --format junit > $out/junit.xml && python3 -c 'import sys, xml.etree.ElementTree as E; r = E.parse(sys.argv[1]).getroot(); n = len(r.iter(\"testcase\").__class__.__name__) and len(list(r.iter(\"testcase\"))); sys.exit(0 if n == 1005 else 1)' $out/junit.xml && rm -rf $out")
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/python_example_check.sh passes $<TARGET_FILE:qwell_cli> ${PROJECT_SOURCE_DIR})
 # The same model piped straight in: standard input, read in one pass.
 add_test(NAME python_example_piped_check
   COMMAND bash -c "set -o pipefail && python3 ${PROJECT_SOURCE_DIR}/examples/python/quartic_well.py rows | $<TARGET_FILE:qwell_cli> check - --digits 12 > /dev/null")
 add_test(NAME python_example_perturbed_fails_check
-  COMMAND bash -c "out=$(mktemp -d) && python3 ${PROJECT_SOURCE_DIR}/examples/python/quartic_well.py rows | sed 's/^beta,0.78689/beta,0.78699/' > $out/rows.csv && ! $<TARGET_FILE:qwell_cli> check $out/rows.csv --digits 12 > /dev/null; status=$?; rm -rf $out; exit $status")
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/python_example_check.sh perturbed $<TARGET_FILE:qwell_cli> ${PROJECT_SOURCE_DIR})
 
 # A short bounded libFuzzer run over qwell check's input parser (clang).
 find_program(QWELL_CLANGXX clang++)
@@ -88,7 +88,7 @@ endif()
 add_test(NAME figures_regenerate_identically
   COMMAND bash -c "out=$(mktemp -d) && $<TARGET_FILE:qwell_cli> plot --out $out/figures --format svg --simulation ${PROJECT_SOURCE_DIR}/tables/simulation --atlas ${PROJECT_SOURCE_DIR}/tables/atlas && diff -r --exclude='*.png' ${PROJECT_SOURCE_DIR}/tables/figures $out/figures && rm -rf $out")
 add_test(NAME figures_svg_and_png_are_well_formed
-  COMMAND python3 -c "import glob, sys, xml.etree.ElementTree as E; d = sys.argv[1]; svgs = sorted(glob.glob(d + '/*.svg')); pngs = sorted(glob.glob(d + '/*.png')); ok = len(svgs) == len(pngs) == 15 and all(E.parse(s).getroot().tag.endswith('svg') and len(list(E.parse(s).getroot().iter())) > 50 for s in svgs) and all(open(p, 'rb').read(8) == bytes([137, 80, 78, 71, 13, 10, 26, 10]) for p in pngs); sys.exit(0 if ok else 1)" ${PROJECT_SOURCE_DIR}/tables/figures)
+  COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/figures_well_formed.py ${PROJECT_SOURCE_DIR}/tables/figures)
 
 qwell_test(test_figures test_figures.cpp)
 add_dependencies(test_figures qwell_cli)
@@ -120,21 +120,21 @@ add_test(NAME atlas_kill_and_resume COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/atl
 add_test(NAME atlas_tables_subset
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/atlas_tables_subset.sh $<TARGET_FILE:qwell_cli> ${PROJECT_SOURCE_DIR})
 
-# The MPI backend of the chunk queue (-DQWELL_MPI=ON only; label `mpi`, run by scripts/test-mpi.sh).
+# The MPI backend of the chunk queue (-DQWELL_MPI=ON only; label `mpi`, run by scripts/test-mpi.sh):
+# the probe and build/mpi/qwell link the atlas layer and the MPI backend (qwell_atlas_mpi).
 if(QWELL_MPI)
   add_executable(mpi_distribution_probe mpi_distribution_probe.cpp)
-  target_link_libraries(mpi_distribution_probe PRIVATE qwell::qwell CLI11::CLI11 fmt::fmt)
+  target_link_libraries(mpi_distribution_probe PRIVATE qwell::atlas qwell::atlas_mpi CLI11::CLI11 fmt::fmt)
   target_compile_options(mpi_distribution_probe PRIVATE ${QWELL_WARNINGS})
+  set_target_properties(mpi_distribution_probe PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/mpi/tests)
   foreach(scenario bytes_identical worker_throws manager_throws manager_exits_early rank_killed)
     add_test(NAME mpi_probe_${scenario}
       COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpi_distribution.sh ${scenario} $<TARGET_FILE:mpi_distribution_probe>)
     set_tests_properties(mpi_probe_${scenario} PROPERTIES LABELS mpi TIMEOUT 120)
   endforeach()
-endif()
-if(QWELL_MPI)
   foreach(scenario bytes_identical rank_killed refused)
     add_test(NAME mpi_atlas_${scenario}
-      COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpi_atlas.sh ${scenario} $<TARGET_FILE:qwell_cli>)
+      COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpi_atlas.sh ${scenario} $<TARGET_FILE:qwell_mpi>)
     set_tests_properties(mpi_atlas_${scenario} PROPERTIES LABELS mpi TIMEOUT 300)
   endforeach()
 endif()
@@ -161,3 +161,48 @@ target_link_libraries(test_escape_numbers PRIVATE nlohmann_json::nlohmann_json)
 # a contradicting verdict (scripts/adversarial.sh numerics; 10^4 points without the count).
 add_test(NAME adversarial_numerics_sweep
   COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/adversarial.sh $<TARGET_FILE:qwell_cli> numerics 240 18)
+
+# The layering (CMakeLists.txt, one target per layer): a source of a layer that includes a
+# header of a higher layer (or of a layer it does not link) does not compile; one that
+# includes its own and lower layers' headers does. Each probe is one generated source,
+# an EXCLUDE_FROM_ALL object target linking only that layer's target (its include roots
+# and flags), built at test time by tests/layer_probe.cmake.
+function(qwell_layer_probe name layer expect)
+  set(source ${CMAKE_CURRENT_BINARY_DIR}/layer_probes/${name}.cpp)
+  set(text "// Generated by tests/CMakeLists.txt: a source of ${layer}; expected to ${expect}.\n")
+  foreach(header ${ARGN})
+    string(APPEND text "#include \"${header}\"\n")
+  endforeach()
+  string(APPEND text "int layer_probe_${name}() { return 0; }\n")
+  file(CONFIGURE OUTPUT ${source} CONTENT "${text}" @ONLY)
+  add_library(layer_probe_${name} OBJECT EXCLUDE_FROM_ALL ${source})
+  target_link_libraries(layer_probe_${name} PRIVATE ${layer})
+  target_compile_options(layer_probe_${name} PRIVATE ${QWELL_WARNINGS})
+  list(GET ARGN -1 header)
+  add_test(NAME layer_probe_${name}
+    COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DTARGET=layer_probe_${name} -DEXPECT=${expect}
+            -DHEADER=${header} -P ${CMAKE_CURRENT_SOURCE_DIR}/layer_probe.cmake)
+  # One build of the tree at a time.
+  set_tests_properties(layer_probe_${name} PROPERTIES RESOURCE_LOCK qwell_build_tree TIMEOUT 300)
+endfunction()
+# Upward, one per boundary (the last header is the one that must not be found).
+qwell_layer_probe(precision_includes_io qwell::precision fail qwell/io/output_file.hpp)
+qwell_layer_probe(precision_includes_elliptic qwell::precision fail qwell/elliptic/agm.hpp)
+qwell_layer_probe(elliptic_includes_model qwell::elliptic fail qwell/model/constants.hpp)
+qwell_layer_probe(model_includes_dynamics qwell::model fail qwell/dynamics/escape_run.hpp)
+qwell_layer_probe(dynamics_includes_tables qwell::dynamics fail qwell/tables/csv.hpp)
+qwell_layer_probe(dynamics_includes_check qwell::dynamics fail qwell/check/check_rows.hpp)
+qwell_layer_probe(check_includes_figures qwell::tables_check fail qwell/figures/figure_support.hpp)
+qwell_layer_probe(tables_includes_atlas qwell::tables_check fail qwell/atlas/atlas_grid.hpp)
+qwell_layer_probe(figures_includes_atlas qwell::figures fail qwell/atlas/atlas_grid.hpp)
+qwell_layer_probe(atlas_includes_figures qwell::atlas fail qwell/figures/figure_support.hpp)
+# Downward: the same mechanism lets a layer see its own and every lower layer's headers.
+qwell_layer_probe(model_includes_lower qwell::model compile
+  qwell/precision/exact_decimal.hpp qwell/elliptic/agm.hpp qwell/model/free_orbit.hpp)
+qwell_layer_probe(atlas_includes_lower qwell::atlas compile
+  qwell/io/output_file.hpp qwell/precision/exact_decimal.hpp qwell/elliptic/agm.hpp qwell/model/constants.hpp
+  qwell/dynamics/escape_run.hpp qwell/tables/csv.hpp qwell/check/check_rows.hpp qwell/atlas/atlas_grid.hpp)
+# A quoted include relative to the including file ("../dynamics/x.hpp") would find the header
+# beside it and bypass the include roots: every include in src/qwell is "qwell/<folder>/<file>".
+add_test(NAME layer_includes_are_rooted
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/layer_includes.cmake)

@@ -1,7 +1,7 @@
 // The Fourier coefficients of the free orbit by the three routes of (A.5).
 #include <gtest/gtest.h>
 
-#include "qwell/dynamics/free_orbit.hpp"
+#include "qwell/model/free_orbit.hpp"
 #include "qwell/elliptic/complete_k.hpp"
 #include "qwell/elliptic/nome.hpp"
 #include "qwell/elliptic/nome_series.hpp"

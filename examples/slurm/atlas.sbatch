@@ -1,6 +1,6 @@
 #!/bin/bash
 # The escape atlas on a Slurm cluster: R ranks (one per node here) x C threads.
-# Build once with MPI:  cmake -S . -B build-mpi -DQWELL_MPI=ON && cmake --build build-mpi --target qwell_cli
+# Build once with MPI:  cmake -S . -B build -DQWELL_MPI=ON && cmake --build build --target qwell_mpi
 # Submit:               sbatch examples/slurm/atlas.sbatch
 # Resubmit the same script after a timeout, a node failure or a lost rank: --resume
 # continues from the chunks already committed in $OUT (each chunk is written
@@ -13,7 +13,7 @@
 #SBATCH --output=qwell-atlas-%j.log
 set -euo pipefail
 
-QWELL=${QWELL:-$PWD/build-mpi/qwell}
+QWELL=${QWELL:-$PWD/build/mpi/qwell}
 OUT=${OUT:-$PWD/atlas-out}
 GRID=(--Omega 0.8:1.6:201 --f 0.05:0.40:176 --T 100,300,1000,2000)
 

@@ -2,7 +2,7 @@
 #include <ginac/ginac.h>
 
 #include "check_support.hpp"
-#include "qwell/dynamics/free_orbit.hpp"
+#include "qwell/model/free_orbit.hpp"
 #include "qwell/elliptic/nome_series.hpp"
 #include "qwell/model/action_angle.hpp"
 #include "qwell/model/constants.hpp"

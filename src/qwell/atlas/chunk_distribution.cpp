@@ -1,3 +1,7 @@
+// The threaded backend (target qwell_atlas). The entry points distribute_chunks,
+// is_manager_process and distribution_backend are in chunk_distribution_threads.cpp
+// (qwell_atlas_threads, in qwell::qwell) or chunk_distribution_mpi.cpp (qwell_atlas_mpi):
+// an executable links one of the two.
 #include "qwell/atlas/chunk_distribution.hpp"
 
 #include <omp.h>
@@ -5,24 +9,7 @@
 #include <exception>
 #include <mutex>
 
-#ifdef QWELL_WITH_MPI
-#include "qwell/atlas/mpi_manager_worker.hpp"
-#include "qwell/atlas/mpi_session.hpp"
-#endif
-
 namespace qwell::atlas {
-
-#ifdef QWELL_WITH_MPI
-namespace {
-// MPI only under a launcher with more than one rank: otherwise MPI is never initialised.
-bool mpi_job() { return mpi::launched_with_ranks() && mpi::job().size > 1; }
-}  // namespace
-bool is_manager_process() { return !mpi_job() || mpi::job().rank == 0; }
-std::string distribution_backend() { return mpi_job() ? "mpi" : "threads"; }
-#else
-bool is_manager_process() { return true; }
-std::string distribution_backend() { return "threads"; }
-#endif
 
 // The threaded backend: OpenMP's dynamic schedule is the work queue.
 DistributionReport distribute_chunks_threaded(const std::vector<std::size_t>& pending, const ChunkCompute& compute,
@@ -54,14 +41,6 @@ DistributionReport distribute_chunks_threaded(const std::vector<std::size_t>& pe
   }
   if (failure) std::rethrow_exception(failure);
   return report;
-}
-
-DistributionReport distribute_chunks(const std::vector<std::size_t>& pending, const ChunkCompute& compute,
-                                     const ChunkCommit& commit, const DistributionOptions& options) {
-#ifdef QWELL_WITH_MPI
-  if (mpi_job()) return distribute_chunks_mpi(pending, compute, commit, options);
-#endif
-  return distribute_chunks_threaded(pending, compute, commit, options);
 }
 
 }  // namespace qwell::atlas

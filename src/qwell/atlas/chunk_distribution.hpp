@@ -7,10 +7,12 @@
 // process only, one call at a time, once per pending chunk, in completion order.
 // So what the caller writes does not depend on the number of threads or ranks.
 //
-// Backends: threads (OpenMP) always; MPI ranks when the binary is built with
-// -DQWELL_MPI=ON and started under mpirun with more than one rank (manager-worker,
-// mpi_manager_worker.hpp). Without mpirun (or with one rank) a QWELL_MPI=ON binary
-// uses the threads and never initialises MPI.
+// Backends: threads (OpenMP) always; MPI ranks when the binary links the MPI
+// backend (target qwell_atlas_mpi, -DQWELL_MPI=ON: build/mpi/qwell) and is started
+// under mpirun with more than one rank (manager-worker, mpi_manager_worker.hpp).
+// Without mpirun (or with one rank) such a binary uses the threads and never
+// initialises MPI. The entry points below are defined by the backend target an
+// executable links: qwell_atlas_threads (part of qwell::qwell) or qwell_atlas_mpi.
 #pragma once
 
 #include <cstddef>

@@ -6,12 +6,12 @@
 #include <map>
 #include <stdexcept>
 
-#include "qwell/dynamics/free_orbit.hpp"
 #include "qwell/elliptic/agm.hpp"
 #include "qwell/elliptic/complete_k.hpp"
 #include "qwell/elliptic/nome.hpp"
 #include "qwell/elliptic/nome_series.hpp"
 #include "qwell/model/action_angle.hpp"
+#include "qwell/model/free_orbit.hpp"
 #include "qwell/model/mechanisms.hpp"
 #include "qwell/model/special_points.hpp"
 #include "qwell/precision/decimal_output.hpp"

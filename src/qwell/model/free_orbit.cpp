@@ -1,4 +1,4 @@
-#include "qwell/dynamics/free_orbit.hpp"
+#include "qwell/model/free_orbit.hpp"
 
 #include <boost/math/constants/constants.hpp>
 #include <boost/math/tools/roots.hpp>

@@ -1,0 +1,27 @@
+# Every include of a qwell header in src/qwell is rooted, "qwell/<folder>/<file>" (or
+# <qwell/...>): found only through the include roots of the layers a target links. A
+# relative one ("../dynamics/x.hpp", or a bare "x.hpp") is resolved beside the including
+# file first and would bypass them.   cmake -DSOURCE_DIR=<repository> -P layer_includes.cmake
+file(GLOB_RECURSE files ${SOURCE_DIR}/src/qwell/*.hpp ${SOURCE_DIR}/src/qwell/*.cpp)
+list(LENGTH files count)
+if(count LESS 50)
+  message(FATAL_ERROR "only ${count} files under ${SOURCE_DIR}/src/qwell")
+endif()
+set(bad "")
+set(includes 0)
+foreach(file IN LISTS files)
+  file(STRINGS ${file} lines REGEX "^[ \t]*#[ \t]*include[ \t]*\"")
+  foreach(line IN LISTS lines)
+    math(EXPR includes "${includes} + 1")
+    string(REGEX REPLACE "^[ \t]*#[ \t]*include[ \t]*\"([^\"]*)\".*" "\\1" name "${line}")
+    get_filename_component(folder "${name}" DIRECTORY)
+    if(NOT name MATCHES "^qwell/[a-z_]+/[A-Za-z0-9_]+\\.hpp$" OR NOT IS_DIRECTORY ${SOURCE_DIR}/src/${folder})
+      file(RELATIVE_PATH where ${SOURCE_DIR} ${file})
+      string(APPEND bad "  ${where}: \"${name}\"\n")
+    endif()
+  endforeach()
+endforeach()
+if(bad)
+  message(FATAL_ERROR "includes that are not \"qwell/<folder>/<file>.hpp\":\n${bad}")
+endif()
+message(STATUS "${includes} quoted includes in ${count} files, all rooted")
