@@ -5,7 +5,11 @@
 execute_process(COMMAND ${CMAKE_COMMAND} --build ${BUILD_DIR} --target ${TARGET}
   RESULT_VARIABLE status OUTPUT_VARIABLE output ERROR_VARIABLE output)
 if(EXPECT STREQUAL "fail")
+  # GCC: "<header>: No such file or directory"; Clang: "'<header>' file not found".
   string(FIND "${output}" "${HEADER}: No such file or directory" missing)
+  if(missing EQUAL -1)
+    string(FIND "${output}" "'${HEADER}' file not found" missing)
+  endif()
   if(status EQUAL 0)
     message(FATAL_ERROR "${TARGET} compiled: ${HEADER} is reachable from a lower layer\n${output}")
   elseif(missing EQUAL -1)
