@@ -1,5 +1,5 @@
-// The escape report's two serializers (io/escape_report_text.hpp for text and
-// CSV, io/escape_report_json.hpp) write one report alike: the JSON's fields
+// The escape report's two serializers (tables/escape_report_text.hpp for text and
+// CSV, tables/escape_report_json.hpp) write one report alike: the JSON's fields
 // are the CSV header's, in its order (the notes beside the fields they
 // qualify), and every JSON value is the CSV cell in JSON form (null for an
 // empty cell, booleans, counts, an enclosure "[a, b]" as the array of its two
@@ -12,8 +12,8 @@
 #include <string>
 #include <vector>
 
-#include "qwell/io/escape_report_json.hpp"
-#include "qwell/io/escape_report_text.hpp"
+#include "qwell/tables/escape_report_json.hpp"
+#include "qwell/tables/escape_report_text.hpp"
 
 namespace {
 

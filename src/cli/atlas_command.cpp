@@ -17,7 +17,7 @@
 #include "qwell/atlas/atlas_manifest.hpp"
 #include "qwell/atlas/chunk_distribution.hpp"
 #include "qwell/atlas/chunk_store.hpp"
-#include "qwell/io/escape_report_text.hpp"
+#include "qwell/tables/escape_report_text.hpp"
 #include "qwell/precision/working_precision.hpp"
 
 namespace qwell::cli {

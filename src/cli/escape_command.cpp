@@ -6,8 +6,8 @@
 #include <optional>
 
 #include "common.hpp"
-#include "qwell/io/escape_report_json.hpp"
-#include "qwell/io/escape_report_text.hpp"
+#include "qwell/tables/escape_report_json.hpp"
+#include "qwell/tables/escape_report_text.hpp"
 #include "qwell/precision/interval_ops.hpp"
 #include "qwell/precision/working_precision.hpp"
 

@@ -1,7 +1,7 @@
 // `qwell escape`: does the particle starting from rest leave the well before
 // T (Eq. (2), criterion Eq. (3))? The reference verdict by default, with the
 // analysis of Secs. 4-5 beside it (the library's escape report,
-// dynamics/escape_report.hpp, written by io/escape_report_{text,json}.hpp).
+// dynamics/escape_report.hpp, written by tables/escape_report_{text,json}.hpp).
 // Also the options every dynamics command shares and their limits.
 #pragma once
 

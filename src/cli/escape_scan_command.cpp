@@ -15,7 +15,7 @@
 #include <sstream>
 
 #include "common.hpp"
-#include "qwell/io/escape_report_text.hpp"
+#include "qwell/tables/escape_report_text.hpp"
 #include "qwell/parallel/parallel_map.hpp"
 #include "qwell/tables/csv.hpp"
 

@@ -8,7 +8,7 @@
 
 #include "common.hpp"
 #include "escape_scan_command.hpp"
-#include "qwell/io/escape_report_text.hpp"
+#include "qwell/tables/escape_report_text.hpp"
 #include "qwell/parallel/parallel_map.hpp"
 #include "qwell/tables/csv.hpp"
 

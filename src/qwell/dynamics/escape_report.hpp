@@ -3,7 +3,7 @@
 // (escape_analysis.hpp), the run of the chosen integrator (reference mode,
 // taylor-double or a Boost.Odeint peer: converged, unresolved or an estimate)
 // and, when asked, the certified verdict (certified_escape.hpp) in decimal
-// form. Typed: the serializers (io/escape_report_text.hpp, io/escape_report_json.hpp)
+// form. Typed: the serializers (tables/escape_report_text.hpp, tables/escape_report_json.hpp)
 // write it; nothing here is text to be parsed back.
 #pragma once
 

@@ -1,8 +1,8 @@
-#include "qwell/io/escape_report_json.hpp"
+#include "qwell/tables/escape_report_json.hpp"
 
 #include <nlohmann/json.hpp>
 
-#include "qwell/io/escape_report_text.hpp"
+#include "qwell/tables/escape_report_text.hpp"
 #include "qwell/tables/csv.hpp"
 
 namespace qwell {

@@ -1,4 +1,4 @@
-#include "qwell/io/escape_report_text.hpp"
+#include "qwell/tables/escape_report_text.hpp"
 
 #include <cstdio>
 #include <cstdlib>
