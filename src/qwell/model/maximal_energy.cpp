@@ -1,7 +1,11 @@
 #include "qwell/model/maximal_energy.hpp"
 
+#include <array>
+#include <optional>
+#include <utility>
 #include <stdexcept>
 
+#include "qwell/model/maximal_energy_equation.hpp"
 #include "qwell/model/mechanisms.hpp"
 #include "qwell/precision/certified_root.hpp"
 #include "qwell/precision/certify.hpp"
@@ -11,31 +15,26 @@ namespace qwell {
 
 Interval branch_root(const Interval& Omega, const Interval& f, Mechanism branch, const WellParameters& w) {
   const bool pi_branch = branch == Mechanism::maximum_pi;
-  const double sign = pi_branch ? 1.0 : -1.0;
   const Interval s_c = 2 * w.beta * Omega / 3;
-  // beta and alpha rounded to the search's current bits, rounded once per
-  // level rather than on every evaluation (the same values).
+  // Eq. (28) with beta and alpha rounded to the search's bits, made once per
+  // level rather than on every evaluation (the same values). Two levels kept:
+  // the search may take the slope at fewer bits than the residual.
   struct Rounded {
     long bits = -1;
-    Interval beta, alpha;
-  } rounded;
-  auto at_bits = [&](long bits) -> const Rounded& {
-    if (rounded.bits != bits) {
-      rounded.beta = at_precision(w.beta, bits);
-      rounded.alpha = at_precision(w.alpha, bits);
-      rounded.bits = bits;
-    }
-    return rounded;
+    std::optional<MaximalEnergyEquation<Interval>> equation;
   };
-  // Eq. (28) in s: s^3 - beta Omega s^2 + sign (alpha/2) f.
-  auto g = [&](const Interval& s, long bits) -> Interval {
-    const Rounded& r = at_bits(bits);
-    return s * s * (s - r.beta * Omega) + sign * r.alpha * f / 2;
+  std::array<Rounded, 2> rounded;
+  auto at_bits = [&](long bits) -> const MaximalEnergyEquation<Interval>& {
+    for (const Rounded& r : rounded)
+      if (r.bits == bits) return *r.equation;
+    std::swap(rounded[0], rounded[1]);
+    rounded[0].equation = maximal_energy_equation(Omega, f, pi_branch ? 1 : -1, at_precision(w.beta, bits),
+                                                  at_precision(w.alpha, bits));
+    rounded[0].bits = bits;
+    return *rounded[0].equation;
   };
-  auto dg = [&](const Interval& s, long bits) -> Interval {
-    const Rounded& r = at_bits(bits);
-    return s * (3 * s - 2 * r.beta * Omega);
-  };
+  auto g = [&](const Interval& s, long bits) -> Interval { return at_bits(bits).value(s); };
+  auto dg = [&](const Interval& s, long bits) -> Interval { return at_bits(bits).slope(s); };
   if (pi_branch) {
     // g(0) = (alpha/2) f > 0 and g(s_c) < 0 below f_s; g' < 0 on (0, s_c).
     Interval s = certified_root(g, dg, hull(Interval(0), s_c), "the MMpi root of Eq. (28)");
