@@ -35,6 +35,7 @@ add_library(qwell
   src/qwell/io/output_file.cpp
   src/qwell/precision/working_precision.cpp
   src/qwell/precision/interval_ops.cpp
+  src/qwell/precision/interval_matrix2.cpp
   src/qwell/precision/exact_decimal.cpp
   src/qwell/precision/decimal_output.cpp
   src/qwell/precision/certify.cpp
@@ -69,6 +70,7 @@ add_library(qwell
   src/qwell/dynamics/lohner_enclosure.cpp
   src/qwell/dynamics/certified_escape.cpp
   src/qwell/dynamics/validated_step.cpp
+  src/qwell/dynamics/trajectory_maxima.cpp
   src/qwell/dynamics/averaged_energy.cpp
   src/qwell/atlas/chunk_distribution.cpp
   src/qwell/atlas/atlas_grid.cpp

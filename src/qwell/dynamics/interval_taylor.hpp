@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "qwell/dynamics/taylor_series.hpp"
+#include "qwell/precision/interval_matrix2.hpp"
 #include "qwell/precision/types.hpp"
 
 namespace qwell {
@@ -28,8 +29,6 @@ namespace qwell {
 // f g(Omega t + phi), with enclosures of the exact inputs.
 using IntervalForcing = Forcing<Interval>;
 
-using IntervalVector2 = std::array<Interval, 2>;  // (q, p)
-using IntervalMatrix2 = std::array<Interval, 4>;  // row-major (dq/dq0, dq/dp0, dp/dq0, dp/dp0)
 
 // The reference integrator's recurrences (taylor_series.hpp) in interval
 // arithmetic; the first variation's columns start at the identity.

@@ -13,20 +13,31 @@
 // with A'^-1 enclosed (2x2 adjugate over an enclosed determinant).
 #pragma once
 
-#include "qwell/dynamics/interval_taylor.hpp"
+#include "qwell/precision/interval_matrix2.hpp"
 
 namespace qwell {
+
+// What the set needs of one step of the flow (the step map's output,
+// validated_step.hpp).
+struct StepImage {
+  Interval h;                       // the step (a point)
+  IntervalVector2 image_of_center;  // T(c) + R
+  IntervalMatrix2 jacobian;         // J over the hull
+};
 
 struct LohnerSet {
   IntervalVector2 center;  // points
   IntervalMatrix2 A;       // points, row-major
   IntervalVector2 r;       // contains 0
+  Interval time = 0;       // the time the set is at
 
-  static LohnerSet point(const Interval& q, const Interval& p);  // a point start (r = the rounding of q, p)
+  static LohnerSet point(const Interval& q, const Interval& p);  // a point start at t = 0 (r = the rounding of q, p)
   IntervalVector2 box() const;                                     // the interval hull c + A r
+  // The set after the step: T(c) + R + J A r in Lohner's form, at time + h.
+  void move(const StepImage& step);
 };
 
-// image_of_center: T(c) + R; jacobian: J over the hull.
+// image_of_center: T(c) + R; jacobian: J over the hull (the time is not moved).
 LohnerSet lohner_step(const LohnerSet& set, const IntervalVector2& image_of_center, const IntervalMatrix2& jacobian);
 
 // The largest width of the hull's components.

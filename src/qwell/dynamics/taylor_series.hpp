@@ -37,11 +37,66 @@ inline void add_product(Interval& acc, const Interval& a, const Interval& b, Int
   mpfi_add(acc.backend().data(), acc.backend().data(), scratch.backend().data());
 }
 
+// The right-hand side of Eq. (2) as a policy of the recurrences below:
+// the k-th Taylor coefficient of p' = -4 q^3 + f g(Omega t + phi) from
+// q_0..q_k, and of the first variation's (dp'/dq) u = -12 q^2 u. Its
+// workspace (the coefficients of q^2, which the variation reuses) becomes
+// part of the series that uses it.
 template <class S>
-struct TaylorSeries {
+struct QuarticWellRightHandSide {
+  using Parameters = Forcing<S>;
+  std::vector<S> square;  // coefficients of q^2
+
+  void resize_right_hand_side(std::size_t size) { square.assign(size, S(0)); }
+
+  // Once per expansion about the phase theta0 = Omega t0 + phi.
+  void start(const Forcing<S>& forcing, const S& theta0) {
+    using std::cos;
+    using std::sin;
+    const S c0 = cos(theta0), s0 = sin(theta0);
+    // g^(k)(theta0) cycles with period 4: cos -> (c, -s, -c, s), sin -> (s, c, -s, -c).
+    cycle_ = forcing.phase == ForcingPhase::cosine ? std::array<S, 4>{c0, -s0, -c0, s0}
+                                                   : std::array<S, 4>{s0, c0, -s0, -c0};
+    amplitude_ = forcing.f;  // f Omega^k / k!
+    scratch_ = 0;
+    cube_ = 0;
+    acc_ = 0;
+  }
+
+  // (k+1) p_(k+1): the k-th coefficient of -4 q^3 + f g(Omega t + phi).
+  S acceleration(const Forcing<S>& forcing, int k, const std::vector<S>& q) {
+    // square[k] = sum_{i=0}^{k} q_i q_(k-i), using the symmetry of the sum.
+    acc_ = 0;
+    for (int i = 0; 2 * i < k; ++i) add_product(acc_, q[i], q[k - i], scratch_);
+    acc_ *= 2;
+    if (k % 2 == 0) add_product(acc_, q[k / 2], q[k / 2], scratch_);
+    square[k] = acc_;
+    cube_ = 0;
+    for (int i = 0; i <= k; ++i) add_product(cube_, square[i], q[k - i], scratch_);
+    const S forcing_k = amplitude_ * cycle_[static_cast<std::size_t>(k % 4)];
+    amplitude_ = amplitude_ * forcing.Omega / (k + 1);
+    return forcing_k - 4 * cube_;
+  }
+
+  // (k+1) v_(k+1): the k-th coefficient of -12 q^2 u (after acceleration(k)).
+  S variation(int k, const std::vector<S>& u) {
+    acc_ = 0;
+    for (int i = 0; i <= k; ++i) add_product(acc_, square[i], u[k - i], scratch_);
+    return -12 * acc_;
+  }
+
+ private:
+  std::array<S, 4> cycle_{};
+  S amplitude_{}, scratch_{}, cube_{}, acc_{};
+};
+
+// The recurrences of a second-order system q' = p, p' = F(t, q) and of its
+// first variation (u, v)' = (v, dF/dq u), the right-hand side F a policy
+// (RightHandSide::acceleration and ::variation give the k-th coefficients).
+template <class S, class RightHandSide = QuarticWellRightHandSide<S>>
+struct TaylorSeries : RightHandSide {
   int order = 0;
   std::vector<S> q, p;                  // q(t0 + s) = sum q[k] s^k
-  std::vector<S> square;                // coefficients of q^2
   std::array<std::vector<S>, 2> u, v;   // the two columns of the first variation
   bool variational = false;
 
@@ -51,7 +106,7 @@ struct TaylorSeries {
     const auto size = static_cast<std::size_t>(n + 1);
     q.assign(size, S(0));
     p.assign(size, S(0));
-    square.assign(size, S(0));
+    this->resize_right_hand_side(size);
     for (int c = 0; c < 2; ++c) {
       u[c].assign(with_variation ? size : 0, S(0));
       v[c].assign(with_variation ? size : 0, S(0));
@@ -61,43 +116,26 @@ struct TaylorSeries {
   // Coefficients about the point where the forcing's phase is theta0 =
   // Omega t0 + phi and the state is (q0, p0); `variation` holds the 2x2
   // first variation there, by columns (u0, v0, u1, v1).
-  void compute(const Forcing<S>& forcing, const S& theta0, const S& q0, const S& p0,
+  void compute(const typename RightHandSide::Parameters& parameters, const S& theta0, const S& q0, const S& p0,
                const std::array<S, 4>* variation = nullptr) {
-    using std::cos;
-    using std::sin;
     q[0] = q0;
     p[0] = p0;
-    const S c0 = cos(theta0), s0 = sin(theta0);
-    // g^(k)(theta0) cycles with period 4: cos -> (c, -s, -c, s), sin -> (s, c, -s, -c).
-    const std::array<S, 4> cycle = forcing.phase == ForcingPhase::cosine ? std::array<S, 4>{c0, -s0, -c0, s0}
-                                                                         : std::array<S, 4>{s0, c0, -s0, -c0};
-    S amplitude = forcing.f;  // f Omega^k / k!
+    this->start(parameters, theta0);
     if (variational && variation) {
       u[0][0] = (*variation)[0];
       v[0][0] = (*variation)[1];
       u[1][0] = (*variation)[2];
       v[1][0] = (*variation)[3];
     }
-    S scratch(0), cube(0), acc(0);
     for (int k = 0; k < order; ++k) {
-      // square[k] = sum_{i=0}^{k} q_i q_(k-i), using the symmetry of the sum.
-      acc = 0;
-      for (int i = 0; 2 * i < k; ++i) add_product(acc, q[i], q[k - i], scratch);
-      acc *= 2;
-      if (k % 2 == 0) add_product(acc, q[k / 2], q[k / 2], scratch);
-      square[k] = acc;
-      cube = 0;
-      for (int i = 0; i <= k; ++i) add_product(cube, square[i], q[k - i], scratch);
-      const S forcing_k = amplitude * cycle[static_cast<std::size_t>(k % 4)];
+      const S acceleration = this->acceleration(parameters, k, q);
       q[k + 1] = p[k] / (k + 1);
-      p[k + 1] = (forcing_k - 4 * cube) / (k + 1);
-      amplitude = amplitude * forcing.Omega / (k + 1);
+      p[k + 1] = acceleration / (k + 1);
       if (variational) {
         for (int c = 0; c < 2; ++c) {
-          acc = 0;
-          for (int i = 0; i <= k; ++i) add_product(acc, square[i], u[c][k - i], scratch);
+          const S variation_k = this->variation(k, u[c]);
           u[c][k + 1] = v[c][k] / (k + 1);
-          v[c][k + 1] = -12 * acc / (k + 1);
+          v[c][k + 1] = variation_k / (k + 1);
         }
       }
     }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 #include "qwell/precision/interval_ends.hpp"
 #include "qwell/precision/interval_ops.hpp"
@@ -50,19 +51,18 @@ Interval StepEnclosure::energy_range(const Interval& S) const {
   return boost::multiprecision::intersect(energy_at(S), energy_at(m) + energy_slope(S) * (S - m));
 }
 
-ValidatedFlow::ValidatedFlow(const IntervalForcing& forcing, const LohnerSet& start, int order,
-                             const FlowSettings& settings)
-    : forcing_(forcing), set_(start), t_(0), order_(order), safety_(std::exp(-2.0 - 0.7 / (order - 1))),
-      settings_(settings) {
+TaylorStepMap::TaylorStepMap(const IntervalForcing& forcing, int order, const FlowSettings& settings)
+    : forcing_(forcing), order_(order), safety_(std::exp(-2.0 - 0.7 / (order - 1))), settings_(settings) {
   at_box_.resize(order_, true);
   at_center_.resize(order_, false);
 }
 
-const StepEnclosure* ValidatedFlow::enclose(const Interval* end) {
+const StepEnclosure* TaylorStepMap::step(const LohnerSet& set, const Interval* end) {
   const int n = order_;
+  const Interval& t = set.time;
   step_.reset();
-  const IntervalVector2 box = set_.box();
-  at_box_.compute(forcing_, t_, box[0], box[1]);
+  const IntervalVector2 box = set.box();
+  at_box_.compute(forcing_, t, box[0], box[1]);
 
   // Step heuristic as in taylor_integrator.cpp (Jorba-Zou): only a trial value,
   // the a priori enclosure decides.
@@ -79,12 +79,12 @@ const StepEnclosure* ValidatedFlow::enclose(const Interval* end) {
     return nullptr;
   }
   bool last = false;
-  if (end && upper_end(t_) + h_trial >= lower_end(*end)) {
+  if (end && upper_end(t) + h_trial >= lower_end(*end)) {
     // Reach the end from every time in t: h >= sup end - inf t (exactly end when both are exact).
-    mpfr_sub(h_trial.backend().data(), upper_end(*end).backend().data(), lower_end(t_).backend().data(), MPFR_RNDU);
+    mpfr_sub(h_trial.backend().data(), upper_end(*end).backend().data(), lower_end(t).backend().data(), MPFR_RNDU);
     last = true;
   }
-  const auto apriori = a_priori_enclosure(forcing_, t_, at_box_, h_trial, settings_.mutation);
+  const auto apriori = a_priori_enclosure(forcing_, t, at_box_, h_trial, settings_.mutation);
   if (!apriori) {
     reason_ = "no a priori enclosure (the high-order enclosure test failed down to tiny steps)";
     return nullptr;
@@ -93,28 +93,23 @@ const StepEnclosure* ValidatedFlow::enclose(const Interval* end) {
   step.at_box = &at_box_;
   step.apriori = *apriori;
   step.forcing = &forcing_;
-  step.t = t_;
+  step.t = t;
   step.h = midpoint(apriori->h);  // a point
   step.last = last && !(step.h < h_trial);
+  // The image of the set's center, T(c) + R, and the Jacobian of the Taylor
+  // polynomial over the hull (the first variation's series about the box).
+  at_center_.compute(forcing_, t, set.center[0], set.center[1]);
+  const Interval hn = power(apriori->h, n);
+  step.image.h = apriori->h;
+  step.image.image_of_center = {
+      evaluate_interval_polynomial(at_center_.q, n - 1, apriori->h) + apriori->remainder_coefficient[0] * hn,
+      evaluate_interval_polynomial(at_center_.p, n - 1, apriori->h) + apriori->remainder_coefficient[1] * hn};
+  step.image.jacobian = {evaluate_interval_polynomial(at_box_.u[0], n - 1, apriori->h),
+                         evaluate_interval_polynomial(at_box_.u[1], n - 1, apriori->h),
+                         evaluate_interval_polynomial(at_box_.v[0], n - 1, apriori->h),
+                         evaluate_interval_polynomial(at_box_.v[1], n - 1, apriori->h)};
   step_ = std::move(step);
   return &*step_;
-}
-
-void ValidatedFlow::move() {
-  const int n = order_;
-  const AprioriEnclosure& apriori = step_->apriori;
-  at_center_.compute(forcing_, t_, set_.center[0], set_.center[1]);
-  const Interval hn = power(apriori.h, n);
-  const IntervalVector2 image{
-      evaluate_interval_polynomial(at_center_.q, n - 1, apriori.h) + apriori.remainder_coefficient[0] * hn,
-      evaluate_interval_polynomial(at_center_.p, n - 1, apriori.h) + apriori.remainder_coefficient[1] * hn};
-  const IntervalMatrix2 jacobian{evaluate_interval_polynomial(at_box_.u[0], n - 1, apriori.h),
-                                 evaluate_interval_polynomial(at_box_.u[1], n - 1, apriori.h),
-                                 evaluate_interval_polynomial(at_box_.v[0], n - 1, apriori.h),
-                                 evaluate_interval_polynomial(at_box_.v[1], n - 1, apriori.h)};
-  set_ = lohner_step(set_, image, jacobian);
-  t_ += apriori.h;
-  step_.reset();
 }
 
 namespace {
@@ -163,7 +158,8 @@ struct EscapeScan {
       const Interval N = m - (poly.q(m) - target) / slope;
       if (strictly_inside(N, X)) unique = true;  // N in the interior of X
       const Interval next = boost::multiprecision::intersect(N, X);
-      if (is_empty(next)) break;  // cannot happen for a true crossing; keep X
+      // Every solution's crossing in X lies in N too (q monotone on X, a crossing in X proved).
+      if (is_empty(next)) throw std::logic_error("scan_for_escape: empty Newton intersection at a proved crossing");
       const bool shrinking = (upper_end(next) - lower_end(next)) < (upper_end(X) - lower_end(X)) * 0.75;
       X = next;
       if (!shrinking) break;

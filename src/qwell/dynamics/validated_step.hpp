@@ -1,9 +1,9 @@
 // The validated integrator of Eq. (2) split as CAPD splits it: the step map
-// (one step's Taylor enclosure with its a priori bound and remainder, and
-// the Jacobian of the flow over the set), the set that moves (LohnerSet,
-// lohner_enclosure.hpp), and whoever watches the trajectory (the escape
-// search below, the maxima in certified_escape.cpp, the samples of
-// trajectory_check.hpp), each looking at every step.
+// (TaylorStepMap::step: one step's Taylor enclosure with its a priori bound
+// and remainder, and the Jacobian of the flow over the set), the set that
+// moves (LohnerSet::move, lohner_enclosure.hpp), and whoever watches the
+// trajectory (the escape search below, the maxima of trajectory_maxima.hpp,
+// the samples of trajectory_check.hpp), each looking at every step.
 //
 // Guarantee of a step: for every s in S, a sub-interval of [0, h], every
 // solution from the set satisfies q(t + s) in q(S) and p(t + s) in p(S),
@@ -19,14 +19,16 @@
 
 namespace qwell {
 
-// One step's enclosure of the solutions from the set at t over [t, t + h].
+// One step's enclosure of the solutions from the set at t over [t, t + h]:
+// {h, the a priori enclosure W, the remainder, the Jacobian}.
 struct StepEnclosure {
   const IntervalSeries* at_box = nullptr;  // coefficients about (t, hull of the set)
-  AprioriEnclosure apriori;
+  AprioriEnclosure apriori;                // h, W and the remainder's coefficient
   const IntervalForcing* forcing = nullptr;
   Interval t;   // the step's start (a point)
   Real h;       // the step (a point)
   bool last = false;  // the step reaches the end time asked for
+  StepImage image;    // what LohnerSet::move needs: T(c) + R and J over the hull
 
   // q(t + s), p(t + s) for every s in the interval s (inside [0, h]).
   Interval q(const Interval& s) const;
@@ -47,35 +49,52 @@ struct FlowSettings {
   ProofMutation mutation;  // tests only
 };
 
-// The moving set and the step map. Not copyable (steps point into it).
-class ValidatedFlow {
+// The step map: one validated Taylor step of Eq. (2) from a set. Not
+// copyable (a step points into it); a step is valid until the next.
+class TaylorStepMap {
  public:
-  ValidatedFlow(const IntervalForcing& forcing, const LohnerSet& start, int order, const FlowSettings& settings);
-  ValidatedFlow(const ValidatedFlow&) = delete;
-  ValidatedFlow& operator=(const ValidatedFlow&) = delete;
+  TaylorStepMap(const IntervalForcing& forcing, int order, const FlowSettings& settings);
+  TaylorStepMap(const TaylorStepMap&) = delete;
+  TaylorStepMap& operator=(const TaylorStepMap&) = delete;
 
-  // Encloses the next step from the current set; with `end`, the step stops
-  // at it (a step that reaches it is `last` and ends at end from every time
-  // in t). Nothing, with `reason` set, when no step can be validated.
-  const StepEnclosure* enclose(const Interval* end);
-  // Moves the set over the step last enclosed: T(c) + R and the Jacobian of
-  // the Taylor polynomial over the hull, into Lohner's form.
-  void move();
-
-  const LohnerSet& set() const { return set_; }
-  const Interval& time() const { return t_; }
+  // Encloses the next step from `set` (at set.time); with `end`, the step
+  // stops at it (a step that reaches it is `last` and ends at end from every
+  // time in t). Nothing, with `reason` set, when no step can be validated.
+  const StepEnclosure* step(const LohnerSet& set, const Interval* end);
   const std::string& reason() const { return reason_; }
 
  private:
   IntervalForcing forcing_;
-  LohnerSet set_;
-  Interval t_;
   int order_;
   double safety_;
   FlowSettings settings_;
   IntervalSeries at_box_, at_center_;
   std::optional<StepEnclosure> step_;
   std::string reason_;
+};
+
+// The step map and the set it moves, together (for observers that step
+// along a trajectory, trajectory_check.hpp).
+class ValidatedFlow {
+ public:
+  ValidatedFlow(const IntervalForcing& forcing, const LohnerSet& start, int order, const FlowSettings& settings)
+      : map_(forcing, order, settings), set_(start) {}
+
+  const StepEnclosure* enclose(const Interval* end) { return step_ = map_.step(set_, end); }
+  // Moves the set over the step last enclosed.
+  void move() {
+    set_.move(step_->image);
+    step_ = nullptr;
+  }
+
+  const LohnerSet& set() const { return set_; }
+  const Interval& time() const { return set_.time; }
+  const std::string& reason() const { return map_.reason(); }
+
+ private:
+  TaylorStepMap map_;
+  LohnerSet set_;
+  const StepEnclosure* step_ = nullptr;
 };
 
 // The escape observer: the first crossing of |q| = edge inside one step.
