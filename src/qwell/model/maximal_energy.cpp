@@ -2,7 +2,6 @@
 
 #include <array>
 #include <optional>
-#include <utility>
 #include <stdexcept>
 
 #include "qwell/model/maximal_energy_equation.hpp"
@@ -17,21 +16,30 @@ Interval branch_root(const Interval& Omega, const Interval& f, Mechanism branch,
   const bool pi_branch = branch == Mechanism::maximum_pi;
   const Interval s_c = 2 * w.beta * Omega / 3;
   // Eq. (28) with beta and alpha rounded to the search's bits, made once per
-  // level rather than on every evaluation (the same values). Two levels kept:
-  // the search may take the slope at fewer bits than the residual.
-  struct Rounded {
+  // level (bits and the precision scope it is evaluated in, to which its
+  // coefficients round) rather than on every evaluation: the same values.
+  // Two levels kept: the search takes the slope at fewer bits than the residual.
+  struct Level {
     long bits = -1;
+    unsigned scope_digits = 0;
+    Interval beta, alpha;
     std::optional<MaximalEnergyEquation<Interval>> equation;
   };
-  std::array<Rounded, 2> rounded;
+  std::array<Level, 2> levels;
+  std::size_t next_level = 0;
   auto at_bits = [&](long bits) -> const MaximalEnergyEquation<Interval>& {
-    for (const Rounded& r : rounded)
-      if (r.bits == bits) return *r.equation;
-    std::swap(rounded[0], rounded[1]);
-    rounded[0].equation = maximal_energy_equation(Omega, f, pi_branch ? 1 : -1, at_precision(w.beta, bits),
-                                                  at_precision(w.alpha, bits));
-    rounded[0].bits = bits;
-    return *rounded[0].equation;
+    const unsigned scope_digits = Interval::thread_default_precision();
+    for (const Level& l : levels)
+      if (l.bits == bits && l.scope_digits == scope_digits) return *l.equation;
+    Level& l = levels[next_level];
+    next_level = 1 - next_level;
+    l.equation.reset();
+    l.beta = at_precision(w.beta, bits);
+    l.alpha = at_precision(w.alpha, bits);
+    l.equation.emplace(maximal_energy_equation(Omega, f, pi_branch ? 1 : -1, l.beta, l.alpha));
+    l.bits = bits;
+    l.scope_digits = scope_digits;
+    return *l.equation;
   };
   auto g = [&](const Interval& s, long bits) -> Interval { return at_bits(bits).value(s); };
   auto dg = [&](const Interval& s, long bits) -> Interval { return at_bits(bits).slope(s); };

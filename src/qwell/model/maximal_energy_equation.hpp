@@ -6,29 +6,28 @@
 // first pass (maximal_energy_first_pass.cpp), and the verification of what
 // Sec. 4.3 says about its roots (verify/derivations/root_statements.cpp).
 // Every operation is the number type's own (outward rounding for intervals),
-// in one fixed order, so an interval value encloses the exact g(s).
+// in one fixed order, so an interval value encloses the exact g(s). Where a
+// type's intermediate precision follows its operands (Boost's Interval), the
+// coefficients are formed where the equation is made, in the caller's scope.
 #pragma once
-
-#include <utility>
 
 namespace qwell {
 
 template <class N>
 struct MaximalEnergyEquation {
-  N beta_Omega;  // beta Omega: g(s) = s^3 + b s^2 + d with b = -beta Omega
-  N constant;    // d = sign (alpha/2) f
+  N beta_Omega;      // g(s) = s^3 + b s^2 + d with b = -beta Omega
+  N two_beta_Omega;  // 2 beta Omega, rounded once (not twice, as 2 * beta_Omega would be)
+  N constant;        // d = sign (alpha/2) f
 
   // g(s) = s^2 (s - beta Omega) + sign (alpha/2) f.
   N value(const N& s) const { return s * s * (s - beta_Omega) + constant; }
   // g'(s) = s (3 s - 2 beta Omega).
-  N slope(const N& s) const { return s * (3 * s - 2 * beta_Omega); }
+  N slope(const N& s) const { return s * (3 * s - two_beta_Omega); }
 };
 
 template <class N>
 MaximalEnergyEquation<N> maximal_energy_equation(const N& Omega, const N& f, int sign, const N& beta, const N& alpha) {
-  N constant = alpha * f / 2;
-  if (sign < 0) constant = -constant;
-  return {beta * Omega, std::move(constant)};
+  return {beta * Omega, 2 * beta * Omega, sign * alpha * f / 2};
 }
 
 }  // namespace qwell

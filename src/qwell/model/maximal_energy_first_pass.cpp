@@ -14,11 +14,9 @@ namespace {
 
 using Equation = MaximalEnergyEquation<SmallInterval>;
 
-// One interval Newton step on x: N = m - g(m) / g'(x). Nothing when g'(x)
-// contains 0.
-std::optional<SmallInterval> newton(const Equation& g, const SmallInterval& x) {
-  const SmallInterval slope = g.slope(x);
-  if (slope.contains_zero()) return std::nullopt;
+// One interval Newton step on x: N = m - g(m) / g'(x), for the slope g'(x)
+// (which must not contain 0).
+SmallInterval newton(const Equation& g, const SmallInterval& x, const SmallInterval& slope) {
   const SmallInterval m = SmallInterval::midpoint_of(x);
   return m - g.value(m) / slope;
 }
@@ -30,14 +28,18 @@ std::optional<MaximalEnergy> maximal_transient_energy_from_seed(const Interval& 
   MaximalEnergy out;
   const mpfr_prec_t p = mpfi_get_prec(w.beta.backend().data());
   if (p > SmallInterval::max_precision) return std::nullopt;  // the full path
-  const SmallInterval Omega(Omega_in, p), f(f_in, p), beta(w.beta, p), alpha(w.alpha, p);
+  // The inputs at p bits (themselves where they have p bits, as every caller's do).
+  const SmallInterval Omega = SmallInterval::operand(Omega_in, p), f = SmallInterval::operand(f_in, p),
+                      beta = SmallInterval::operand(w.beta, p), alpha = SmallInterval::operand(w.alpha, p);
   if (f.lower_sign() < 0 || !(Omega.lower_sign() > 0)) return std::nullopt;
   if (f.upper_is_zero()) {  // f = 0: s = 0, as maximal_transient_energy
     out.xi = Interval(0);
     return out;
   }
-  // Eq. (22): f_s = 8 (beta Omega)^3 / (27 alpha); the branch is the side of f_s.
-  const SmallInterval bO = beta * Omega;
+  // Eq. (28) on the MMpi branch, and Eq. (22): f_s = 8 (beta Omega)^3 / (27 alpha);
+  // the branch is the side of f_s.
+  Equation g = maximal_energy_equation(Omega, f, 1, beta, alpha);
+  const SmallInterval& bO = g.beta_Omega;
   const SmallInterval f_s = 8 * (bO * bO * bO) / (27 * alpha);
   bool pi_branch = false;
   if (certainly_below(f, f_s))
@@ -45,8 +47,9 @@ std::optional<MaximalEnergy> maximal_transient_energy_from_seed(const Interval& 
   else if (!certainly_below(f_s, f))
     return std::nullopt;
   out.mechanism = pi_branch ? Mechanism::maximum_pi : Mechanism::maximum_zero;
-  const Equation g = maximal_energy_equation(Omega, f, pi_branch ? 1 : -1, beta, alpha);
-  const SmallInterval s_c = 2 * g.beta_Omega / 3;  // the saddle
+  // The MM0 branch's sign, -(alpha/2) f: the same bits as sign = -1 (negation is exact).
+  if (!pi_branch) g.constant = -g.constant;
+  const SmallInterval s_c = 2 * bO / 3;  // the saddle
 
   // The seed: MMpi the smallest positive root of the cubic, MM0 the largest.
   const auto roots = boost::math::tools::cubic_roots(1.0, -g.beta_Omega.to_double(), 0.0, g.constant.to_double());
@@ -63,22 +66,24 @@ std::optional<MaximalEnergy> maximal_transient_energy_from_seed(const Interval& 
   if (pi_branch ? !(x.lower_sign() > 0 && certainly_below(x, s_c)) : !certainly_below(s_c, x)) return std::nullopt;
   // The proof: N(Y) strictly inside Y.
   {
-    const auto n = newton(g, x);
-    if (!n || !strictly_inside(*n, x)) return std::nullopt;
-    x = *n;
+    const SmallInterval slope = g.slope(x);
+    if (slope.contains_zero()) return std::nullopt;
+    SmallInterval n = newton(g, x, slope);
+    if (!strictly_inside(n, x)) return std::nullopt;
+    x = n;
   }
   // Narrowing: N(X) ∩ X keeps the one root; stop when a step gains little.
   for (int step = 0; step < 8; ++step) {
     // Within 2^8 units of the last bit: at the working precision already.
-    if (x.within_ulps_of_upper(8)) break;
-    const double before = x.width_upper();
-    const auto n = newton(g, x);
-    if (!n) break;
-    const SmallInterval next = intersect(*n, x);
+    const std::optional<double> before = x.width_above_ulps(8);
+    if (!before) break;
+    const SmallInterval slope = g.slope(x);
+    if (slope.contains_zero()) break;
+    const SmallInterval next = intersect(newton(g, x, slope), x);
     // The one root lies in both (N(X) holds every root in X).
     if (next.is_empty()) throw std::logic_error("maximal_transient_energy_from_seed: empty Newton intersection");
     x = next;
-    if (!(x.width_upper() < 0.5 * before)) break;
+    if (!(x.width_upper() < 0.5 * *before)) break;
   }
   // The well's edge s = 1 (xi clipped to 1 beyond it).
   if (certainly_above(x, 1)) {
