@@ -7,6 +7,7 @@
 #include "qwell/model/constants.hpp"
 #include "qwell/model/envelope.hpp"
 #include "qwell/model/maximal_energy.hpp"
+#include "qwell/model/maximal_energy_equation.hpp"
 #include "qwell/model/mechanisms.hpp"
 #include "qwell/model/well_parameters.hpp"
 #include "qwell/precision/interval_ops.hpp"
@@ -18,13 +19,13 @@ using namespace GiNaC;
 
 namespace {
 
-// Eq. (28) in s = xi^(1/4): p(s) = s^3 - beta Omega s^2 + sign (alpha/2) f,
-// its positive roots counted by certified isolation (no sign rule, no
-// discriminant): every root lies below Cauchy's bound 1 + beta Omega + alpha f/2.
+// Eq. (28) (maximal_energy_equation.hpp), s^3 + b s^2 + d, its positive
+// roots counted by certified isolation (no sign rule, no discriminant): every
+// root lies below Cauchy's bound 1 + |b| + |d| = 1 + beta Omega + alpha f/2.
 long positive_roots(int sign, const Interval& Omega, const Interval& f, const WellParameters& w) {
-  const Interval d = sign * w.alpha * f / 2;
+  const auto g = maximal_energy_equation(Omega, f, sign, w.beta, w.alpha);
   return static_cast<long>(
-      isolate_positive_cubic_roots(-w.beta * Omega, d, 1 + w.beta * Omega + w.alpha * f / 2).size());
+      isolate_positive_cubic_roots(-g.beta_Omega, g.constant, 1 + g.beta_Omega + abs(g.constant)).size());
 }
 
 ClaimResult root_statement(const Claim& c, const CheckContext& context) {
