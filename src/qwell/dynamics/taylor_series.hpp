@@ -127,15 +127,15 @@ struct TaylorSeries : RightHandSide {
       u[1][0] = (*variation)[2];
       v[1][0] = (*variation)[3];
     }
+    // (The policy's coefficients are divided as the temporaries they are:
+    // no copy of a multiprecision number per coefficient.)
     for (int k = 0; k < order; ++k) {
-      const S acceleration = this->acceleration(parameters, k, q);
+      p[k + 1] = this->acceleration(parameters, k, q) / (k + 1);
       q[k + 1] = p[k] / (k + 1);
-      p[k + 1] = acceleration / (k + 1);
       if (variational) {
         for (int c = 0; c < 2; ++c) {
-          const S variation_k = this->variation(k, u[c]);
+          v[c][k + 1] = this->variation(k, u[c]) / (k + 1);
           u[c][k + 1] = v[c][k] / (k + 1);
-          v[c][k + 1] = variation_k / (k + 1);
         }
       }
     }
