@@ -9,8 +9,9 @@
 // maximal_transient_energy encloses; a few Newton steps then narrow it to the
 // working precision. Nothing when anything is undecided at this precision
 // (the side of f_s, the seed's ball, the well's edge): the caller then takes
-// the full certified path. Every operation is an MPFI call on preallocated
-// per-thread numbers, so a row allocates nothing here.
+// the full certified path. Eq. (28) is maximal_energy_equation.hpp's, in
+// SmallInterval (precision/small_interval.hpp), whose numbers keep their
+// limbs in the object: the pass makes no multiprecision allocation of its own.
 #pragma once
 
 #include <optional>
