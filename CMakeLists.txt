@@ -82,6 +82,7 @@ target_link_libraries(qwell_parallel PRIVATE $<LINK_ONLY:OpenMP::OpenMP_CXX>)
 qwell_layer(qwell_precision FOLDERS precision LINKS Boost::headers MPFI::MPFI MPFR::MPFR GMP::GMP SOURCES
   src/qwell/precision/working_precision.cpp
   src/qwell/precision/interval_ops.cpp
+  src/qwell/precision/interval_matrix2.cpp
   src/qwell/precision/exact_decimal.cpp
   src/qwell/precision/decimal_output.cpp
   src/qwell/precision/certify.cpp
@@ -123,6 +124,7 @@ qwell_layer(qwell_dynamics FOLDERS dynamics LINKS qwell::model SOURCES
   src/qwell/dynamics/lohner_enclosure.cpp
   src/qwell/dynamics/certified_escape.cpp
   src/qwell/dynamics/validated_step.cpp
+  src/qwell/dynamics/trajectory_maxima.cpp
   src/qwell/dynamics/averaged_energy.cpp
   src/qwell/dynamics/escape_analysis.cpp
   src/qwell/dynamics/escape_report.cpp

@@ -15,6 +15,7 @@ qwell_test(test_precision test_exact_decimal.cpp test_certify.cpp)
 qwell_test(test_elliptic test_complete_k.cpp test_nome_series.cpp)
 qwell_test(test_constants test_constants.cpp)
 qwell_test(test_model test_model.cpp)
+qwell_test(test_maximal_energy_equation test_maximal_energy_equation.cpp)
 qwell_test(test_roots test_roots.cpp)
 qwell_test(test_threads test_threads.cpp)
 # The commands' parallel map (issue 23): input order, every index once, the lowest failure rethrown.
