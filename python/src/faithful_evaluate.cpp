@@ -118,6 +118,10 @@ void evaluate_slice(const FunctionSpec& spec, const Columns& c, std::size_t begi
         mpfi_set_d(f.backend().data(), point[1]);
         try {
           if (auto m = maximal_transient_energy_from_seed(Omega, f, w)) fast = faithful_double(m->xi);
+        } catch (const std::domain_error&) {
+          // undecided here: the full path reports a domain rule the validator missed
+        } catch (const std::logic_error&) {
+          throw;  // a broken invariant is a bug, reported, never an undecided first pass
         } catch (const std::exception&) {
           // undecided here: the full path decides or reports it
         }

@@ -261,6 +261,10 @@ std::optional<Evaluation> evaluate_once(const FunctionSpec& spec, const std::vec
     return std::nullopt;
   } catch (const RoutesDisagree&) {
     return std::nullopt;  // the full path reports it
+  } catch (const std::domain_error&) {
+    return std::nullopt;  // the full path reports a domain rule the validator missed
+  } catch (const std::logic_error&) {
+    throw;  // a broken invariant is a bug (exit 3), never an undecided first pass
   } catch (const std::exception&) {
     return std::nullopt;  // anything else: the full path meets and reports it
   }
