@@ -46,7 +46,7 @@ int run_response(const ResponseOptions& o) {
   }
   std::vector<EscapeProblem> problems(Omegas.size());
   std::vector<EscapeAnalysis> analysis(Omegas.size());
-  for (std::size_t i = 0; i < Omegas.size(); ++i) {  // serially: the constants cache is not for worker threads
+  for (std::size_t i = 0; i < Omegas.size(); ++i) {  // serially: which thread fills the constants cache must not depend on scheduling
     analysis[i] = escape_analysis(Omegas[i], f);
     EscapeProblem p = settings.base;
     p.Omega = Omegas[i];

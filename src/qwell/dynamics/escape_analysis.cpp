@@ -22,7 +22,7 @@ EscapeAnalysis escape_analysis(const ExactDecimal& Omega, const ExactDecimal& f)
   // precision cannot decide (a root of Eq. (28) at 1e-40, f within rounding
   // of f_s) is retried at higher precision, as `qwell eval` does, and past the
   // budget is not certified, never an exception. The well's constants at each
-  // precision come from the constants cache (hence: serially).
+  // precision come from the constants cache (locked; the commands call this serially).
   PrecisionScope outer(bits_for_digits(30));
   EscapeAnalysis a;
   std::optional<MaximalEnergy> m;

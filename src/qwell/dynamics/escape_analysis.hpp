@@ -37,7 +37,9 @@ struct EscapeAnalysis {
 };
 
 // Past the precision budget a column is not certified, never an exception.
-// Uses the constants cache: call serially, never from worker threads.
+// Thread-safe (the constants cache is locked; tests/test_threads.cpp). The
+// commands call it serially, before their parallel map: which thread fills a
+// cache entry first can change a constant's enclosure, never its digits.
 EscapeAnalysis escape_analysis(const ExactDecimal& Omega, const ExactDecimal& f);
 
 }  // namespace qwell

@@ -69,7 +69,7 @@ struct EscapeReport {
 };
 
 // The analysis part: the problem (its first_beat_end set) and the analysis.
-// Uses the constants cache: call serially.
+// Thread-safe, like escape_analysis; the commands call it serially (see there).
 EscapeReport prepare_escape_report(const EscapeProblem& problem);
 
 // The integration part: the run and, when certify_digits is given (0: auto),

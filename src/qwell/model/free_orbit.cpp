@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdint>
 #include <map>
+#include <mutex>
 #include <utility>
 
 #include "qwell/precision/working_precision.hpp"
@@ -48,9 +49,14 @@ FreeOrbitSpectrum integrate_free_orbit(long digits, long harmonics);
 }  // namespace
 
 FreeOrbitSpectrum free_orbit_spectrum(long digits, long harmonics) {
-  // Several routes ask for the same orbit; integrate it once per request.
+  // Several routes ask for the same orbit; integrate it once per request. The
+  // constants engine computes routes on several threads (constants --threads),
+  // so the cache is locked; the integration is deterministic, so which thread
+  // computes an entry does not matter.
+  static std::mutex mutex;
   static std::map<std::pair<long, long>, FreeOrbitSpectrum> cache;
   const auto key = std::make_pair(digits, harmonics);
+  std::lock_guard lock(mutex);
   if (auto it = cache.find(key); it != cache.end()) return it->second;
   FreeOrbitSpectrum s = integrate_free_orbit(digits, harmonics);
   cache.emplace(key, s);
