@@ -256,4 +256,15 @@ TEST(Atlas, MaxDigitsHasEscapesLimitAndMessage) {
   EXPECT_EQ(message(atlas.output), message(escape.output));
 }
 
+TEST(Atlas, ABinaryWithoutMpiRefusesToRunAsSeveralRanks) {
+  // Under mpirun every rank of a threads-only binary would compute the whole atlas and write the same folder.
+  const std::string out = std::string(::testing::TempDir()) + "qwell-atlas-ranks";
+  std::filesystem::remove_all(out);
+  const CommandResult r = run_shell("OMPI_COMM_WORLD_SIZE=2 " + std::string(QWELL_CLI) + " atlas --out " + out +
+                                    " --Omega 1.1:1.2:2 --f 0.2:0.3:2 --T 1 2>&1");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("no MPI backend"), std::string::npos) << r.output;
+  EXPECT_FALSE(std::filesystem::exists(out)) << "the folder was created before the refusal";
+}
+
 }  // namespace qwell::testing

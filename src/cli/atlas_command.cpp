@@ -5,6 +5,7 @@
 
 #include <chrono>
 #include <iostream>
+#include <cstdlib>
 #include <filesystem>
 #include <optional>
 #include <tuple>
@@ -108,7 +109,25 @@ int run_atlas(const AtlasOptions& o) {
 
 namespace {
 
+// The number of processes mpirun started this one among (OpenMPI, MPICH, Slurm), 1 outside mpirun.
+long launcher_ranks() {
+  for (const char* name : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "PMIX_SIZE"})
+    if (const char* value = std::getenv(name)) {
+      char* end = nullptr;
+      const long n = std::strtol(value, &end, 10);
+      if (end != value && n > 0) return n;
+    }
+  return 1;
+}
+
 int run_atlas_refusing(const AtlasOptions& o) {
+  // A binary without the MPI backend started as several ranks would have each rank compute the whole atlas
+  // and write the same folder at once: refused before any work.
+  if (atlas::distribution_backend() == "threads" && launcher_ranks() > 1)
+    throw UsageError(fmt::format("atlas: started as one of {} MPI ranks, but this qwell has no MPI backend; run the "
+                                 "program of a -DQWELL_MPI=ON build (build/mpi/qwell) under mpirun, or run this one "
+                                 "alone (it uses threads)",
+                                 launcher_ranks()));
   // Every process (MPI rank) parses the same command line and prepares the same inputs.
   atlas::AtlasInputs inputs;
   inputs.spec = parse_spec(o);
@@ -122,7 +141,7 @@ int run_atlas_refusing(const AtlasOptions& o) {
     store.emplace(std::filesystem::path(o.out), atlas::atlas_manifest(spec, kQwellVersion), o.resume);
   }
   {
-    // Serially: the constants cache is not for worker threads.
+    // Serially: which thread fills the constants cache must not depend on scheduling.
     for (const auto& Omega : spec.Omegas)
       for (const auto& f : spec.fs) {
         const EscapeAnalysis a = escape_analysis(Omega, f);
