@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "qwell/check/check_input.hpp"
+#include "qwell/check/check_row_json.hpp"
 #include "qwell/check/ulp_summary_json.hpp"
 #include "qwell/precision/exact_decimal.hpp"
 
@@ -67,37 +68,6 @@ Tolerance tolerance_from(const TolerancePicks& picks) {
   return t;
 }
 
-namespace {
-
-// `qwell check --format json`'s row (check_command.cpp), field for field.
-std::string json_row(const CheckItem& item, const ItemVerdict& verdict, const BinaryFormat& format) {
-  const bool pass = verdict.verdict == Verdict::pass;
-  nlohmann::ordered_json j;
-  j["line"] = item.line;
-  j["expr"] = item.expression;
-  j["column"] = item.column;
-  j["value"] = item.text;
-  j["reference"] = verdict.reference;
-  if (!verdict.radius.empty()) j["reference_radius"] = verdict.radius;
-  if (!verdict.absolute_error.empty()) j["absolute_error"] = verdict.absolute_error;
-  if (!verdict.relative_error.empty()) j["relative_error"] = verdict.relative_error;
-  if (item.kind == CheckItem::Kind::value) {
-    j["supplied_digits"] = verdict.supplied_digits;
-    j["correct_digits"] = verdict.correct_digits;
-    j["ulps"] = verdict.ulps.text(format);
-    j["correctly_rounded"] = verdict.ulps.correctly_rounded ? nlohmann::ordered_json(*verdict.ulps.correctly_rounded)
-                                                            : nlohmann::ordered_json(nullptr);
-    j["faithful"] =
-        verdict.ulps.faithful ? nlohmann::ordered_json(*verdict.ulps.faithful) : nlohmann::ordered_json(nullptr);
-  }
-  j["reference_digits"] = verdict.reference_digits;
-  j["verdict"] = verdict.verdict == Verdict::uncertified ? "uncertified" : (pass ? "pass" : "fail");
-  j["pass"] = pass;
-  if (!pass) j["reason"] = verdict.reason;
-  return j.dump();
-}
-
-}  // namespace
 
 CheckReport check_rows(const std::vector<CheckRow>& rows, const Tolerance& tolerance) {
   if (rows.empty()) throw std::invalid_argument("rows: no rows to check");
@@ -136,7 +106,7 @@ CheckReport check_rows(const std::vector<CheckRow>& rows, const Tolerance& toler
       case Verdict::uncertified: ++report.uncertified; break;
     }
     if (v.item.kind == CheckItem::Kind::value) ulps.add(v.call.name, v.item.line, verdict);
-    report.rows.push_back(json_row(v.item, verdict, format));
+    report.rows.push_back(check_row_json(v.item, verdict, format).dump());
   }
   nlohmann::ordered_json summary = nlohmann::ordered_json::array();
   for (const FunctionUlps& f : ulps.functions()) summary.push_back(function_ulps_json(f));

@@ -15,6 +15,7 @@
 #include "common.hpp"
 #include "tolerance_options.hpp"
 #include "qwell/check/check_input.hpp"
+#include "qwell/check/check_row_json.hpp"
 #include "qwell/check/check_rows.hpp"
 #include "qwell/check/check_text.hpp"
 #include "qwell/check/ulp_summary_json.hpp"
@@ -153,29 +154,7 @@ class Report {
     const std::string where = fmt::format("{}:{}", file_, item.line);
     const std::string what = item.column == "value" ? item.expression : item.column + " = " + item.expression;
     if (format_ == Format::json) {
-      nlohmann::ordered_json j;
-      j["line"] = item.line;
-      j["expr"] = valid_utf8(item.expression);
-      j["column"] = valid_utf8(item.column);
-      j["value"] = valid_utf8(item.text);
-      j["reference"] = verdict.reference;
-      if (!verdict.radius.empty()) j["reference_radius"] = verdict.radius;
-      if (!verdict.absolute_error.empty()) j["absolute_error"] = verdict.absolute_error;
-      if (!verdict.relative_error.empty()) j["relative_error"] = verdict.relative_error;
-      if (item.kind == CheckItem::Kind::value) {
-        j["supplied_digits"] = verdict.supplied_digits;
-        j["correct_digits"] = verdict.correct_digits;
-        j["ulps"] = ulps;
-        j["correctly_rounded"] = verdict.ulps.correctly_rounded ? nlohmann::ordered_json(*verdict.ulps.correctly_rounded)
-                                                                : nlohmann::ordered_json(nullptr);
-        j["faithful"] = verdict.ulps.faithful ? nlohmann::ordered_json(*verdict.ulps.faithful)
-                                              : nlohmann::ordered_json(nullptr);
-      }
-      j["reference_digits"] = verdict.reference_digits;
-      j["verdict"] = name == "UNCERTIFIED" ? "uncertified" : (pass ? "pass" : "fail");
-      j["pass"] = pass;
-      if (!pass) j["reason"] = valid_utf8(verdict.reason);
-      out_ << (first_ ? "" : ",\n") << "    " << j.dump();
+      out_ << (first_ ? "" : ",\n") << "    " << check_row_json(item, verdict, binary_).dump();
     } else if (format_ == Format::junit) {
       out_ << "<testcase classname=\"" << xml(file_) << "\" name=\"" << xml("line " + std::to_string(item.line) + ": " + what)
            << "\"";
