@@ -5,7 +5,6 @@
 
 #include <chrono>
 #include <iostream>
-#include <cstdlib>
 #include <filesystem>
 #include <optional>
 #include <tuple>
@@ -109,25 +108,14 @@ int run_atlas(const AtlasOptions& o) {
 
 namespace {
 
-// The number of processes mpirun started this one among (OpenMPI, MPICH, Slurm), 1 outside mpirun.
-long launcher_ranks() {
-  for (const char* name : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "PMIX_SIZE"})
-    if (const char* value = std::getenv(name)) {
-      char* end = nullptr;
-      const long n = std::strtol(value, &end, 10);
-      if (end != value && n > 0) return n;
-    }
-  return 1;
-}
-
 int run_atlas_refusing(const AtlasOptions& o) {
   // A binary without the MPI backend started as several ranks would have each rank compute the whole atlas
   // and write the same folder at once: refused before any work.
-  if (atlas::distribution_backend() == "threads" && launcher_ranks() > 1)
+  if (atlas::distribution_backend() == "threads" && atlas::launcher_ranks() > 1)
     throw UsageError(fmt::format("atlas: started as one of {} MPI ranks, but this qwell has no MPI backend; run the "
                                  "program of a -DQWELL_MPI=ON build (build/mpi/qwell) under mpirun, or run this one "
                                  "alone (it uses threads)",
-                                 launcher_ranks()));
+                                 atlas::launcher_ranks()));
   // Every process (MPI rank) parses the same command line and prepares the same inputs.
   atlas::AtlasInputs inputs;
   inputs.spec = parse_spec(o);

@@ -6,10 +6,19 @@
 
 #include <omp.h>
 
+#include <algorithm>
+#include <cstdlib>
 #include <exception>
 #include <mutex>
 
 namespace qwell::atlas {
+
+long launcher_ranks() {
+  long ranks = 1;
+  for (const char* name : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE"})
+    if (const char* value = std::getenv(name)) ranks = std::max(ranks, std::strtol(value, nullptr, 10));
+  return ranks;
+}
 
 // The threaded backend: OpenMP's dynamic schedule is the work queue.
 DistributionReport distribute_chunks_threaded(const std::vector<std::size_t>& pending, const ChunkCompute& compute,

@@ -46,6 +46,11 @@ struct DistributionReport {
   double wait_seconds = 0;
 };
 
+// How many processes a launcher (mpirun: OpenMPI's OMPI_COMM_WORLD_SIZE,
+// MPICH's and Slurm's PMI_SIZE) started this one among; 1 outside a launcher.
+// Read from the environment, so it needs no MPI: the threads backend uses it
+// to refuse running as one of several ranks.
+long launcher_ranks();
 // True on the process that must write output: the only process, or MPI rank 0.
 // Safe to call before distribute_chunks (workers use it to stay silent).
 bool is_manager_process();

@@ -11,14 +11,11 @@
 #include <thread>
 #include <vector>
 
+#include "qwell/atlas/chunk_distribution.hpp"
+
 namespace qwell::atlas::mpi {
 
 namespace {
-
-long environment_size(const char* name) {
-  const char* value = std::getenv(name);
-  return value ? std::strtol(value, nullptr, 10) : 0;
-}
 
 std::mutex state_lock;
 std::vector<bool> gone;      // manager: ranks that have left
@@ -125,7 +122,7 @@ Job start_job() {
 }  // namespace
 
 bool launched_with_ranks() {
-  return environment_size("OMPI_COMM_WORLD_SIZE") > 1 || environment_size("PMI_SIZE") > 1;
+  return launcher_ranks() > 1;
 }
 
 const Job& job() {
