@@ -242,57 +242,43 @@ ClaimResult hamilton_equations_fourier(const Claim& c, const CheckContext&) {
   const ex printed_I_summand = parse_printed(c, c.forms[0], "form 1", y, names);
   const ex printed_rate_summand = parse_printed(c, c.forms[1], "form 2", y, names);
   const ex printed_rest = parse_printed(c, c.forms[2], "form 3", y, names);
+  // An index m in the exponents that nothing binds (the sums run over n): read
+  // as n, to say what else the lines get wrong.
+  const bool unbound_index = printed_I_summand.has(m) || printed_rate_summand.has(m);
   auto qn = [&](int k) { return k == 1 ? u0 + u1 * action : v0 + v1 * action; };
   auto e = [&](int k, int sign) { return exp(GiNaC::I * (k * y.theta + sign * phase)); };
   const ex H0 = pow(action / y.beta, numeric(4, 3));
   ex H1 = 0, printed_I = 0, printed_rate = 0;
   for (int k : {-1, 1}) {
     H1 += GiNaC::I * y.f / 2 * qn(k) * (e(k, 1) - e(k, -1));
-    const lst at = {n == k, qn_symbol == qn(k), dqn_symbol == diff(qn(k), action), y.tau == phase / y.Omega};
+    const lst at = {n == k, m == k, qn_symbol == qn(k), dqn_symbol == diff(qn(k), action), y.tau == phase / y.Omega};
     printed_I += printed_I_summand.subs(at);
     printed_rate += printed_rate_summand.subs(at);
   }
   printed_rate += printed_rest.subs(lst{dH0_symbol == diff(H0, action)});
-  auto corrected = std::make_shared<Claim>(c);
-  corrected->variable = "nu";
-  for (auto& form : corrected->forms)
-    for (std::size_t at = form.find("m*theta"); at != std::string::npos; at = form.find("m*theta", at)) form.replace(at, 1, "n");
-  const std::string correction =
-      "I' = (f/2) sum_n n q_n (e^{i(n theta + Omega tau)} - e^{i(n theta - Omega tau)}), theta' = dH0/dI + "
-      "(i f/2) sum_n dq_n/dI (e^{i(n theta + Omega tau)} - e^{i(n theta - Omega tau)}), and nu' = theta' - Omega";
-  if (printed_I.has(m) || printed_rate.has(m)) {
-    // The index read as n, to say what else the lines get wrong.
-    ex I_as_n = 0, rate_as_n = 0;
-    for (int k : {-1, 1}) {
-      const lst at = {n == k, m == k, qn_symbol == qn(k), dqn_symbol == diff(qn(k), action), y.tau == phase / y.Omega};
-      I_as_n += printed_I_summand.subs(at);
-      rate_as_n += printed_rate_summand.subs(at);
-    }
-    rate_as_n += printed_rest.subs(lst{dH0_symbol == diff(H0, action)});
-    const ex H = H0 + H1;
-    const bool first_as_n = symbolically_zero(I_as_n + diff(H, y.theta));
-    const ex gap = normal(expand(rate_as_n - diff(H, action)));
-    ClaimResult r = erratum(
-        "GiNaC: the exponents use an index m that nothing binds (the sums run over n); with m read as n the first line " +
-            std::string(first_as_n ? "is exactly" : "differs from") + " -dH/dtheta of Eq. (7) with e^{i(n theta - Omega tau)}; "
-            "the second line minus dH/dI is " + to_string(gap) +
-            (c.variable == "theta" && gap.is_equal(-y.Omega) ? ": it is nu' = theta' - Omega, not theta'" : ""),
-        correction, "typo");
-    r.corrected = corrected;
-    return r;
-  }
   const ex H = H0 + H1;
   const bool first = symbolically_zero(printed_I + diff(H, y.theta));
   const ex second_gap = normal(expand(printed_rate - diff(H, action)));
   // theta' = dH/dI; nu = theta - Omega tau has nu' = dH/dI - Omega.
   const ex expected_gap = c.variable == "nu" ? ex(-y.Omega) : ex(0);
-  if (!first) return erratum("GiNaC: the first line differs from -dH/dtheta of Eq. (7)", "", "wrong claim");
-  if (symbolically_zero(second_gap - expected_gap))
+  const bool second = symbolically_zero(second_gap - expected_gap);
+  if (first && second && !unbound_index)
     return holds("GiNaC: the first line is exactly -dH/dtheta of Eq. (7) and the second dH/dI " +
                  std::string(c.variable == "nu" ? "- Omega = nu'" : "= theta'") + " (n = +-1, generic q_n(I))");
-  ClaimResult r = erratum("GiNaC: the first line is exactly -dH/dtheta of Eq. (7); the second line minus dH/dI is " +
-                              to_string(second_gap) + (c.variable == "theta" ? ": it is nu' = theta' - Omega, not theta'" : ""),
-                          correction, "typo");
+  if (!first && !unbound_index) return erratum("GiNaC: the first line differs from -dH/dtheta of Eq. (7)", "", "wrong claim");
+  auto corrected = std::make_shared<Claim>(c);
+  corrected->variable = "nu";
+  for (auto& form : corrected->forms)
+    for (std::size_t at = form.find("m*theta"); at != std::string::npos; at = form.find("m*theta", at)) form.replace(at, 1, "n");
+  ClaimResult r = erratum(
+      "GiNaC: " +
+          std::string(unbound_index ? "the exponents use an index m that nothing binds (the sums run over n); with m read as n " : "") +
+          "the first line " + (first ? "is exactly" : "differs from") +
+          " -dH/dtheta of Eq. (7) with e^{i(n theta - Omega tau)}; the second line minus dH/dI is " + to_string(second_gap) +
+          (c.variable == "theta" && second_gap.is_equal(-y.Omega) ? ": it is nu' = theta' - Omega, not theta'" : ""),
+      "I' = (f/2) sum_n n q_n (e^{i(n theta + Omega tau)} - e^{i(n theta - Omega tau)}), theta' = dH0/dI + "
+      "(i f/2) sum_n dq_n/dI (e^{i(n theta + Omega tau)} - e^{i(n theta - Omega tau)}), and nu' = theta' - Omega",
+      "typo");
   r.corrected = corrected;
   return r;
 }
