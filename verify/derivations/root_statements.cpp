@@ -3,6 +3,7 @@
 #include <ginac/ginac.h>
 
 #include <memory>
+#include <optional>
 
 #include "check_support.hpp"
 #include "independent_routes.hpp"
@@ -132,15 +133,15 @@ ClaimResult sub_saddle_root(const Claim& c, const CheckContext& context) {
   for (const Interval& Omega : {rational(1, 2), Interval(1), rational(13, 10)}) {
     const Interval s_c = 2 * w.beta * Omega / 3;
     const Interval f_s = critical_amplitude_saddle(Omega, w.beta, w.alpha);
+    std::optional<LptTurn> last;
     for (const auto& [p, q] : fractions) {
-      const LptTurn t = lpt_first_turn(Omega, f_s * rational(p, q), w);
+      last = lpt_first_turn(Omega, f_s * rational(p, q), w);
       ++points;
-      under += !t.at_zero && certified_compare(t.s, s_c, "the turn against the saddle") < 0;
+      under += !last->at_zero && certified_compare(last->s, s_c, "the turn against the saddle") < 0;
     }
-    const LptTurn last = lpt_first_turn(Omega, f_s * rational(fractions.back().first, fractions.back().second), w);
     turns += (turns.empty() ? "" : "; ") + std::string("Omega = ") + show(Omega, 2) + ": at " +
              std::to_string(fractions.back().first) + "/" + std::to_string(fractions.back().second) + " f_s the turn is at nu = " +
-             (last.at_zero ? "0" : "pi") + ", s = " + show(last.s, 6) + " (saddle s_c = " + show(s_c, 6) + ")";
+             (last->at_zero ? "0" : "pi") + ", s = " + show(last->s, 6) + " (saddle s_c = " + show(s_c, 6) + ")";
   }
   const std::string evidence = "the LPT traced along C = 0 with " + c.region + ": it first meets nu = pi below the saddle at " +
                                std::to_string(under) + " of " + std::to_string(points) + " points (" + turns + ")";
