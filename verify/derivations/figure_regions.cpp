@@ -157,7 +157,8 @@ ClaimResult escape_level_line(const Claim& c, const CheckContext& context) {
   const Interval level = decimal_interval(c, c.printed);
   auto xi_tilde = [&](const Interval& Omega, const Interval& f) {
     const LptTurn t = lpt_first_turn(Omega, f, w);
-    return lpt_escapes(Omega, f, w) ? Interval(1) : t.s * t.s * t.s * t.s;
+    const bool escapes = certified_compare(t.s, Interval(1), "the LPT's turn against the well's edge") > 0;
+    return escapes ? Interval(1) : t.s * t.s * t.s * t.s;
   };
   long n = 0;
   for (int k = 1; k <= 12; ++k) {
