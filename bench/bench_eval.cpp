@@ -22,8 +22,7 @@ void baseline_mpfr_f_s(benchmark::State& state) {
   mpfr_t beta, alpha, omega, x;
   mpfr_inits2(bits, beta, alpha, omega, x, static_cast<mpfr_ptr>(nullptr));
   {
-    qwell::PrecisionScope scope(bits);
-    const auto w = qwell::well_parameters();
+    const auto w = qwell::well_parameters(qwell::Precision::of_bits(bits));
     const qwell::Real b = qwell::midpoint(w.beta), a = qwell::midpoint(w.alpha);
     mpfr_set(beta, b.backend().data(), MPFR_RNDN);
     mpfr_set(alpha, a.backend().data(), MPFR_RNDN);

@@ -18,6 +18,8 @@ qwell_test(test_model test_model.cpp)
 qwell_test(test_maximal_energy_equation test_maximal_energy_equation.cpp)
 qwell_test(test_roots test_roots.cpp)
 qwell_test(test_threads test_threads.cpp)
+# Precision is explicit: results independent of the thread's default, and keep their own precision (issue 23).
+qwell_test(test_precision_context test_precision_context.cpp)
 # The commands' parallel map (issue 23): input order, every index once, the lowest failure rethrown.
 qwell_test(test_parallel_map test_parallel_map.cpp)
 # The escape report's text/CSV and JSON serializers write one report alike (issue 23).

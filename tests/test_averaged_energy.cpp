@@ -22,8 +22,7 @@ using qwell::ForcingPhase;
 using State = std::array<double, 2>;
 
 double beta() {
-  qwell::PrecisionScope scope(qwell::bits_for_digits(20));
-  return qwell::to_double(qwell::well_parameters().beta);
+  return qwell::to_double(qwell::well_parameters(qwell::Precision::for_digits(20)).beta);
 }
 
 struct Trajectory {

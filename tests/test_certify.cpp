@@ -20,23 +20,23 @@ Interval near_tie(int s) {
 }  // namespace
 
 TEST(Certify, RaisesPrecisionUntilTheRoundingIsDecided) {
-  CertifiedValue above = certify([] { return near_tie(+1); }, 4);
+  CertifiedValue above = certify([](const Precision&) { return near_tie(+1); }, 4);
   EXPECT_TRUE(above.certified);
   EXPECT_EQ(above.value, "0.1235");
   // 10^-60 below the first working precision: the loop had to go past 200 bits.
   EXPECT_GT(above.bits, 200);
-  CertifiedValue below = certify([] { return near_tie(-1); }, 4);
+  CertifiedValue below = certify([](const Precision&) { return near_tie(-1); }, 4);
   EXPECT_TRUE(below.certified);
   EXPECT_EQ(below.value, "0.1234");
 }
 
 TEST(Certify, AnExactTieIsNeverClaimed) {
-  CertifiedValue tie = certify([] { return rational(12345, 100000); }, 4);
+  CertifiedValue tie = certify([](const Precision&) { return rational(12345, 100000); }, 4);
   EXPECT_FALSE(tie.certified);
 }
 
 TEST(Certify, TheRadiusCoversThePrintedRounding) {
-  CertifiedValue third = certify([] { return rational(1, 3); }, 10);
+  CertifiedValue third = certify([](const Precision&) { return rational(1, 3); }, 10);
   ASSERT_TRUE(third.certified);
   EXPECT_EQ(third.value, "0.3333333333");
   // |1/3 - 0.3333333333| = 3.3e-11: the radius must cover it but stay within

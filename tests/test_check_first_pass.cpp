@@ -197,7 +197,7 @@ TEST(FirstPassRoot, EnclosesTheSameRootAsTheFullSearch) {
   int decided = 0;
   for (long digits : qwell::testing::random_digits(19, 60, 6, 3)) {
     qwell::PrecisionScope scope(qwell::bits_for_digits(digits));
-    const qwell::WellParameters w = qwell::well_parameters();
+    const qwell::WellParameters w = qwell::well_parameters(scope.precision());
     for (int i = 0; i < 200; ++i) {
       const std::string Omega_text = std::to_string(Omega_of(generator)), f_text = std::to_string(f_of(generator));
       const qwell::Interval Omega = qwell::ExactDecimal::parse(Omega_text)->to_interval();
@@ -213,7 +213,7 @@ TEST(FirstPassRoot, EnclosesTheSameRootAsTheFullSearch) {
       // Accurate to the working precision, within a few bits.
       if (!quick->escaped && quick->mechanism != qwell::Mechanism::none) {
         const qwell::Real relative = boost::multiprecision::width(quick->xi) / boost::multiprecision::lower(quick->xi);
-        EXPECT_LT(relative, qwell::Real(std::ldexp(1.0, 12 - static_cast<int>(qwell::current_bits())))) << where;
+        EXPECT_LT(relative, qwell::Real(std::ldexp(1.0, 12 - static_cast<int>(w.precision.bits())))) << where;
       }
     }
   }

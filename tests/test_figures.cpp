@@ -217,7 +217,7 @@ TEST(Figures, OmegaHatMarkIsTheCertifiedOmegaHat) {
   const auto& mark = d.blocks.at(0).at(0);
   EXPECT_EQ(mark[0], read_csv("special_points.csv").at("Omega_hat", "value"));
   PrecisionScope scope(bits_for_digits(40));
-  const Interval root = saddle_vanishing_frequency_root(well_parameters().beta);
+  const Interval root = saddle_vanishing_frequency_root(well_parameters(scope.precision()).beta, scope.precision());
   const Interval drawn = ball(Real(mark[0]), Real(mark[1]));
   EXPECT_TRUE(overlaps(drawn, root));
   EXPECT_LT(to_double(boost::multiprecision::width(drawn)), 1e-20);
@@ -251,7 +251,7 @@ TEST(Figures, ActionFrequencyAndAmplitudeSamplesAgreeWithOtherRoutes) {
 TEST(Figures, PhasePortraitsLieOnTheManifoldAndMatchTheFigureParameterTable) {
   const Csv params = read_csv("figure_parameters.csv");
   PrecisionScope scope(bits_for_digits(30));
-  const WellParameters w = well_parameters();
+  const WellParameters w = well_parameters(scope.precision());
   const Interval pi = pi_interval();
   for (int n : {5, 6, 7, 9, 10}) {
     const std::string source = "Fig. " + std::to_string(n), id = (n < 10 ? "fig0" : "fig") + std::to_string(n);

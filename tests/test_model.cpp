@@ -67,7 +67,7 @@ Interval single_real_root(const Interval& b, const Interval& c) {
 
 TEST(Mechanisms, SaddleEnergyAndAmplitudeSolveSystem19) {
   PrecisionScope scope(bits_for_digits(kDigits));
-  const WellParameters w = well_parameters();
+  const WellParameters w = well_parameters(scope.precision());
   const Interval pi = pi_interval();
   for (const char* omega : {"0.6", "1.184", "1.5", "1.9"}) {
     SCOPED_TRACE(omega);
@@ -83,7 +83,7 @@ TEST(Mechanisms, SaddleEnergyAndAmplitudeSolveSystem19) {
 
 TEST(MaximalEnergy, LiesOnTheLptAndMatchesTheCubicFormulas) {
   PrecisionScope scope(bits_for_digits(kDigits));
-  const WellParameters w = well_parameters();
+  const WellParameters w = well_parameters(scope.precision());
   const Interval pi = pi_interval();
   struct Case {
     const char *omega, *f;
@@ -108,7 +108,7 @@ TEST(MaximalEnergy, LiesOnTheLptAndMatchesTheCubicFormulas) {
 
 TEST(MaximalEnergy, EscapesExactlyBeyondTheEnvelope) {
   PrecisionScope scope(bits_for_digits(kDigits));
-  const WellParameters w = well_parameters();
+  const WellParameters w = well_parameters(scope.precision());
   for (const char* omega : {"0.7", "1.1", "1.3", "1.8", "2.3"}) {
     SCOPED_TRACE(omega);
     const Interval Omega = dec(omega);
@@ -121,7 +121,7 @@ TEST(MaximalEnergy, EscapesExactlyBeyondTheEnvelope) {
 
 TEST(Envelope, MechanismsChangeAtTheSpecialPointsAndTheCurveIsContinuous) {
   PrecisionScope scope(bits_for_digits(kDigits));
-  const WellParameters w = well_parameters();
+  const WellParameters w = well_parameters(scope.precision());
   const Interval star = coexistence_frequency(w.beta), hat = saddle_vanishing_frequency(w.beta);
   const Interval d = dec("0.001");
   EXPECT_EQ(escape_amplitude(star - d, w).mechanism, Mechanism::maximum_zero);
@@ -147,7 +147,7 @@ TEST(ResonanceManifold, LptPointsAreOnTheZeroLevel) {
   // each is checked on C itself, in the other variable: at the point's nu,
   // C(nu, .) changes sign within 1e-45 (relative) of the point's xi.
   PrecisionScope scope(bits_for_digits(kDigits));
-  const WellParameters w = well_parameters();
+  const WellParameters w = well_parameters(scope.precision());
   for (auto [omega, f] : {std::pair{"1.184", "0.25"}, std::pair{"1.0", "0.1"}}) {
     const Interval Omega = dec(omega), F = dec(f);
     auto lpt = limiting_phase_trajectory(Omega, F, 40, w);
@@ -163,7 +163,7 @@ TEST(ResonanceManifold, LptPointsAreOnTheZeroLevel) {
 
 TEST(ResonanceManifold, StationaryPointsOfFigure5IncludeTheSaddle) {
   PrecisionScope scope(bits_for_digits(kDigits));
-  const WellParameters w = well_parameters();
+  const WellParameters w = well_parameters(scope.precision());
   const Interval Omega = dec("1.184"), f = critical_amplitude_saddle(Omega, w.beta, w.alpha);
   auto points = stationary_points(Omega, f, w);
   bool found = false;
@@ -182,7 +182,7 @@ TEST(ResonanceManifold, StationaryPointsOfFigure5IncludeTheSaddle) {
 
 TEST(Model, DomainErrorsAreClear) {
   PrecisionScope scope(100);
-  const WellParameters w = well_parameters();
+  const WellParameters w = well_parameters(scope.precision());
   EXPECT_THROW(maximal_transient_energy(Interval(0), Interval(1), w), std::domain_error);
   EXPECT_THROW(maximal_transient_energy(Interval(1), Interval(-1), w), std::domain_error);
   EXPECT_THROW(resonance_manifold(Interval(0), dec("1.5"), Interval(1), Interval(1), w), std::domain_error);

@@ -63,7 +63,7 @@ Interval maximum_zero_root_closed_form(const Interval& Omega, const Interval& f,
 Interval xi_tilde_closed_form(const std::string& Omega_text, const std::string& f_text, long digits) {
   PrecisionScope scope(bits_for_digits(digits + 40 + ExactDecimal::parse(f_text)->significant_digits() +
                                        ExactDecimal::parse(Omega_text)->significant_digits()));
-  const WellParameters w = well_parameters();
+  const WellParameters w = well_parameters(scope.precision());
   const Interval Omega = dec(Omega_text), f = dec(f_text);
   const bool below = certified_compare(f, critical_amplitude_saddle(Omega, w.beta, w.alpha), "side of f_s") < 0;
   const Interval s = below ? maximum_pi_root_closed_form(Omega, f, w) : maximum_zero_root_closed_form(Omega, f, w);
@@ -124,7 +124,7 @@ TEST(CertifiedRoots, JumpEnergyAtTinyAmplitude) {
     const CertifiedValue v = evaluate("xi_jump_mm0(" + f + ")", 25);
     ASSERT_TRUE(v.certified) << v.reason;
     PrecisionScope scope(bits_for_digits(80));
-    const WellParameters w = well_parameters();
+    const WellParameters w = well_parameters(scope.precision());
     const Interval Omega = cbrt(27 * w.alpha * dec(f) / 8) / w.beta;
     Interval s = maximum_zero_root_closed_form(Omega, dec(f), w);
     Interval xi = s * s * s * s;
@@ -179,7 +179,7 @@ TEST(CertifiedRoots, IntervalNewtonProvesUniqueness) {
   PrecisionScope scope(bits_for_digits(100));
   auto g = [](const Interval& s, long) -> Interval { return s * s - 2; };
   auto dg = [](const Interval& s, long) -> Interval { return 2 * s; };
-  const Interval root = certified_root(g, dg, hull(Interval(1), Interval(2)), "sqrt 2");
+  const Interval root = certified_root(g, dg, hull(Interval(1), Interval(2)), "sqrt 2", scope.precision());
   EXPECT_TRUE(overlaps(root, sqrt(Interval(2))));
   EXPECT_GE(accurate_digits(root, 100), 95);
 }
@@ -190,20 +190,20 @@ TEST(CertifiedRoots, OutcomesSeparateMoreBitsFromRefutedAndFromBugs) {
   auto dg = [](const Interval& s, long) -> Interval { return 2 * s; };
   // No sign change: refuted (more bits cannot help), and for a caller whose
   // bracket is supposed to be proved, a bug (std::logic_error, exit 3).
-  const EnclosureOutcome none = certified_root_outcome(g, dg, hull(Interval(2), Interval(3)), "no root");
+  const EnclosureOutcome none = certified_root_outcome(g, dg, hull(Interval(2), Interval(3)), "no root", scope.precision());
   EXPECT_EQ(none.kind(), EnclosureOutcome::Kind::refuted);
   EXPECT_NE(none.reason().find("no sign change"), std::string::npos) << none.reason();
-  EXPECT_THROW(certified_root(g, dg, hull(Interval(2), Interval(3)), "no root"), std::logic_error);
+  EXPECT_THROW(certified_root(g, dg, hull(Interval(2), Interval(3)), "no root", scope.precision()), std::logic_error);
   // A root exactly at an end: its sign is 0 at every precision, needs more bits.
   auto h = [](const Interval& s, long) -> Interval { return s - 1; };
   auto dh = [](const Interval&, long) -> Interval { return Interval(1); };
-  const EnclosureOutcome at_end = certified_root_outcome(h, dh, hull(Interval(1), Interval(2)), "root at an end");
+  const EnclosureOutcome at_end = certified_root_outcome(h, dh, hull(Interval(1), Interval(2)), "root at an end", scope.precision());
   EXPECT_EQ(at_end.kind(), EnclosureOutcome::Kind::needs_more_bits);
-  EXPECT_THROW(certified_root(h, dh, hull(Interval(1), Interval(2)), "root at an end"), PrecisionTooLow);
+  EXPECT_THROW(certified_root(h, dh, hull(Interval(1), Interval(2)), "root at an end", scope.precision()), PrecisionTooLow);
   // A derivative that is not an enclosure of g' (wrong sign): Newton steps
   // leave the root and an intersection comes out empty, a broken invariant.
   auto wrong = [](const Interval& s, long) -> Interval { return -2 * s; };
-  EXPECT_THROW(certified_root_outcome(g, wrong, hull(Interval(1), Interval(2)), "sqrt 2"), std::logic_error);
+  EXPECT_THROW(certified_root_outcome(g, wrong, hull(Interval(1), Interval(2)), "sqrt 2", scope.precision()), std::logic_error);
 }
 
 TEST(CertifyLoop, RetriesOnlyWhenMoreBitsCanHelp) {
@@ -213,9 +213,9 @@ TEST(CertifyLoop, RetriesOnlyWhenMoreBitsCanHelp) {
   auto dh = [](const Interval&, long) -> Interval { return Interval(1); };
   int calls = 0;
   const CertifiedValue refuted = certify(
-      [&] {
+      [&](const Precision& p) {
         ++calls;
-        return certified_root_outcome(g, dg, hull(Interval(2), Interval(3)), "no root");
+        return certified_root_outcome(g, dg, hull(Interval(2), Interval(3)), "no root", p);
       },
       20);
   EXPECT_EQ(calls, 1);  // refuted at the first precision: not retried
@@ -225,10 +225,10 @@ TEST(CertifyLoop, RetriesOnlyWhenMoreBitsCanHelp) {
   calls = 0;
   std::vector<long> bits;
   const CertifiedValue undecided = certify(
-      [&] {
+      [&](const Precision& p) {
         ++calls;
-        bits.push_back(current_bits());
-        return certified_root_outcome(h, dh, hull(Interval(1), Interval(2)), "root at an end");
+        bits.push_back(p.bits());
+        return certified_root_outcome(h, dh, hull(Interval(1), Interval(2)), "root at an end", p);
       },
       20);
   EXPECT_GT(calls, 1);  // retried, each time with more bits, until the budget ends
@@ -237,7 +237,7 @@ TEST(CertifyLoop, RetriesOnlyWhenMoreBitsCanHelp) {
   EXPECT_FALSE(undecided.refuted);
   EXPECT_NE(undecided.reason.find("budget"), std::string::npos) << undecided.reason;
   // And a root that is there is certified: sqrt 2 to 20 digits, as MPFR has it.
-  const CertifiedValue root = certify([&] { return certified_root_outcome(g, dg, hull(Interval(1), Interval(2)), "sqrt 2"); }, 20);
+  const CertifiedValue root = certify([&](const Precision& p) { return certified_root_outcome(g, dg, hull(Interval(1), Interval(2)), "sqrt 2", p); }, 20);
   ASSERT_TRUE(root.certified) << root.reason;
   mpfr_t two;
   mpfr_init2(two, 200);
@@ -259,7 +259,7 @@ TEST(CertifiedRoots, HalvingLadderWithLowPrecisionSlopesStaysTight) {
   PrecisionScope scope(bits_for_digits(digits));
   auto g = [](const Interval& s, long) -> Interval { return s * s * s - 3; };
   auto dg = [](const Interval& s, long) -> Interval { return 3 * s * s; };
-  const Interval root = certified_root(g, dg, hull(Interval(1), Interval(2)), "cbrt 3");
+  const Interval root = certified_root(g, dg, hull(Interval(1), Interval(2)), "cbrt 3", scope.precision());
   EXPECT_TRUE(overlaps(root, cbrt(Interval(3))));
   EXPECT_GE(accurate_digits(root, digits + 100), digits);
 }

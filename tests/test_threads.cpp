@@ -15,6 +15,9 @@
 namespace qwell {
 
 namespace {
+// The bits Boost gives a number made from a literal on this thread now.
+long bits_of_a_new_interval() { return static_cast<long>(mpfi_get_prec(Interval().backend().data())); }
+
 const std::vector<std::string> kExpressions = {
     "beta", "alpha", "Omega_star", "f_s(1.184)", "xi_tilde(1.184, 0.25)", "xi_tilde(1.115, 0.219)", "b(7)",
     "C(0.3, 0.5, 1.1, 0.2)", "f_esc(1.5)", "xi_jump_mm0(0.3)"};
@@ -31,18 +34,18 @@ TEST(Threads, PrecisionScopeIsPerThread) {
   PrecisionScope outer(200);
   long seen_in_thread = 0, after_scope_in_thread = 0;
   std::thread t([&] {
-    const long before = current_bits();
+    const long before = bits_of_a_new_interval();
     {
       PrecisionScope inner(1000);
-      seen_in_thread = current_bits();
+      seen_in_thread = bits_of_a_new_interval();
     }
-    after_scope_in_thread = current_bits() == before ? 1 : 0;
+    after_scope_in_thread = bits_of_a_new_interval() == before ? 1 : 0;
   });
   t.join();
   EXPECT_GE(seen_in_thread, 1000);
   EXPECT_EQ(after_scope_in_thread, 1);
-  EXPECT_GE(current_bits(), 200);
-  EXPECT_LT(current_bits(), 1000);  // the thread's scope did not reach this thread
+  EXPECT_GE(bits_of_a_new_interval(), 200);
+  EXPECT_LT(bits_of_a_new_interval(), 1000);  // the thread's scope did not reach this thread
 }
 
 TEST(Threads, EightThreadsAtDifferentPrecisionsMatchOneThread) {

@@ -162,7 +162,7 @@ Mechanism mechanism_from_name(const std::string& name) {
 // threshold rounded to the digits printed.
 ClaimResult escape_parameter_claim(const Claim& c, const CheckContext& context) {
   PrecisionScope scope(bits_for_digits(context.digits));
-  const WellParameters w = well_parameters();
+  const WellParameters w = well_parameters(scope.precision());
   const auto Omega_d = *ExactDecimal::parse(c.Omega), f_d = *ExactDecimal::parse(c.f);
   const Interval Omega = Omega_d.to_interval(), f = f_d.to_interval();
   const EscapeThreshold t = escape_amplitude(Omega, w);

@@ -20,7 +20,7 @@ std::pair<Interval, Interval> saddle_by_root_of_system19(const Interval& Omega, 
     const Interval quarter = sqrt(sqrt(xi));
     return w.beta * Omega / (8 * xi * quarter);
   };
-  const Interval xi = certified_root(h, dh, hull(rational(1, 10000), Interval(1)), "the saddle of system (19)");
+  const Interval xi = certified_root(h, dh, hull(rational(1, 10000), Interval(1)), "the saddle of system (19)", w.precision);
   return {xi, f_of(xi)};
 }
 
@@ -41,7 +41,7 @@ int certified_sign(const Interval& x) {
 }
 
 void isolate(const Interval& b, const Interval& d, const Interval& lo, const Interval& hi, int depth,
-             std::vector<Interval>& roots) {
+             std::vector<Interval>& roots, const Precision& precision) {
   const Interval x = hull(lo, hi);
   if (!zero_in(x * x * x + b * x * x + d)) return;
   const Interval slope = 3 * x * x + 2 * b * x;
@@ -53,23 +53,25 @@ void isolate(const Interval& b, const Interval& d, const Interval& lo, const Int
         // certified interval Newton iteration.
         auto g = [&](const Interval& X, long) -> Interval { return X * X * X + b * X * X + d; };
         auto dg = [&](const Interval& X, long) -> Interval { return 3 * X * X + 2 * b * X; };
-        roots.push_back(certified_root(g, dg, x, "a root of the LPT's turning cubic"));
+        roots.push_back(certified_root(g, dg, x, "a root of the LPT's turning cubic", precision));
       }
       return;
     }
   }
   if (depth == 0) throw std::runtime_error("the roots of a cubic are not separated after 40 bisections (a double root?)");
   const Interval mid = point(midpoint(x));
-  isolate(b, d, lo, mid, depth - 1, roots);
-  isolate(b, d, mid, hi, depth - 1, roots);
+  isolate(b, d, lo, mid, depth - 1, roots, precision);
+  isolate(b, d, mid, hi, depth - 1, roots, precision);
 }
 
 }  // namespace
 
-std::vector<Interval> isolate_positive_cubic_roots(const Interval& b, const Interval& d, const Interval& bound) {
+std::vector<Interval> isolate_positive_cubic_roots(const Interval& b, const Interval& d, const Interval& bound,
+                                                   const Precision& precision) {
+  const PrecisionScope scope(precision);
   std::vector<Interval> roots;
   // Start just above 0 (s = 0 is a root only when d = 0, the line xi = 0 itself).
-  isolate(b, d, Interval(0), bound, 40, roots);
+  isolate(b, d, Interval(0), bound, 40, roots, precision);
   return roots;
 }
 
@@ -77,8 +79,8 @@ LptTurn lpt_first_turn(const Interval& Omega, const Interval& f, const WellParam
   // c(s) = -1: s^3 - beta Omega s^2 + alpha f/2 = 0; c(s) = +1: ... - alpha f/2 = 0.
   const Interval b = -w.beta * Omega, d = w.alpha * f / 2;
   const Interval bound = 1 + w.beta * Omega + d;  // Cauchy's bound on the roots' size
-  const auto minus = isolate_positive_cubic_roots(b, d, bound);
-  const auto plus = isolate_positive_cubic_roots(b, -d, bound);
+  const auto minus = isolate_positive_cubic_roots(b, d, bound, w.precision);
+  const auto plus = isolate_positive_cubic_roots(b, -d, bound, w.precision);
   if (plus.empty()) throw std::runtime_error("c(s) = 1 has no positive root (it always has one)");
   if (!minus.empty() && certified_compare(minus.front(), plus.front(), "the turns at nu = pi and nu = 0") < 0)
     return {minus.front(), false};

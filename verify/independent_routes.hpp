@@ -25,8 +25,9 @@ namespace qwell::verify {
 // interval bisection: each returned interval holds exactly one root (the cubic
 // is monotone on it and has opposite certified signs at its ends). No closed
 // form, no discriminant: throws std::runtime_error when 40 bisections do not
-// separate the roots (a double root to the working precision).
-std::vector<Interval> isolate_positive_cubic_roots(const Interval& b, const Interval& d, const Interval& bound);
+// separate the roots (a double root to `precision`).
+std::vector<Interval> isolate_positive_cubic_roots(const Interval& b, const Interval& d, const Interval& bound,
+                                                   const Precision& precision);
 
 // The limiting phase trajectory traced along its own level set C = 0 of
 // Eq. (17), from rest: with s = xi^(1/4), cos nu = c(s) = 2 s^2 (s - beta

@@ -73,7 +73,7 @@ struct Analysis {
 };
 Analysis analysis(const std::string& Omega_text, const std::string& f_text, long digits) {
   PrecisionScope scope(bits_for_digits(digits));
-  const WellParameters w = well_parameters();
+  const WellParameters w = well_parameters(scope.precision());
   const Interval Omega = ExactDecimal::parse(Omega_text)->to_interval(), f = ExactDecimal::parse(f_text)->to_interval();
   const EscapeThreshold t = escape_amplitude(Omega, w);
   const MaximalEnergy m = maximal_transient_energy(Omega, f, w);
@@ -332,7 +332,7 @@ ClaimResult figure_escape_claim(const Claim& c, const CheckContext& context) {
 // at that Omega, printed to its digits (check caption_threshold_rounded).
 ClaimResult caption_analysis_claim(const Claim& c, const CheckContext& context) {
   PrecisionScope scope(bits_for_digits(context.digits));
-  const WellParameters w = well_parameters();
+  const WellParameters w = well_parameters(scope.precision());
   const auto Omegas = printed_box(c.Omega), fs = printed_box(c.f);
   const bool rounded = c.check == "caption_threshold_rounded";
   std::vector<Perturbation> set;
@@ -426,8 +426,8 @@ std::pair<double, double> bracket(const Line& l, const std::vector<double>& only
 
 double omega_star(long digits) {
   PrecisionScope scope(bits_for_digits(digits));
-  const WellParameters w = well_parameters();
-  return to_double(coexistence_frequency_root(w.beta, w.alpha));
+  const WellParameters w = well_parameters(scope.precision());
+  return to_double(coexistence_frequency_root(w.beta, w.alpha, w.precision));
 }
 
 struct Grid {
@@ -814,7 +814,7 @@ ClaimResult slow_flow_claim(const Claim&, const CheckContext& context) {
   for (const auto& [Omega_text, f_text] : std::vector<std::pair<const char*, const char*>>{
            {"1.115", "0.219"}, {"1.184", "0.25"}, {"1.184", "0.22"}, {"1", "0.1"}, {"1.3", "0.5"}}) {
     PrecisionScope scope(bits_for_digits(context.digits));
-    const WellParameters w = well_parameters();
+    const WellParameters w = well_parameters(scope.precision());
     const Interval Omega = ExactDecimal::parse(Omega_text)->to_interval(), f = ExactDecimal::parse(f_text)->to_interval();
     const LptEnd end = limiting_phase_trajectory_end(Omega, f, w);
     const Interval compared_s = context.rule == kOtherBranchRoot ? branch_root(Omega, f, Mechanism::maximum_zero, w) : end.s;

@@ -74,9 +74,8 @@ EscapeOutcome run_escape(const EscapeRequest& request) {
   out.mechanism = out.xi_tilde.escaped ? out.f_esc.mechanism : out.xi_tilde.mechanism;
   {
     // The first beat of the LPT (slow_flow.hpp), for first_beat_max_energy.
-    PrecisionScope scope(bits_for_digits(30));
-    const WellParameters w = well_parameters();
-    const Interval W = out.problem.Omega.to_interval(), F = out.problem.f.to_interval();
+    const WellParameters w = well_parameters(Precision::for_digits(30));
+    const Interval W = out.problem.Omega.to_interval(w.precision), F = out.problem.f.to_interval(w.precision);
     const LptEnd end = limiting_phase_trajectory_end(W, F, w);
     const LptSlowFlow flow{to_double(W), to_double(F), to_double(w.beta), to_double(w.alpha), to_double(end.s)};
     out.first_beat_end = lpt_first_beat_duration(flow);

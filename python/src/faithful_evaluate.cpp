@@ -70,9 +70,9 @@ struct Element {
 Element escalate(const FunctionSpec& spec, const std::vector<ExactDecimal>& args) {
   long bits = bits_for_digits(17);
   for (int attempt = 0; attempt < kPrecisionAttempts; ++attempt) {
-    PrecisionScope scope(bits);
+    const PrecisionScope scope(Precision::of_bits(bits));
     try {
-      if (auto d = faithful_double(spec.evaluate(args).value)) return {*d, ElementStatus::faithful};
+      if (auto d = faithful_double(spec.evaluate(args, scope.precision()).value)) return {*d, ElementStatus::faithful};
     } catch (const PrecisionTooLow&) {
     } catch (const RoutesDisagree&) {
       return {};
@@ -91,9 +91,9 @@ void evaluate_slice(const FunctionSpec& spec, const Columns& c, std::size_t begi
   const bool interval_first_pass = binary && is_xi_tilde(spec);
   std::vector<ExactDecimal> args(arity, *ExactDecimal::parse("0"));
   std::vector<double> point(arity);
-  PrecisionScope first_pass_scope(64);  // the first pass of `qwell check`
+  const PrecisionScope first_pass_scope(Precision::of_bits(64));  // the first pass of `qwell check`
   Interval Omega, f;
-  const WellParameters w = well_parameters();  // at 64 bits, once per slice
+  const WellParameters w = well_parameters(first_pass_scope.precision());  // once per slice
   auto fail = [&](std::size_t i, ElementStatus why) {
     out[i] = std::nan("");
     status[i] = static_cast<std::int8_t>(why);
@@ -142,7 +142,7 @@ void evaluate_slice(const FunctionSpec& spec, const Columns& c, std::size_t begi
       }
     }
     if (!interval_first_pass)
-      if (auto first = evaluate_once(spec, args)) fast = faithful_double(first->value);
+      if (auto first = evaluate_once(spec, args, first_pass_scope.precision())) fast = faithful_double(first->value);
     const Element e = fast ? Element{*fast, ElementStatus::faithful} : escalate(spec, args);
     out[i] = e.value;
     status[i] = static_cast<std::int8_t>(e.status);

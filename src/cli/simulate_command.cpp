@@ -39,8 +39,8 @@ int run_simulate(const SimulateOptions& o) {
   double Omega = 0, f = 0, T = 0, phi = 0;
   LptSlowFlow flow{};
   {
-    PrecisionScope scope(bits_for_digits(30));
-    const WellParameters w = well_parameters();
+    const PrecisionScope scope(Precision::for_digits(30));
+    const WellParameters w = well_parameters(scope.precision());
     const Interval W = problem.Omega.to_interval(), F = problem.f.to_interval();
     Omega = to_double(W);
     f = to_double(F);

@@ -22,7 +22,7 @@ namespace {
 // record names the abrupt mechanism (`mechanism`); the others must be gradual.
 ClaimResult gradual_and_abrupt(const Claim& c, const CheckContext& context) {
   PrecisionScope scope(bits_for_digits(context.digits));
-  const WellParameters w = well_parameters();
+  const WellParameters w = well_parameters(scope.precision());
   const Interval Omega = decimal_interval(c, c.Omega);
   const Interval f_s = critical_amplitude_saddle(Omega, w.beta, w.alpha);
   const Interval s_c = 2 * w.beta * Omega / 3;
@@ -84,7 +84,7 @@ ClaimResult gradual_and_abrupt(const Claim& c, const CheckContext& context) {
 // from the LPT traced along C = 0 (not from the model's choice of root).
 ClaimResult three_distinct_geometries(const Claim&, const CheckContext& context) {
   PrecisionScope scope(bits_for_digits(context.digits));
-  const WellParameters w = well_parameters();
+  const WellParameters w = well_parameters(scope.precision());
   const Interval Omega(1);
   const Interval f_s = critical_amplitude_saddle(Omega, w.beta, w.alpha);
   const Interval s_c = 2 * w.beta * Omega / 3;

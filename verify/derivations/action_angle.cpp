@@ -22,7 +22,7 @@ namespace {
 std::pair<long, long> action_quadrature_agreement(const CheckContext& context) {
   const long digits = std::min(context.digits, kQuadratureDigits);
   PrecisionScope scope(bits_for_digits(digits + 10));
-  return {agreement_digits(beta_action_integral_estimate(), constant_value(Constant::beta), digits), digits};
+  return {agreement_digits(beta_action_integral_estimate(), constant_value(Constant::beta, scope.precision()), digits), digits};
 }
 
 ClaimResult action_definition(const Claim&, const CheckContext& context) {
@@ -89,7 +89,7 @@ ClaimResult orbit_argument(const Claim& c, const CheckContext& context) {
   PrecisionScope scope(bits_for_digits(context.digits));
   const numeric r = ex_to<numeric>(rate);
   const Interval scale = Interval(r.numer().to_long()) / Interval(r.denom().to_long());
-  const Interval period = 4 * constant_value(Constant::K_i) / scale;
+  const Interval period = 4 * constant_value(Constant::K_i, scope.precision()) / scale;
   const Interval two_pi = 2 * pi_interval();
   if (overlaps(period, two_pi)) return undecided("4 K(i)/" + to_string(rate) + " and 2 pi overlap at this precision");
   ClaimResult result = erratum(

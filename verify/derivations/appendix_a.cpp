@@ -114,7 +114,7 @@ ClaimResult appendix_angle_elliptic(const Claim& c, const CheckContext& context)
                        " du, not the printed " + c.closed_form, "", "wrong claim");
   const long digits = std::min(context.digits, kQuadratureDigits);
   PrecisionScope scope(bits_for_digits(digits + 10));
-  const long agree = agreement_digits(quarter_period_integral_estimate(), constant_value(Constant::K_i), digits);
+  const long agree = agreement_digits(quarter_period_integral_estimate(), constant_value(Constant::K_i, scope.precision()), digits);
   return holds("GiNaC: x = E^(1/4) u turns (A.2)'s integrand into the printed " + c.closed_form + " du; F(x, i) is the integral in "
                "Jacobi's form (upper limit x = sin(phi)); at x = 1 it is K(i): tanh-sinh quadrature of "
                "int_0^1 du/sqrt(1-u^4) agrees with the certified K(i) to " +
@@ -175,7 +175,7 @@ ClaimResult appendix_nome_series(const Claim& c, const CheckContext& context) {
   const long dft_digits = kFreeOrbitMaxDigits;
   FreeOrbitSpectrum dft = free_orbit_spectrum(dft_digits, 6);
   std::string b1;
-  const long printed_agree = printed_nome_coefficients_agreement(c, dft, constant_value(Constant::K_i), b1);
+  const long printed_agree = printed_nome_coefficients_agreement(c, dft, constant_value(Constant::K_i, Precision::for_digits(context.digits)), b1);
   if (printed_agree < 12)
     return erratum("the printed coefficient " + c.closed_form + " at k = i (Q = -e^(-pi)) gives b_1 = " + b1 +
                        " and agrees with the DFT of the integrated orbit to only " + std::to_string(printed_agree) +
@@ -188,8 +188,8 @@ ClaimResult appendix_nome_series(const Claim& c, const CheckContext& context) {
   ConstantEngine& engine = shared_engine(context.digits);
   for (long n = 0; n < 6; ++n) {
     const ComplexCoefficient a =
-        fourier_coefficient_complex_nome(n, engine.value(Constant::K_inv_sqrt2), engine.value(Constant::K_i));
-    const Interval b = orbit_fourier_coefficient(2 * n + 1);
+        fourier_coefficient_complex_nome(n, engine.value(Constant::K_inv_sqrt2, scope.precision()), engine.value(Constant::K_i, scope.precision()));
+    const Interval b = orbit_fourier_coefficient(2 * n + 1, scope.precision());
     real = real && boost::multiprecision::zero_in(a.residual);
     worst_routes = std::min(worst_routes, agreement_digits(a.value, b, context.digits));
   }
@@ -199,7 +199,7 @@ ClaimResult appendix_nome_series(const Claim& c, const CheckContext& context) {
     PrecisionScope dft_scope(bits_for_digits(dft_digits));
     for (long n = 0; n < 6; ++n)
       worst_dft = std::min(worst_dft, agreement_digits(dft.coefficients[static_cast<std::size_t>(n)],
-                                                       orbit_fourier_coefficient(2 * n + 1), dft_digits));
+                                                       orbit_fourier_coefficient(2 * n + 1, dft_scope.precision()), dft_digits));
   }
   if (!real || worst_routes < context.digits - 10 || worst_dft < 30)
     return erratum("the series and the integrated orbit disagree (routes " + std::to_string(worst_routes) +
@@ -228,12 +228,12 @@ ClaimResult appendix_first_coefficient(const Claim&, const CheckContext& context
   PrecisionScope scope(bits_for_digits(context.digits));
   ConstantEngine& engine = shared_engine(context.digits);
   const long tolerance = context.digits - 2;
-  const Interval eta = engine.route(Route::eta_real_nome);
-  const long eta_agree = agreement_digits(eta, engine.route(Route::eta_exp), context.digits);
+  const Interval eta = engine.route(Route::eta_real_nome, scope.precision());
+  const long eta_agree = agreement_digits(eta, engine.route(Route::eta_exp, scope.precision()), context.digits);
   const Interval eta2 = eta * eta;
   const Interval denominator = context.rule == "(1 + eta^2) -> (1 - eta^2)" ? 1 - eta2 : 1 + eta2;
-  const Interval printed = 2 * pi_interval() * eta / (engine.value(Constant::K_i) * denominator);
-  const long alpha_agree = agreement_digits(engine.route(Route::alpha_sd_series), printed, context.digits);
+  const Interval printed = 2 * pi_interval() * eta / (engine.value(Constant::K_i, scope.precision()) * denominator);
+  const long alpha_agree = agreement_digits(engine.route(Route::alpha_sd_series, scope.precision()), printed, context.digits);
   const std::string evidence = "sqrt(|Q(i)|) from the elliptic nome and exp(-pi/2) agree to " + std::to_string(eta_agree) +
                                " digits; the sd series coefficient b_1 and the printed 2 pi eta/(K(i)(1+eta^2)) agree "
                                "to " + std::to_string(alpha_agree) + " digits (tolerance " + std::to_string(tolerance) +
@@ -269,10 +269,10 @@ ClaimResult appendix_projection(const Claim& c, const CheckContext&) {
 ClaimResult harmonic_truncation(const Claim& c, const CheckContext& context) {
   if (*c.terms != 1) throw std::runtime_error("record " + c.id + ": only the one-harmonic truncation is decided");
   PrecisionScope scope(bits_for_digits(context.digits));
-  const Interval b1 = orbit_fourier_coefficient(1), b3 = orbit_fourier_coefficient(3), b5 = orbit_fourier_coefficient(5);
+  const Interval b1 = orbit_fourier_coefficient(1, scope.precision()), b3 = orbit_fourier_coefficient(3, scope.precision()), b5 = orbit_fourier_coefficient(5, scope.precision());
   // Closed form of the first neglected ratio from the sd series:
   // b_3/b_1 = -eta^2 (1 + eta^2)/(1 + eta^6), eta = e^(-pi/2).
-  const Interval eta2 = constant_value(Constant::eta) * constant_value(Constant::eta);
+  const Interval eta2 = constant_value(Constant::eta, scope.precision()) * constant_value(Constant::eta, scope.precision());
   const Interval closed = context.rule == "neglected term eta^4 instead of eta^2"
                               ? -eta2 * eta2 * (1 + eta2) / (1 + eta2 * eta2 * eta2)
                               : -eta2 * (1 + eta2) / (1 + eta2 * eta2 * eta2);

@@ -56,7 +56,7 @@ ClaimResult coexistence_cardano(const Claim& record, const CheckContext& context
   // f_m0 = f_s agree (the Omega_star routes).
   PrecisionScope scope(bits_for_digits(context.digits));
   ConstantEngine& engine = shared_engine(context.digits);
-  const long agree = agreement_digits(engine.route(Route::Omega_star_cardano), engine.route(Route::Omega_star_root),
+  const long agree = agreement_digits(engine.route(Route::Omega_star_cardano, scope.precision()), engine.route(Route::Omega_star_root, scope.precision()),
                                       context.digits);
   return holds("GiNaC: with beta Omega = 3y the printed cubic is " + to_string(cubic_in_y) +
                ", strictly increasing (one real root); the printed Cardano value, with "

@@ -26,7 +26,7 @@ Interval dec(const char* s) { return ExactDecimal::parse(s)->to_interval(); }
 
 ClaimResult envelope_max_formula(const Claim& c, const CheckContext& context) {
   PrecisionScope scope(bits_for_digits(context.digits));
-  const WellParameters w = well_parameters();
+  const WellParameters w = well_parameters(scope.precision());
   // Beyond Omega_hat the formula picks f_s, though the saddle is outside the
   // well there; the envelope built from the mechanisms that exist is f_mpi.
   const Interval Omega = decimal_interval(c, c.Omega);
@@ -51,9 +51,9 @@ ClaimResult envelope_max_formula(const Claim& c, const CheckContext& context) {
 
 // The coexistence frequency a record names: Omega* (MM0 meets SM, Eq. (31))
 // or Omega_hat (SM meets MMpi, Eq. (21)).
-Interval named_coexistence(const Claim& c) {
-  if (c.coexistence == "Omega_star") return constant_value(Constant::Omega_star);
-  if (c.coexistence == "Omega_hat") return constant_value(Constant::Omega_hat);
+Interval named_coexistence(const Claim& c, const Precision& precision) {
+  if (c.coexistence == "Omega_star") return constant_value(Constant::Omega_star, precision);
+  if (c.coexistence == "Omega_hat") return constant_value(Constant::Omega_hat, precision);
   throw std::runtime_error("record " + c.id + " names no coexistence frequency");
 }
 
@@ -63,8 +63,8 @@ Interval named_coexistence(const Claim& c) {
 // a global one every grid value above it. No slope formula, no mechanism label.
 ClaimResult envelope_shape(const Claim& c, const CheckContext& context, bool global) {
   PrecisionScope scope(bits_for_digits(context.digits));
-  const WellParameters w = well_parameters();
-  const Interval at = named_coexistence(c);
+  const WellParameters w = well_parameters(scope.precision());
+  const Interval at = named_coexistence(c, scope.precision());
   const Interval h = rational(1, 100000);
   // Both curves meet at a coexistence frequency, and the saddle's is one of them at either.
   const Interval f0 = critical_amplitude_saddle(at, w.beta, w.alpha);
@@ -96,7 +96,7 @@ ClaimResult envelope_minimum(const Claim& c, const CheckContext& context) { retu
 // line it turns on), not by the model's branch rule.
 ClaimResult response_branches(const Claim& c, const CheckContext& context) {
   PrecisionScope scope(bits_for_digits(context.digits));
-  const WellParameters w = well_parameters();
+  const WellParameters w = well_parameters(scope.precision());
   std::string evidence;
   for (const std::string& amplitude : c.amplitudes) {
     const Interval f = decimal_interval(c, amplitude);
@@ -123,12 +123,12 @@ Mechanism mechanism_named(const std::string& name) {
 // Fig. 11's caption: the mechanisms along the envelope and the circles.
 ClaimResult envelope_segments(const Claim& c, const CheckContext& context) {
   PrecisionScope scope(bits_for_digits(context.digits));
-  const WellParameters w = well_parameters();
+  const WellParameters w = well_parameters(scope.precision());
   std::vector<Interval> bounds{Interval(0)};
   for (std::size_t i = 1; i < c.segments.size(); i += 2) {
     const ConstantSpec* bound = find_constant(c.segments[i]);
     if (!bound) throw std::runtime_error("record " + c.id + ": no constant named '" + c.segments[i] + "'");
-    bounds.push_back(constant_value(bound->handle));
+    bounds.push_back(constant_value(bound->handle, scope.precision()));
   }
   std::string evidence, wrong;
   for (std::size_t k = 0; 2 * k < c.segments.size(); ++k) {
@@ -172,7 +172,7 @@ ClaimResult envelope_segments(const Claim& c, const CheckContext& context) {
 // set (two maximum mechanisms and a saddle mechanism) is compared with them.
 ClaimResult three_mechanisms(const Claim&, const CheckContext& context) {
   PrecisionScope scope(bits_for_digits(context.digits));
-  const WellParameters w = well_parameters();
+  const WellParameters w = well_parameters(scope.precision());
   long zero = 0, saddle = 0, pi = 0;
   for (int k = 1; k <= 29; ++k) {
     const Interval Omega = rational(k, 10);
@@ -202,9 +202,9 @@ ClaimResult envelope_corner(const Claim& c, const CheckContext& context) { retur
 // and the dip Omega* lies between.
 ClaimResult dip_right_of_unity(const Claim& c, const CheckContext& context) {
   PrecisionScope scope(bits_for_digits(context.digits));
-  const Interval star = constant_value(Constant::Omega_star);
+  const Interval star = constant_value(Constant::Omega_star, scope.precision());
   const Interval reference = decimal_interval(c, c.Omega);
-  const Interval omega_edge = constant_value(Constant::omega_coef);  // omega(1)
+  const Interval omega_edge = constant_value(Constant::omega_coef, scope.precision());  // omega(1)
   const bool right = certified_compare(star, reference, "Omega* against the reference frequency") > 0;
   const bool hardening = certified_compare(star, omega_edge, "Omega* against omega(1)") < 0;
   const std::string evidence = "certified Omega* = " + show(star, 10) + (right ? " > " : " <= ") + c.Omega +

@@ -28,7 +28,7 @@ namespace {
 // other, disjoint, region.
 ClaimResult region_statement(const Claim& c, const CheckContext& context) {
   PrecisionScope scope(bits_for_digits(context.digits));
-  const WellParameters w = well_parameters();
+  const WellParameters w = well_parameters(scope.precision());
   long escape = 0, safe = 0, energy_right = 0;
   for (const Interval& Omega : range_grid(c, c.Omega_range, 8)) {
     const Interval f_esc = escape_amplitude(Omega, w).f;
@@ -77,7 +77,7 @@ ClaimResult region_statement(const Claim& c, const CheckContext& context) {
 // the curve under test is f_s, or a moved one (rule perturbations).
 ClaimResult mechanism_boundary(const Claim&, const CheckContext& context) {
   PrecisionScope scope(bits_for_digits(context.digits));
-  const WellParameters w = well_parameters();
+  const WellParameters w = well_parameters(scope.precision());
   const Interval moved = context.rule == "dividing curve 1.01 f_s"   ? rational(101, 100)
                          : context.rule == "dividing curve 0.99 f_s" ? rational(99, 100)
                                                                        : Interval(1);
@@ -99,10 +99,10 @@ ClaimResult mechanism_boundary(const Claim&, const CheckContext& context) {
 }
 
 // The real root of t^3 - t^2 - 4/27 (the MM0 root at f = f_s, in units of beta Omega).
-Interval corner_t() {
+Interval corner_t(const Precision& precision) {
   auto g = [](const Interval& t, long) -> Interval { return t * t * (t - 1) - rational(4, 27); };
   auto dg = [](const Interval& t, long) -> Interval { return t * (3 * t - 2); };
-  return certified_root(g, dg, hull(Interval(1), rational(3, 2)), "t^3 - t^2 = 4/27");
+  return certified_root(g, dg, hull(Interval(1), rational(3, 2)), "t^3 - t^2 = 4/27", precision);
 }
 
 // Fig. 8: the minimum of each iso-energy line is where its MM0 part
@@ -116,16 +116,16 @@ ClaimResult isoline_minimum_shift(const Claim& c, const CheckContext& context) {
   if (meet.has(y.s) || meet.has(y.beta) || meet.has(y.alpha))
     return erratum("GiNaC: f_m0(Omega|xi) = f_s(Omega) depends on more than t: " + to_string(meet), "", "wrong claim");
   PrecisionScope scope(bits_for_digits(context.digits));
-  const Interval tt = corner_t(), beta = constant_value(Constant::beta);
+  const Interval tt = corner_t(scope.precision()), beta = constant_value(Constant::beta, scope.precision());
   const Interval at_one = 1 / (tt * beta);
-  const long agree = agreement_digits(at_one, constant_value(Constant::Omega_star), context.digits);
+  const long agree = agreement_digits(at_one, constant_value(Constant::Omega_star, scope.precision()), context.digits);
   // The corner at xi = 1/16, 1/4, 1: where f_m0(Omega | xi) = f_s(Omega), certified at each.
   std::string corners;
   std::vector<Interval> at;
   for (const Interval& xi : {rational(1, 16), rational(1, 4), Interval(1)}) {
     const Interval s4 = sqrt(sqrt(xi));
     const Interval Omega_min = s4 / (tt * beta);
-    const WellParameters w = well_parameters();
+    const WellParameters w = well_parameters(scope.precision());
     const Interval gap = critical_amplitude_maximum_zero(Omega_min, xi, w.beta, w.alpha) -
                          critical_amplitude_saddle(Omega_min, w.beta, w.alpha);
     if (!overlaps(gap, Interval(0))) throw std::runtime_error("f_m0 and f_s do not meet at the computed corner");
@@ -153,7 +153,7 @@ ClaimResult isoline_minimum_shift(const Claim& c, const CheckContext& context) {
 // L at 1.001 f_esc.
 ClaimResult escape_level_line(const Claim& c, const CheckContext& context) {
   PrecisionScope scope(bits_for_digits(context.digits));
-  const WellParameters w = well_parameters();
+  const WellParameters w = well_parameters(scope.precision());
   const Interval level = decimal_interval(c, c.printed);
   auto xi_tilde = [&](const Interval& Omega, const Interval& f) {
     const LptTurn t = lpt_first_turn(Omega, f, w);

@@ -58,7 +58,7 @@ ClaimResult tangency_conditions(const Claim& c, int sign) {
   if (all_hold) return holds("GiNaC: the printed first line gives Eq. (" + std::string(sign > 0 ? "25" : "27") + ")" + lines);
   // Its value at xi = 1, Omega = 1, with the certified beta.
   PrecisionScope scope(bits_for_digits(30));
-  const Interval residual = Interval(3) / 4 - well_parameters().beta / 2;
+  const Interval residual = Interval(3) / 4 - well_parameters(scope.precision()).beta / 2;
   ClaimResult r = erratum(
       "GiNaC: the first condition alone gives Eq. (" + std::string(sign > 0 ? "25" : "27") + ")" + lines +
           ", not zero (e.g. 3/4 - beta/2 = " + format_real(midpoint(residual), 8) +
@@ -103,7 +103,7 @@ ClaimResult mmpi_escape(const Claim& c, const CheckContext&) { return escape_for
 
 ClaimResult fig7_below_saddle(const Claim& c, const CheckContext& context) {
   PrecisionScope scope(bits_for_digits(context.digits));
-  const WellParameters w = well_parameters();
+  const WellParameters w = well_parameters(scope.precision());
   const Interval Omega = decimal_interval(c, c.Omega), f = decimal_interval(c, c.f);
   const MaximalEnergy m = maximal_transient_energy(Omega, f, w);
   const Interval xi_s = saddle_energy(Omega, w.beta);
@@ -130,7 +130,7 @@ ClaimResult maximal_energy_roots(const Claim& c, const CheckContext& context) {
   // The LPT ends at the smaller root: check at the Fig. 7 point that the
   // certified end lies below the saddle s_c = 2 beta Omega / 3.
   PrecisionScope scope(bits_for_digits(context.digits));
-  const WellParameters w = well_parameters();
+  const WellParameters w = well_parameters(scope.precision());
   const Interval Omega = decimal_interval(c, c.Omega), f = decimal_interval(c, c.f);
   const LptEnd end = limiting_phase_trajectory_end(Omega, f, w);
   const bool lower = end.mechanism == Mechanism::maximum_pi &&
@@ -148,7 +148,7 @@ ClaimResult maximal_energy_roots(const Claim& c, const CheckContext& context) {
 // saddle (nu = pi, xi_s of Eq. (20)) is not on its level, C(pi, xi_s) > 0.
 ClaimResult lpt_avoids_saddle(const Claim&, const CheckContext& context) {
   PrecisionScope scope(bits_for_digits(context.digits));
-  const WellParameters w = well_parameters();
+  const WellParameters w = well_parameters(scope.precision());
   const Interval factor_of = context.rule == "amplitudes below f_s (0.99 f_s)" ? rational(99, 100) : Interval(1);
   long n = 0;
   for (const auto& [p, q] : std::vector<std::pair<long, long>>{{6, 10}, {1, 1}, {14, 10}, {18, 10}})
@@ -175,8 +175,8 @@ ClaimResult lpt_avoids_saddle(const Claim&, const CheckContext& context) {
 // the cutoff under test is Omega_hat (or a moved one, rule perturbations).
 ClaimResult mmpi_region(const Claim&, const CheckContext& context) {
   PrecisionScope scope(bits_for_digits(context.digits));
-  const WellParameters w = well_parameters();
-  const Interval Omega_hat = context.rule == "cutoff moved to 1.7" ? rational(17, 10) : constant_value(Constant::Omega_hat);
+  const WellParameters w = well_parameters(scope.precision());
+  const Interval Omega_hat = context.rule == "cutoff moved to 1.7" ? rational(17, 10) : constant_value(Constant::Omega_hat, scope.precision());
   std::string seen, wrong;
   for (const auto& [p, q] : std::vector<std::pair<long, long>>{{3, 2}, {18, 10}, {19, 10}, {192, 100}, {22, 10}, {25, 10}}) {
     const Interval Omega = rational(p, q);

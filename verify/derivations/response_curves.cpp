@@ -75,7 +75,7 @@ Intersection classify(const Claim& c, const Interval& f, const WellParameters& w
 
 ClaimResult response_curve(const Claim& c, const CheckContext& context) {
   PrecisionScope scope(bits_for_digits(context.digits));
-  const WellParameters w = well_parameters();
+  const WellParameters w = well_parameters(scope.precision());
   std::string evidence, correction;
   long present = 0, wrong = 0, only_label = 0;
   std::map<std::pair<std::string, std::string>, std::vector<std::string>> found;  // (bifurcation, mechanism) -> amplitudes

@@ -28,7 +28,7 @@ namespace {
 long positive_roots(int sign, const Interval& Omega, const Interval& f, const WellParameters& w) {
   const auto g = maximal_energy_equation(Omega, f, sign, w.beta, w.alpha);
   return static_cast<long>(
-      isolate_positive_cubic_roots(-g.beta_Omega, g.constant, 1 + g.beta_Omega + abs(g.constant)).size());
+      isolate_positive_cubic_roots(-g.beta_Omega, g.constant, 1 + g.beta_Omega + abs(g.constant), w.precision).size());
 }
 
 ClaimResult root_statement(const Claim& c, const CheckContext& context) {
@@ -38,7 +38,7 @@ ClaimResult root_statement(const Claim& c, const CheckContext& context) {
   const ex b = -y.beta * y.Omega, d = sign * y.alpha * y.f / 2;
   const ex discriminant = factor(normal(-4 * pow(b, 3) * d - 27 * pow(d, 2)));
   PrecisionScope scope(bits_for_digits(context.digits));
-  const WellParameters w = well_parameters();
+  const WellParameters w = well_parameters(scope.precision());
   long in_region = 0, other_region = 0, matches = 0, counts_elsewhere = 0;
   for (const Interval& Omega : range_grid(c, c.Omega_range, 8)) {
     const Interval f_s = critical_amplitude_saddle(Omega, w.beta, w.alpha);
@@ -83,7 +83,7 @@ ClaimResult root_statement(const Claim& c, const CheckContext& context) {
 // so it is not injective.
 ClaimResult energy_map_not_injective(const Claim& c, const CheckContext& context) {
   PrecisionScope scope(bits_for_digits(context.digits));
-  const WellParameters w = well_parameters();
+  const WellParameters w = well_parameters(scope.precision());
   const Interval level_s = rational(1, 2);
   std::string values;
   long same_level = 0;
@@ -123,7 +123,7 @@ ClaimResult energy_map_not_injective(const Claim& c, const CheckContext& context
 // 1/2, 0.99) f_s (f < f_s) or (1.01, 1.5, 2) f_s (f > f_s).
 ClaimResult sub_saddle_root(const Claim& c, const CheckContext& context) {
   PrecisionScope scope(bits_for_digits(context.digits));
-  const WellParameters w = well_parameters();
+  const WellParameters w = well_parameters(scope.precision());
   const bool below = c.region == "f<f_s";
   if (!below && c.region != "f>f_s") throw std::runtime_error("record " + c.id + " names no side of f_s");
   const std::vector<std::pair<long, long>> fractions =
@@ -178,9 +178,9 @@ ClaimResult lpt_double_root_at_saddle(const Claim& c, const CheckContext& contex
   realsymbol t("t");
   const ex on_zero = normal((pow(y.s, 3) - x * pow(y.s, 2) - y.alpha * f_s / 2).subs(y.s == t * x) / pow(x, 3));
   PrecisionScope scope(bits_for_digits(context.digits));
-  const Interval star = constant_value(Constant::Omega_star), beta = constant_value(Constant::beta);
-  const Interval top = branch_root(star, critical_amplitude_saddle(star, beta, constant_value(Constant::alpha)),
-                                   Mechanism::maximum_zero, well_parameters());
+  const Interval star = constant_value(Constant::Omega_star, scope.precision()), beta = constant_value(Constant::beta, scope.precision());
+  const Interval top = branch_root(star, critical_amplitude_saddle(star, beta, constant_value(Constant::alpha, scope.precision())),
+                                   Mechanism::maximum_zero, well_parameters(scope.precision()));
   return holds("GiNaC: System (19) from Eq. (17) gives the stationary point s = " + to_string(s_c) + ", f_s = " +
                    to_string(f_s) + "; there the LPT on nu = pi is " + to_string(factor(on_pi)) +
                    ": a double root at the saddle xi_s, where both branches meet; above it the LPT runs to nu = 0 at "

@@ -34,7 +34,7 @@ ClaimResult saddle_energy_check(const Claim& c, const CheckContext& context) {
   if (!symbolically_zero(at_saddle) || numerator.degree(y.s) != 1)
     return erratum("GiNaC: eliminating f from (19) leaves " + to_string(sys.second), "", "wrong claim");
   PrecisionScope scope(bits_for_digits(context.digits));
-  const WellParameters w = well_parameters();
+  const WellParameters w = well_parameters(scope.precision());
   const Interval Omega = decimal_interval(c, c.Omega);
   const Interval numeric_xi = saddle_by_root_of_system19(Omega, w).first;
   const long agree = agreement_digits(numeric_xi, saddle_energy(Omega, w.beta), context.digits);
@@ -112,7 +112,7 @@ ClaimResult saddle_amplitude(const Claim& c, const CheckContext& context) {
   if (!symbolically_zero(middle.subs(y.s == s_c) - f_at))
     return erratum("GiNaC: the middle form of (22) differs from f at xi_s: " + to_string(f_at), "", "wrong claim");
   PrecisionScope scope(bits_for_digits(context.digits));
-  const WellParameters w = well_parameters();
+  const WellParameters w = well_parameters(scope.precision());
   const Interval Omega = decimal_interval(c, c.Omega);
   const long agree = agreement_digits(saddle_by_root_of_system19(Omega, w).second,
                                       critical_amplitude_saddle(Omega, w.beta, w.alpha), context.digits);
@@ -137,7 +137,7 @@ ClaimResult saddle_vanishing_amplitude(const Claim& c, const CheckContext&) {
 // first reached at f_s itself. Two levels in that gap are tested.
 ClaimResult saddle_independent_of_energy(const Claim&, const CheckContext& context) {
   PrecisionScope scope(bits_for_digits(context.digits));
-  const WellParameters w = well_parameters();
+  const WellParameters w = well_parameters(scope.precision());
   std::string evidence;
   for (const auto& [p, q] : std::vector<std::pair<long, long>>{{9, 10}, {1, 1}, {11, 10}}) {
     const Interval Omega = rational(p, q);

@@ -60,7 +60,7 @@ std::string symbolic_structure(const Claim& c) {
 ClaimResult stationary_point_counts(const Claim& c, const CheckContext& context) {
   const std::string structure = symbolic_structure(c);
   PrecisionScope scope(bits_for_digits(context.digits));
-  const WellParameters w = well_parameters();
+  const WellParameters w = well_parameters(scope.precision());
   const bool at_pi = c.line == "pi";
   // The certified stationary points inside the well (model layer, typed by
   // the sign of the Hessian determinant), on a grid of the record's range.

@@ -39,8 +39,7 @@ std::string uncertified_reason(const CertifiedValue& value, long digits) {
 // The first pass of mechanism and escape cells: one enclosure at 64 bits.
 std::optional<Verdict> first_pass_cell(const ValidatedItem& v) {
   const CheckItem& item = v.item;
-  PrecisionScope scope(64);
-  const std::optional<Evaluation> e = evaluate_once(resolve(v.call), v.call.args);
+  const std::optional<Evaluation> e = evaluate_once(resolve(v.call), v.call.args, Precision::of_bits(64));
   if (!e) return std::nullopt;
   if (item.kind == CheckItem::Kind::mechanism) return e->mechanism == item.text ? Verdict::pass : Verdict::fail;
   return (e->escaped ? "true" : "false") == item.text ? Verdict::pass : Verdict::fail;
@@ -63,8 +62,8 @@ Figures figures_of(const ValidatedItem& v, const ExactDecimal& theirs, const Bin
   Figures out;
   out.once_bits = format.precision + 64;
   {
-    PrecisionScope scope(out.once_bits);
-    out.once = evaluate_once(resolve(v.call), v.call.args);
+    const PrecisionScope scope(Precision::of_bits(out.once_bits));
+    out.once = evaluate_once(resolve(v.call), v.call.args, scope.precision());
     if (out.once) out.ulps = ulp_figures(out.once->value, theirs, format);
   }
   if (settled(out.ulps)) return out;
@@ -143,9 +142,9 @@ void check_value(const ValidatedItem& v, const ExactDecimal& their_value, const 
     }
     out.reference = r.value.value;
     out.radius = r.value.radius;
-    PrecisionScope scope(std::max(r.value.bits, bits_for_digits(supplied)) + 64);
+    const PrecisionScope scope(Precision::of_bits(std::max(r.value.bits, bits_for_digits(supplied)) + 64));
     const Interval reference = r.value.enclosure;
-    const Decision decision = decide(reference, *theirs, tolerance);
+    const Decision decision = decide(reference, *theirs, tolerance, scope.precision());
 
     const Interval error = abs(theirs->to_interval() - reference);
     const Real error_bound = upper(error);
@@ -183,8 +182,7 @@ ItemVerdict check_item(const ValidatedItem& v, const Tolerance& tolerance, const
     // The first pass: the figures' enclosure decides the verdict where it
     // can; a verdict it decides is the full path's (both certified facts).
     if (detail.first_pass && counted_only && figures.once) {
-      PrecisionScope scope(figures.once_bits);
-      if (const auto verdict = decide(figures.once->value, *theirs, tolerance).verdict) {
+      if (const auto verdict = decide(figures.once->value, *theirs, tolerance, Precision::of_bits(figures.once_bits)).verdict) {
         const bool fields = *verdict == Verdict::pass ? detail.pass_fields : detail.fail_fields;
         if (!fields) {
           out.verdict = *verdict;

@@ -344,8 +344,9 @@ Decision decide_binary(const Interval& x, const ExactDecimal& theirs, const Tole
 
 }  // namespace
 
-Decision decide(const Interval& x, const ExactDecimal& theirs, const Tolerance& tolerance) {
-  const mpfr_prec_t bits = static_cast<mpfr_prec_t>(current_bits());
+Decision decide(const Interval& x, const ExactDecimal& theirs, const Tolerance& tolerance, const Precision& precision) {
+  const PrecisionScope scope(precision);
+  const mpfr_prec_t bits = static_cast<mpfr_prec_t>(precision.bits());
   const Decision undecided{};
   if (!mpfr_number_p(lower(x).backend().data()) || !mpfr_number_p(upper(x).backend().data())) return undecided;
   if (tolerance.binary())

@@ -73,9 +73,9 @@ struct Decision {
 };
 
 // The verdict from the reference enclosure `x` and the supplied exact
-// decimal, at the current working precision (an enclosure that is a point:
-// exactly).
-Decision decide(const Interval& x, const ExactDecimal& theirs, const Tolerance& tolerance);
+// decimal, its thresholds rounded outward to `precision` (an enclosure that
+// is a point: exactly).
+Decision decide(const Interval& x, const ExactDecimal& theirs, const Tolerance& tolerance, const Precision& precision);
 
 // The digit count at which the tolerance's threshold lies (for a value with
 // `supplied` significant digits): how accurate a reference deciding the row

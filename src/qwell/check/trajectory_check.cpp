@@ -103,7 +103,7 @@ struct TrajectoryChecker::State {
     const Tolerance& tolerance = setup.tolerance;
     const long asked = tolerance.kind == Tolerance::Kind::digits ? tolerance.digits : c.supplied_digits;
     c.reference = rounded(x, asked);
-    const Decision d = decide(x, theirs, tolerance);
+    const Decision d = decide(x, theirs, tolerance, scope.precision());
     const Interval error = abs(theirs.to_interval() - x);
     c.absolute_error = upper_string(error, 3);
     const long cap = std::max(c.supplied_digits, tolerance.digits);
@@ -214,7 +214,7 @@ EscapeVerdict TrajectoryChecker::finish(const std::optional<EscapeClaim>& claim,
   out.theirs = "escape at t = " + at;
   const ExactDecimal theirs = *ExactDecimal::parse(at);
   if (s.escape) {
-    const Decision d = decide(*s.escape, theirs, tolerance);
+    const Decision d = decide(*s.escape, theirs, tolerance, s.scope.precision());
     const Interval error = abs(theirs.to_interval() - *s.escape);
     out.correct_digits = correct_significant_digits(*s.escape, upper(error), std::max(theirs.significant_digits(), tolerance.digits));
     if (!d.verdict) {

@@ -47,10 +47,9 @@ struct CertifiedEscapeResult {
   std::string reason;        // undecided: why
 };
 
-// Thread-safe: sets its own PrecisionScope. The result's intervals carry
-// options.digits; read them inside a PrecisionScope at least that large
-// (Boost rounds a copy to the current default, outward for MPFI: still an
-// enclosure, only wider).
+// Thread-safe: works at Precision::for_digits(options.digits), under its own
+// PrecisionScope. The result's intervals keep that precision wherever they
+// are copied (tests/test_precision_context.cpp).
 // The working digits a certified run needs when the first variation grows by
 // 10^log10_growth: max(30, 25 + ceil(log10 growth)) (`escape --certify`'s rule).
 long certified_digits_for_growth(double log10_growth);

@@ -23,19 +23,18 @@ EscapeAnalysis escape_analysis(const ExactDecimal& Omega, const ExactDecimal& f)
   // of f_s) is retried at higher precision, as `qwell eval` does, and past the
   // budget is not certified, never an exception. The well's constants at each
   // precision come from the constants cache (locked; the commands call this serially).
-  PrecisionScope outer(bits_for_digits(30));
   EscapeAnalysis a;
   std::optional<MaximalEnergy> m;
   const CertifiedValue xi = certify(
-      [&] {
-        m = maximal_transient_energy(Omega.to_interval(), f.to_interval(), well_parameters());
+      [&](const Precision& p) {
+        m = maximal_transient_energy(Omega.to_interval(p), f.to_interval(p), well_parameters(p));
         return m->xi;
       },
       kEscapeAnalysisDigits);
   Mechanism threshold = Mechanism::none;
   const CertifiedValue f_esc = certify(
-      [&] {
-        const EscapeThreshold t = escape_amplitude(Omega.to_interval(), well_parameters());
+      [&](const Precision& p) {
+        const EscapeThreshold t = escape_amplitude(Omega.to_interval(p), well_parameters(p));
         threshold = t.mechanism;
         return t.f;
       },
@@ -48,9 +47,8 @@ EscapeAnalysis escape_analysis(const ExactDecimal& Omega, const ExactDecimal& f)
   }
   // Beyond the envelope the escape is through the mechanism that sets it; below, the LPT's own branch.
   a.mechanism = m->escaped ? threshold : m->mechanism;
-  PrecisionScope scope(bits_for_digits(30));
-  const WellParameters w = well_parameters();
-  const LptSlowFlow flow{to_double(Omega.to_interval()), to_double(f.to_interval()), to_double(w.beta),
+  const WellParameters w = well_parameters(Precision::for_digits(30));
+  const LptSlowFlow flow{to_double(Omega.to_interval(w.precision)), to_double(f.to_interval(w.precision)), to_double(w.beta),
                          to_double(w.alpha), to_double(m->s)};
   const double beat = lpt_first_beat_duration(flow);
   if (std::isfinite(beat) && beat >= 0) a.first_beat_end = beat;

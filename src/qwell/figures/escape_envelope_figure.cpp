@@ -69,11 +69,11 @@ Figure escape_envelope_figure(const FigureInputs& in) {
 
   // The literal formula, evaluated by the model where it certifiably differs
   // from the envelope, at the tables' digits.
-  with_rising_precision(in.digits, [&] {
+  with_rising_precision(in.digits, [&](const Precision& precision) {
     paper.rows.resize(1);
-    const WellParameters w = well_parameters();
+    const WellParameters w = well_parameters(precision);
     for (const auto& r : merged) {
-      const Interval Omega = exact(r.Omega);
+      const Interval Omega = exact(r.Omega, precision);
       const Interval literal_max = escape_amplitude_paper_max(Omega, w);
       if (!overlaps(literal_max, escape_amplitude(Omega, w).f)) paper.rows.push_back({r.Omega, rounded(literal_max, in.digits)});
     }

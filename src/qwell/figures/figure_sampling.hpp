@@ -7,18 +7,20 @@
 #include <string>
 
 #include "qwell/precision/types.hpp"
+#include "qwell/precision/working_precision.hpp"
 
 namespace qwell::figures {
 
-// Runs `body` in a PrecisionScope good for `digits` digits, and again at
-// doubled precision while it throws PrecisionTooLow (a few times at most).
-void with_rising_precision(long digits, const std::function<void()>& body);
+// Runs `body` at a precision good for `digits` digits (handed to it, and in
+// a PrecisionScope of it), and again at doubled precision while it throws
+// PrecisionTooLow (a few times at most).
+void with_rising_precision(long digits, const std::function<void(const Precision&)>& body);
 // The correctly rounded `digits`-digit decimal of the value x encloses, or
 // "0" for an enclosure of zero narrower than 10^(-2 digits) (no N-digit
 // decimal is decidable there); throws PrecisionTooLow when x does not decide.
 std::string rounded(const Interval& x, long digits);
 
-// The exact decimal `text` enclosed at the current working precision.
-Interval exact(const std::string& text);
+// The exact decimal `text` enclosed at `precision`.
+Interval exact(const std::string& text, const Precision& precision);
 
 }  // namespace qwell::figures

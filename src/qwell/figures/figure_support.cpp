@@ -72,12 +72,12 @@ std::string sample(const std::string& call, long digits) {
   return r.value.value;
 }
 
-void with_rising_precision(long digits, const std::function<void()>& body) {
+void with_rising_precision(long digits, const std::function<void(const Precision&)>& body) {
   long bits = bits_for_digits(digits);
   for (int attempt = 0;; ++attempt, bits *= 2) {
     try {
-      PrecisionScope scope(bits);
-      body();
+      const PrecisionScope scope(Precision::of_bits(bits));
+      body(scope.precision());
       return;
     } catch (const PrecisionTooLow&) {
       if (attempt == 4) throw;
@@ -94,10 +94,10 @@ std::string rounded(const Interval& x, long digits) {
   return *text;
 }
 
-Interval exact(const std::string& text) {
+Interval exact(const std::string& text, const Precision& precision) {
   const auto d = ExactDecimal::parse(text);
   if (!d) throw std::logic_error("figures: not a decimal: " + text);
-  return d->to_interval();
+  return d->to_interval(precision);
 }
 
 std::vector<std::string> decimal_steps(long start, long stop, long step, int scale) {

@@ -24,19 +24,19 @@ Figure maximal_energy_map_figure(const FigureInputs& in) {
 
   std::vector<DataBlock> iso;
   std::vector<std::vector<std::string>> saddle_curve;
-  with_rising_precision(kSampleDigits, [&] {
+  with_rising_precision(kSampleDigits, [&](const Precision& precision) {
     iso.clear();
     saddle_curve.clear();
-    const WellParameters w = well_parameters();
+    const WellParameters w = well_parameters(precision);
     const Interval Omega_star = coexistence_frequency(w.beta), Omega_hat = saddle_vanishing_frequency(w.beta);
     for (const auto& w_text : omegas)
-      saddle_curve.push_back({w_text, rounded(critical_amplitude_saddle(exact(w_text), w.beta, w.alpha), kSampleDigits)});
+      saddle_curve.push_back({w_text, rounded(critical_amplitude_saddle(exact(w_text, precision), w.beta, w.alpha), kSampleDigits)});
     for (const auto& c_text : levels) {
-      const Interval c = exact(c_text), quarter = sqrt(sqrt(c));
+      const Interval c = exact(c_text, precision), quarter = sqrt(sqrt(c));
       DataBlock mm0{"xi_tilde = " + c_text + ", MM0 branch f_m0(Omega | xi_tilde) above f_s", {}};
       DataBlock mmpi{"xi_tilde = " + c_text + ", MMpi branch f_mpi(Omega | xi_tilde) below f_s", {}};
       for (const auto& w_text : omegas) {
-        const Interval Omega = exact(w_text);
+        const Interval Omega = exact(w_text, precision);
         const Interval f_s = critical_amplitude_saddle(Omega, w.beta, w.alpha);
         const Interval f_m0 = critical_amplitude_maximum_zero(Omega, c, w.beta, w.alpha);
         if (certified_compare(f_m0, f_s, "an iso-energy line against f_s") > 0)

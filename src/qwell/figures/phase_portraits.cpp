@@ -29,16 +29,16 @@ Figure phase_portrait_figure(const FigureInputs& in, int figure_number) {
   const std::vector<std::string> xi_grid = decimal_steps(0, 100, 1, 2);  // xi from 0 to 1
 
   std::vector<std::vector<std::string>> grid, lpt_left, lpt_right, stationary;
-  with_rising_precision(kSampleDigits, [&] {
+  with_rising_precision(kSampleDigits, [&](const Precision& precision) {
     grid.clear();
     lpt_left.clear();
     lpt_right.clear();
     stationary.clear();
-    const WellParameters w = well_parameters();
-    const Interval Omega = exact(p.Omega), f = exact(p.f), pi = pi_interval();
+    const WellParameters w = well_parameters(precision);
+    const Interval Omega = exact(p.Omega, precision), f = exact(p.f, precision), pi = pi_interval();
     for (const auto& x : x_grid) {
-      const Interval nu = pi * exact(x);
-      for (const auto& xi : xi_grid) grid.push_back({x, xi, rounded(resonance_manifold(nu, exact(xi), Omega, f, w), kSampleDigits)});
+      const Interval nu = pi * exact(x, precision);
+      for (const auto& xi : xi_grid) grid.push_back({x, xi, rounded(resonance_manifold(nu, exact(xi, precision), Omega, f, w), kSampleDigits)});
       grid.push_back({});  // gnuplot: one scan line per nu
     }
     // The LPT is symmetric under nu -> 2 pi - nu; the model samples nu in [0, pi].

@@ -18,6 +18,7 @@
 
 #include "qwell/precision/certify.hpp"
 #include "qwell/precision/types.hpp"
+#include "qwell/precision/working_precision.hpp"
 
 namespace qwell {
 
@@ -56,7 +57,7 @@ struct RouteSpec {
   RouteKind kind = RouteKind::certified;
   long max_digits = 0;  // 0: no limit
   bool primary = false;  // the one certified route RouteSelection::primary runs
-  std::function<Interval(ConstantEngine&)> enclose;  // certified routes
+  std::function<Interval(ConstantEngine&, const Precision&)> enclose;  // certified routes, at the precision given
   std::function<Real(long digits)> estimate;         // estimates, asked for `digits`
   long estimate_digits = 0;                          // digits an estimate is good to, about
 };
@@ -109,8 +110,9 @@ struct RouteTiming {
 
 // Evaluates certified constants at `digits` digits. Shares intermediate
 // results between constants (K feeds beta feeds Omega_hat ...), memoized per
-// working precision. Thread-safe: each thread's working precision is its own
-// (PrecisionScope); each memo entry is a future, so independent routes
+// working precision, which every call names. Thread-safe: a route computes
+// under a PrecisionScope of the precision it was asked for, on its own
+// thread; each memo entry is a future, so independent routes
 // compute concurrently on different threads, and a thread asking for an entry
 // another thread is computing waits for that entry only.
 class ConstantEngine {
@@ -126,14 +128,15 @@ class ConstantEngine {
   ConstantReport evaluate(const ConstantSpec& spec, bool estimates = true);
 
   // For routes and the model layer: the certified enclosure of a constant
-  // (intersection of its certified routes) at the current working precision.
-  // Throws RoutesDisagree if two of them do not overlap.
-  Interval value(Constant c);
-  // One route's enclosure at the current working precision (memoized).
-  Interval route(Route r);
+  // (intersection of its certified routes) at `precision`. Throws
+  // RoutesDisagree if two of them do not overlap.
+  Interval value(Constant c, const Precision& precision);
+  // One route's enclosure at `precision` (memoized).
+  Interval route(Route r, const Precision& precision);
   // An intermediate several routes share (AGM(1, sqrt2), the real nome),
-  // memoized by the intermediate's index.
-  Interval shared(int intermediate, const std::function<Interval()>& compute);
+  // memoized by the intermediate's index; `compute` runs under a
+  // PrecisionScope of `precision`.
+  Interval shared(int intermediate, const Precision& precision, const std::function<Interval()>& compute);
   long digits() const { return digits_; }
   RouteSelection selection() const { return selection_; }
   // Every first computation so far, in order of completion.
@@ -146,9 +149,10 @@ class ConstantEngine {
 
  private:
   struct Level;
-  Level& level();  // of the current thread's working precision; mutex_ held
+  Level& level(const Precision& precision);  // mutex_ held
   template <class Map, class Key>
-  Interval memoized(Map Level::*memo, const Key& key, const std::string& name, const std::function<Interval()>& compute);
+  Interval memoized(Map Level::*memo, const Key& key, const Precision& precision, const std::string& name,
+                    const std::function<Interval()>& compute);
   long digits_;
   RouteSelection selection_;
   std::vector<RouteTiming> timings_;
@@ -160,9 +164,9 @@ class ConstantEngine {
 // checking many claims at the same digits compute each route once.
 ConstantEngine& shared_engine(long digits);
 
-// The certified value of a constant at the current working precision, for
-// callers outside the constants command (model functions, tables, verify).
-// Cached per precision; thread-safe.
-Interval constant_value(Constant c);
+// The certified value of a constant at `precision`, for callers outside the
+// constants command (model functions, tables, verify). Cached per precision;
+// thread-safe.
+Interval constant_value(Constant c, const Precision& precision);
 
 }  // namespace qwell

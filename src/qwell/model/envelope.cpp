@@ -3,10 +3,12 @@
 #include "qwell/model/mechanisms.hpp"
 #include "qwell/model/special_points.hpp"
 #include "qwell/precision/interval_ops.hpp"
+#include "qwell/precision/working_precision.hpp"
 
 namespace qwell {
 
 EscapeThreshold escape_amplitude(const Interval& Omega, const WellParameters& w) {
+  const PrecisionScope scope(w.precision);
   require_positive(Omega, "Omega");
   const Interval one(1);
   const Interval Omega_hat = saddle_vanishing_frequency(w.beta);
@@ -19,6 +21,7 @@ EscapeThreshold escape_amplitude(const Interval& Omega, const WellParameters& w)
 }
 
 Interval escape_amplitude_paper_max(const Interval& Omega, const WellParameters& w) {
+  const PrecisionScope scope(w.precision);
   require_positive(Omega, "Omega");
   const Interval one(1);
   Interval m = critical_amplitude_maximum_zero(Omega, one, w.beta, w.alpha);

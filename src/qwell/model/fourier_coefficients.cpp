@@ -10,18 +10,20 @@
 
 namespace qwell {
 
-Interval orbit_fourier_coefficient(long k) {
+Interval orbit_fourier_coefficient(long k, const Precision& precision) {
   if (k < 1) throw std::domain_error("k must be a positive integer");
+  const PrecisionScope scope(precision);
   if (k % 2 == 0) return Interval(0);
-  const Interval K = constant_value(Constant::K_inv_sqrt2);
+  const Interval K = constant_value(Constant::K_inv_sqrt2, precision);
   const Interval q = nome_inv_sqrt2(K, K);  // k' = k = 1/sqrt2: K' = K
   return fourier_coefficient_sd_series((k - 1) / 2, K, q);
 }
 
-Interval orbit_fourier_amplitude(long k, const Interval& xi) {
+Interval orbit_fourier_amplitude(long k, const Interval& xi, const Precision& precision) {
   require_energy_in_well(xi);
+  const PrecisionScope scope(precision);
   if (mpfr_zero_p(&xi.backend().data()->right)) return Interval(0);
-  return orbit_fourier_coefficient(k) * sqrt(sqrt(xi));
+  return orbit_fourier_coefficient(k, precision) * sqrt(sqrt(xi));
 }
 
 }  // namespace qwell

@@ -98,11 +98,11 @@ bool in_domain(Domain d, double x) {
   return false;
 }
 
-Interval arg(const std::vector<ExactDecimal>& a, std::size_t i) { return a.at(i).to_interval(); }
+Interval arg(const std::vector<ExactDecimal>& a, std::size_t i, const Precision& p) { return a.at(i).to_interval(p); }
 long integer_arg(const std::vector<ExactDecimal>& a, std::size_t i) { return std::stol(a.at(i).rational_string()); }
 
 FunctionSpec make(std::string name, std::vector<Param> params, std::string equation, std::string description,
-                  std::function<Evaluation(const std::vector<ExactDecimal>&)> f) {
+                  std::function<Evaluation(const std::vector<ExactDecimal>&, const Precision&)> f) {
   FunctionSpec s;
   s.name = std::move(name);
   for (const Param& p : params) {
@@ -136,88 +136,88 @@ std::vector<FunctionSpec> build() {
   const Param xi_{"xi", Domain::unit_interval}, Omega_{"Omega", Domain::positive}, f_{"f", Domain::nonnegative},
       f_positive_{"f", Domain::positive}, k_{"k", Domain::harmonic}, nu_{"nu", Domain::any};
   v.push_back(make("J", {xi_}, "Eq. (12)", "averaged action J = beta xi^(3/4)",
-                   [](const auto& a) { return plain(averaged_action(arg(a, 0), well_parameters().beta)); }));
+                   [](const auto& a, const Precision& p) { return plain(averaged_action(arg(a, 0, p), well_parameters(p).beta)); }));
   v.push_back(make("omega", {xi_}, "Eq. (13)", "response frequency (pi/K(1/sqrt2)) xi^(1/4)",
-                   [](const auto& a) { return plain(response_frequency(arg(a, 0), well_parameters().beta)); }));
+                   [](const auto& a, const Precision& p) { return plain(response_frequency(arg(a, 0, p), well_parameters(p).beta)); }));
   v.push_back(make("a1", {xi_}, "Eq. (16)", "first Fourier amplitude alpha xi^(1/4)",
-                   [](const auto& a) { return plain(first_fourier_amplitude(arg(a, 0), well_parameters().alpha)); }));
+                   [](const auto& a, const Precision& p) { return plain(first_fourier_amplitude(arg(a, 0, p), well_parameters(p).alpha)); }));
   v.push_back(make("a", {k_, xi_}, "(A.7)",
                    "amplitude of sin(k theta) in q(theta, xi): b(k) xi^(1/4)",
-                   [](const auto& a) { return plain(orbit_fourier_amplitude(integer_arg(a, 0), arg(a, 1))); }));
+                   [](const auto& a, const Precision& p) { return plain(orbit_fourier_amplitude(integer_arg(a, 0), arg(a, 1, p), p)); }));
   v.push_back(make("b", {k_}, "(A.5)",
                    "coefficient of sin(k theta) in q(theta, 1) (zero for even k)",
-                   [](const auto& a) { return plain(orbit_fourier_coefficient(integer_arg(a, 0))); }));
+                   [](const auto& a, const Precision& p) { return plain(orbit_fourier_coefficient(integer_arg(a, 0), p)); }));
   v.push_back(make("C", {nu_, xi_, Omega_, f_}, "Eq. (17)",
-                   "resonance manifold xi - (f/2) a1(xi) cos(nu) - Omega J(xi)", [](const auto& a) {
-                     return plain(resonance_manifold(arg(a, 0), arg(a, 1), arg(a, 2), arg(a, 3), well_parameters()));
+                   "resonance manifold xi - (f/2) a1(xi) cos(nu) - Omega J(xi)", [](const auto& a, const Precision& p) {
+                     return plain(resonance_manifold(arg(a, 0, p), arg(a, 1, p), arg(a, 2, p), arg(a, 3, p), well_parameters(p)));
                    }));
   v.push_back(make("xi_s", {Omega_}, "Eq. (20)", "saddle energy (2 beta/3)^4 Omega^4",
-                   [](const auto& a) { return plain(saddle_energy(arg(a, 0), well_parameters().beta)); }));
+                   [](const auto& a, const Precision& p) { return plain(saddle_energy(arg(a, 0, p), well_parameters(p).beta)); }));
   v.push_back(make("f_s", {Omega_}, "Eq. (22)", "saddle-mechanism amplitude 8 beta^3 Omega^3/(27 alpha)",
-                   [](const auto& a) {
-                     auto w = well_parameters();
-                     return plain(critical_amplitude_saddle(arg(a, 0), w.beta, w.alpha));
+                   [](const auto& a, const Precision& p) {
+                     auto w = well_parameters(p);
+                     return plain(critical_amplitude_saddle(arg(a, 0, p), w.beta, w.alpha));
                    }));
   v.push_back(make("f_m0", {Omega_}, "Eq. (29)", "MM0 escape amplitude (2/alpha)(1 - beta Omega)",
-                   [one](const auto& a) {
-                     auto w = well_parameters();
-                     return plain(critical_amplitude_maximum_zero(arg(a, 0), one, w.beta, w.alpha));
+                   [one](const auto& a, const Precision& p) {
+                     auto w = well_parameters(p);
+                     return plain(critical_amplitude_maximum_zero(arg(a, 0, p), one, w.beta, w.alpha));
                    }));
   v.push_back(make("f_m0", {Omega_, xi_}, "Eq. (25)",
-                   "MM0 amplitude reaching xi: (2/alpha)(xi^(3/4) - beta Omega xi^(1/2))", [](const auto& a) {
-                     auto w = well_parameters();
-                     return plain(critical_amplitude_maximum_zero(arg(a, 0), arg(a, 1), w.beta, w.alpha));
+                   "MM0 amplitude reaching xi: (2/alpha)(xi^(3/4) - beta Omega xi^(1/2))", [](const auto& a, const Precision& p) {
+                     auto w = well_parameters(p);
+                     return plain(critical_amplitude_maximum_zero(arg(a, 0, p), arg(a, 1, p), w.beta, w.alpha));
                    }));
   v.push_back(make("f_mpi", {Omega_}, "Eq. (30)", "MMpi escape amplitude -(2/alpha)(1 - beta Omega)",
-                   [one](const auto& a) {
-                     auto w = well_parameters();
-                     return plain(critical_amplitude_maximum_pi(arg(a, 0), one, w.beta, w.alpha));
+                   [one](const auto& a, const Precision& p) {
+                     auto w = well_parameters(p);
+                     return plain(critical_amplitude_maximum_pi(arg(a, 0, p), one, w.beta, w.alpha));
                    }));
   v.push_back(make("f_mpi", {Omega_, xi_}, "Eq. (27)",
-                   "MMpi amplitude reaching xi: -(2/alpha)(xi^(3/4) - beta Omega xi^(1/2))", [](const auto& a) {
-                     auto w = well_parameters();
-                     return plain(critical_amplitude_maximum_pi(arg(a, 0), arg(a, 1), w.beta, w.alpha));
+                   "MMpi amplitude reaching xi: -(2/alpha)(xi^(3/4) - beta Omega xi^(1/2))", [](const auto& a, const Precision& p) {
+                     auto w = well_parameters(p);
+                     return plain(critical_amplitude_maximum_pi(arg(a, 0, p), arg(a, 1, p), w.beta, w.alpha));
                    }));
   v.push_back(make("f_esc", {Omega_}, "Sec. 5",
-                   "escape envelope: max(f_m0, f_s) for Omega <= Omega_hat, f_mpi beyond", [](const auto& a) {
-                     EscapeThreshold t = escape_amplitude(arg(a, 0), well_parameters());
+                   "escape envelope: max(f_m0, f_s) for Omega <= Omega_hat, f_mpi beyond", [](const auto& a, const Precision& p) {
+                     EscapeThreshold t = escape_amplitude(arg(a, 0, p), well_parameters(p));
                      return Evaluation{t.f, mechanism_name(t.mechanism), false};
                    }));
   v.push_back(make("xi_tilde", {Omega_, f_}, "Eq. (28)",
-                   "maximal transient energy (clipped at 1: escape)", [](const auto& a) {
-                     MaximalEnergy m = maximal_transient_energy(arg(a, 0), arg(a, 1), well_parameters());
+                   "maximal transient energy (clipped at 1: escape)", [](const auto& a, const Precision& p) {
+                     MaximalEnergy m = maximal_transient_energy(arg(a, 0, p), arg(a, 1, p), well_parameters(p));
                      return Evaluation{m.xi, mechanism_name(m.mechanism), m.escaped};
                    }));
-  v.back().first_pass = [](const std::vector<ExactDecimal>& a) -> std::optional<Evaluation> {
-    auto m = maximal_transient_energy_from_seed(arg(a, 0), arg(a, 1), well_parameters());
+  v.back().first_pass = [](const std::vector<ExactDecimal>& a, const Precision& p) -> std::optional<Evaluation> {
+    auto m = maximal_transient_energy_from_seed(arg(a, 0, p), arg(a, 1, p), well_parameters(p));
     if (!m) return std::nullopt;
     return Evaluation{m->xi, mechanism_name(m->mechanism), m->escaped};
   };
   v.push_back(make("Omega_jump", {f_positive_}, "Sec. 6",
                    "frequency of the saddle-mechanism jump of the response at amplitude f: f_s(Omega) = f",
-                   [](const auto& a) { return plain(saddle_jump_frequency(arg(a, 0), well_parameters())); }));
+                   [](const auto& a, const Precision& p) { return plain(saddle_jump_frequency(arg(a, 0, p), well_parameters(p))); }));
   v.push_back(make("xi_jump_saddle", {f_positive_}, "Sec. 6",
                    "response energy on the MMpi side of the jump: xi_s(Omega_jump(f)) (not clipped)",
-                   [](const auto& a) {
-                     auto w = well_parameters();
-                     return plain(saddle_energy(saddle_jump_frequency(arg(a, 0), w), w.beta));
+                   [](const auto& a, const Precision& p) {
+                     auto w = well_parameters(p);
+                     return plain(saddle_energy(saddle_jump_frequency(arg(a, 0, p), w), w.beta));
                    }));
   v.push_back(make("xi_jump_mm0", {f_positive_}, "Sec. 6",
                    "response energy on the MM0 side of the jump: the MM0 root at Omega_jump(f), clipped at 1",
-                   [](const auto& a) {
-                     auto w = well_parameters();
-                     const Interval f = arg(a, 0);
+                   [](const auto& a, const Precision& p) {
+                     auto w = well_parameters(p);
+                     const Interval f = arg(a, 0, p);
                      Interval s = branch_root(saddle_jump_frequency(f, w), f, Mechanism::maximum_zero, w);
                      const bool escaped = certified_compare(s, Interval(1), "whether the jump escapes") > 0;
                      Interval s2 = s * s;
                      return Evaluation{escaped ? Interval(1) : Interval(s2 * s2), "MM0", escaped};
                    }));
   v.push_back(make("Omega_m0_zero", {}, "Eq. (29)", "the zero of f_m0: Omega = 1/beta",
-                   [](const auto&) { return plain(1 / well_parameters().beta); }));
+                   [](const auto&, const Precision& p) { return plain(1 / well_parameters(p).beta); }));
   for (const auto& c : constant_specs()) {
     const Constant handle = c.handle;
     v.push_back(make(c.name, {}, c.equation, c.description,
-                     [handle](const auto&) { return plain(constant_value(handle)); }));
+                     [handle](const auto&, const Precision& p) { return plain(constant_value(handle, p)); }));
   }
   return v;
 }
@@ -253,10 +253,12 @@ const FunctionSpec& resolve(const Call& call) {
                         " argument" + (call.args.size() == 1 ? "" : "s"));
 }
 
-std::optional<Evaluation> evaluate_once(const FunctionSpec& spec, const std::vector<ExactDecimal>& args) {
+std::optional<Evaluation> evaluate_once(const FunctionSpec& spec, const std::vector<ExactDecimal>& args,
+                                        const Precision& precision) {
+  const PrecisionScope scope(precision);  // for the numbers the evaluation makes from literals
   try {
-    if (spec.first_pass) return spec.first_pass(args);
-    return spec.evaluate(args);
+    if (spec.first_pass) return spec.first_pass(args, precision);
+    return spec.evaluate(args, precision);
   } catch (const PrecisionTooLow&) {
     return std::nullopt;
   } catch (const RoutesDisagree&) {
@@ -277,8 +279,8 @@ CallResult evaluate_call(const Call& call, long digits) {
   result.spec = &spec;
   try {
     result.value = certify(
-        [&] {
-          Evaluation e = spec.evaluate(call.args);
+        [&](const Precision& p) {
+          Evaluation e = spec.evaluate(call.args, p);
           result.mechanism = e.mechanism;
           result.escaped = e.escaped;
           return e.value;

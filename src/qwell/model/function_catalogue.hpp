@@ -39,11 +39,11 @@ struct FunctionSpec {
   // The same rules for arguments given as doubles (their exact binary values):
   // false where one is outside the domain (the Python module's evaluate).
   std::function<bool(const std::vector<double>&)> in_domain_binary;
-  // Evaluates at the current working precision.
-  std::function<Evaluation(const std::vector<ExactDecimal>&)> evaluate;
-  // Where set: a cheaper certified enclosure at the current precision, or
+  // Evaluates at the precision given.
+  std::function<Evaluation(const std::vector<ExactDecimal>&, const Precision&)> evaluate;
+  // Where set: a cheaper certified enclosure at the precision given, or
   // nothing where it cannot decide (see evaluate_once).
-  std::function<std::optional<Evaluation>(const std::vector<ExactDecimal>&)> first_pass;
+  std::function<std::optional<Evaluation>(const std::vector<ExactDecimal>&, const Precision&)> first_pass;
   std::string signature() const;    // "f_s(Omega)"
 };
 
@@ -65,13 +65,14 @@ struct CallResult {
 std::vector<std::string> closest_names(const std::string& name, const std::vector<std::string>& known,
                                        std::size_t how_many = 3);
 
-// One certified enclosure at the current working precision, with no retry:
+// One certified enclosure at `precision`, with no retry:
 // the spec's first_pass where it has one, else its evaluate. Nothing where
 // that precision does not decide (PrecisionTooLow), a constant's certified
 // routes disagree, or anything else throws (the full evaluation reports it).
 // The arguments must have been validated. For `qwell check`'s
 // cheap first pass, which decides most rows at about 64 bits.
-std::optional<Evaluation> evaluate_once(const FunctionSpec& spec, const std::vector<ExactDecimal>& args);
+std::optional<Evaluation> evaluate_once(const FunctionSpec& spec, const std::vector<ExactDecimal>& args,
+                                        const Precision& precision);
 
 // Validates, then evaluates certified to `digits` significant digits.
 CallResult evaluate_call(const Call& call, long digits);

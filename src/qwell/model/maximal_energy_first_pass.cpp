@@ -26,7 +26,7 @@ SmallInterval newton(const Equation& g, const SmallInterval& x, const SmallInter
 std::optional<MaximalEnergy> maximal_transient_energy_from_seed(const Interval& Omega_in, const Interval& f_in,
                                                                 const WellParameters& w) {
   MaximalEnergy out;
-  const mpfr_prec_t p = mpfi_get_prec(w.beta.backend().data());
+  const auto p = static_cast<mpfr_prec_t>(w.precision.bits());
   if (p > SmallInterval::max_precision) return std::nullopt;  // the full path
   // The inputs at p bits (themselves where they have p bits, as every caller's do).
   const SmallInterval Omega = SmallInterval::operand(Omega_in, p), f = SmallInterval::operand(f_in, p),

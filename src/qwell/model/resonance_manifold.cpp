@@ -12,12 +12,14 @@ namespace qwell {
 
 Interval resonance_manifold(const Interval& nu, const Interval& xi, const Interval& Omega, const Interval& f,
                             const WellParameters& w) {
+  const PrecisionScope scope(w.precision);
   require_energy_in_well(xi);
   return xi - f / 2 * first_fourier_amplitude(xi, w.alpha) * cos_enclosure(nu) - Omega * averaged_action(xi, w.beta);
 }
 
 Interval resonance_manifold_dxi(const Interval& nu, const Interval& xi, const Interval& Omega,
                                 const Interval& f, const WellParameters& w) {
+  const PrecisionScope scope(w.precision);
   require_energy_in_well(xi);
   require_positive(xi, "xi");
   // a_1' = alpha / (4 xi^(3/4)), J' = (3/4) beta xi^(-1/4).
@@ -40,6 +42,7 @@ bool is_saddle(bool at_pi, const Interval& s, const Interval& Omega, const Inter
 }  // namespace
 
 std::vector<StationaryPoint> stationary_points(const Interval& Omega, const Interval& f, const WellParameters& w) {
+  const PrecisionScope scope(w.precision);
   require_positive(Omega, "Omega");
   require_nonnegative(f, "f");
   std::vector<StationaryPoint> out;
@@ -56,7 +59,7 @@ std::vector<StationaryPoint> stationary_points(const Interval& Omega, const Inte
       Interval b = at_precision(w.beta, bits);
       return s * (3 * s - 3 * b * Omega / 2);
     };
-    auto value_at = [&](const Interval& s) { return g(s, current_bits()); };
+    auto value_at = [&](const Interval& s) { return g(s, w.precision.bits()); };
     // Above s_m, g increases and is positive at (3/4) beta Omega + (f alpha / 8)^(1/3) + 1.
     const Interval above = 3 * w.beta * Omega / 4 + cbrt(f * w.alpha / 8) + 1;
     // g < 0 on all of s_m's enclosure where it is certified so, hence each
@@ -73,7 +76,7 @@ std::vector<StationaryPoint> stationary_points(const Interval& Omega, const Inte
       brackets.emplace_back(hull(s_m, above), 1);
     }
     for (const auto& [bracket, side] : brackets) {
-      Interval s = certified_root(g, dg, bracket, "a stationary point, Eq. (18)");
+      Interval s = certified_root(g, dg, bracket, "a stationary point, Eq. (18)", w.precision);
       if (certified_compare(s, s_m, "which side of s_m a stationary point lies") != side)
         throw std::logic_error("a stationary point on the wrong side of s_m");
       if (certified_compare(s, Interval(1), "whether a stationary point lies inside the well") > 0) continue;
@@ -86,6 +89,7 @@ std::vector<StationaryPoint> stationary_points(const Interval& Omega, const Inte
 
 std::vector<PhasePoint> limiting_phase_trajectory(const Interval& Omega, const Interval& f, int samples,
                                                   const WellParameters& w) {
+  const PrecisionScope scope(w.precision);
   const LptEnd end = limiting_phase_trajectory_end(Omega, f, w);
   std::vector<PhasePoint> out;
   if (end.mechanism == Mechanism::none || samples < 1) return out;

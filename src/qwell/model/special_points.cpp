@@ -16,7 +16,7 @@ Interval cardano_root() {
 
 Interval saddle_vanishing_frequency(const Interval& beta) { return 3 / (2 * beta); }
 
-Interval saddle_vanishing_frequency_root(const Interval& beta) {
+Interval saddle_vanishing_frequency_root(const Interval& beta, const Precision& precision) {
   auto g = [&](const Interval& w, long bits) -> Interval {
     return saddle_energy(w, at_precision(beta, bits)) - 1;
   };
@@ -25,14 +25,14 @@ Interval saddle_vanishing_frequency_root(const Interval& beta) {
     Interval b = at_precision(beta, bits);
     return 4 * saddle_energy(w, b) / w;
   };
-  return certified_root(g, dg, hull(rational(1, 2), Interval(4)), "xi_s(Omega) = 1");
+  return certified_root(g, dg, hull(rational(1, 2), Interval(4)), "xi_s(Omega) = 1", precision);
 }
 
 Interval saddle_vanishing_amplitude(const Interval& alpha) { return 1 / alpha; }
 
 Interval coexistence_frequency(const Interval& beta) { return 3 / beta * cardano_root(); }
 
-Interval coexistence_frequency_root(const Interval& beta, const Interval& alpha) {
+Interval coexistence_frequency_root(const Interval& beta, const Interval& alpha, const Precision& precision) {
   auto g = [&](const Interval& w, long bits) -> Interval {
     Interval b = at_precision(beta, bits), a = at_precision(alpha, bits);
     return critical_amplitude_maximum_zero(w, Interval(1), b, a) - critical_amplitude_saddle(w, b, a);
@@ -42,7 +42,7 @@ Interval coexistence_frequency_root(const Interval& beta, const Interval& alpha)
     Interval b = at_precision(beta, bits), a = at_precision(alpha, bits);
     return -2 * b / a - 3 * critical_amplitude_saddle(w, b, a) / w;
   };
-  return certified_root(g, dg, hull(rational(1, 2), Interval(2)), "f_m0(Omega) = f_s(Omega)");
+  return certified_root(g, dg, hull(rational(1, 2), Interval(2)), "f_m0(Omega) = f_s(Omega)", precision);
 }
 
 Interval coexistence_amplitude(const Interval& alpha) {

@@ -1,5 +1,6 @@
 #include "qwell/model/well_parameters.hpp"
 
+#include <optional>
 #include <stdexcept>
 
 #include "qwell/model/constants.hpp"
@@ -7,17 +8,13 @@
 
 namespace qwell {
 
-WellParameters well_parameters() {
+WellParameters well_parameters(const Precision& precision) {
   // The engine memoizes per precision; the last precision's pair is kept per
   // thread as well, which spares the engine's locks on every row of `qwell check`.
-  thread_local long bits = 0;
-  thread_local WellParameters last;
-  const long now = current_bits();
-  if (now != bits) {
-    last = {constant_value(Constant::beta), constant_value(Constant::alpha)};
-    bits = now;
-  }
-  return last;
+  thread_local std::optional<WellParameters> last;
+  if (!last || !(last->precision == precision))
+    last = WellParameters{precision, constant_value(Constant::beta, precision), constant_value(Constant::alpha, precision)};
+  return *last;
 }
 
 std::string mechanism_name(Mechanism m) {

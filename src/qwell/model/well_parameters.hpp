@@ -1,20 +1,24 @@
-// The two constants every formula of Secs. 4-6 is written in, beta (Eq. (12))
-// and alpha (Eq. (16)), certified at the current working precision.
+// The context every formula of Secs. 4-6 is evaluated in: a working precision
+// and what depends on it, the two constants beta (Eq. (12)) and alpha
+// (Eq. (16)) certified at that precision.
 #pragma once
 
 #include <string>
 
 #include "qwell/precision/types.hpp"
+#include "qwell/precision/working_precision.hpp"
 
 namespace qwell {
 
 struct WellParameters {
+  Precision precision;  // beta and alpha carry it; so do numbers made under a PrecisionScope of it
   Interval beta;
   Interval alpha;
 };
 
-// From the constants catalogue (intersection of the certified routes).
-WellParameters well_parameters();
+// From the constants catalogue (intersection of the certified routes), at
+// `precision`.
+WellParameters well_parameters(const Precision& precision);
 
 // The mechanism that sets a maximal energy or an escape threshold (Sec. 4-5).
 enum class Mechanism { none, maximum_zero, saddle, maximum_pi };

@@ -190,9 +190,9 @@ struct Search {
 }  // namespace
 
 EnclosureOutcome certified_root_outcome(const BitsFunction& g, const BitsFunction& dg, const Interval& bracket,
-                                        const char* what) {
+                                        const char* what, const Precision& precision) {
   try {
-    const long target = current_bits();
+    const long target = precision.bits();
     Interval x = bracket;
     int sign_lo = 0;  // the sign of g left of the root, once the bracket's ends decide it
     // The precision ladder: target / 2^k down to 64 bits, so the last-but-one
@@ -244,8 +244,9 @@ EnclosureOutcome certified_root_outcome(const BitsFunction& g, const BitsFunctio
   throw std::logic_error("certified_root: the ladder ends below the working precision");
 }
 
-Interval certified_root(const BitsFunction& g, const BitsFunction& dg, const Interval& bracket, const char* what) {
-  const EnclosureOutcome root = certified_root_outcome(g, dg, bracket, what);
+Interval certified_root(const BitsFunction& g, const BitsFunction& dg, const Interval& bracket, const char* what,
+                        const Precision& precision) {
+  const EnclosureOutcome root = certified_root_outcome(g, dg, bracket, what, precision);
   if (root.kind() == EnclosureOutcome::Kind::refuted)
     throw std::logic_error("certified_root: " + root.reason() + " (the caller's bracket is wrong: a bug)");
   return root.value();

@@ -18,6 +18,7 @@
 
 #include "qwell/precision/certify.hpp"
 #include "qwell/precision/types.hpp"
+#include "qwell/precision/working_precision.hpp"
 
 namespace qwell {
 
@@ -34,13 +35,15 @@ using BitsFunction = std::function<Interval(const Interval&, long)>;
 // root in messages. An empty interval Newton step means g or dg is not an
 // enclosure (every step keeps the root the sign change proves): that throws
 // std::logic_error, a bug, instead of burning the precision budget.
+// `precision` is the working precision of the proof (the last level).
 EnclosureOutcome certified_root_outcome(const BitsFunction& g, const BitsFunction& dg, const Interval& bracket,
-                                        const char* what);
+                                        const char* what, const Precision& precision);
 
 // The same for a caller whose bracket is proved: the enclosure, or
 // PrecisionTooLow when more bits are needed; std::logic_error when refuted
 // (the caller's proof of its bracket is wrong: a bug, exit 3).
-Interval certified_root(const BitsFunction& g, const BitsFunction& dg, const Interval& bracket, const char* what);
+Interval certified_root(const BitsFunction& g, const BitsFunction& dg, const Interval& bracket, const char* what,
+                        const Precision& precision);
 
 // x rounded outward to `bits` (a cheaper enclosure of the same value).
 Interval at_precision(const Interval& x, long bits);

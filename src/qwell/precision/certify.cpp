@@ -45,14 +45,15 @@ CertifiedValue describe(const Interval& enclosure, long digits) {
   return out;
 }
 
-CertifiedValue certify(const std::function<EnclosureOutcome()>& attempt, long digits) {
+CertifiedValue certify(const std::function<EnclosureOutcome(const Precision&)>& attempt, long digits) {
   long bits = bits_for_digits(digits);
   CertifiedValue last;
   for (int n = 0; n < kPrecisionAttempts; ++n) {
-    PrecisionScope scope(bits);
+    const Precision precision = Precision::of_bits(bits);
+    PrecisionScope scope(precision);
     const EnclosureOutcome outcome = [&] {
       try {
-        return attempt();
+        return attempt(precision);
       } catch (const PrecisionTooLow& e) {  // thrown from deep in an evaluation: the same outcome
         return EnclosureOutcome::needs_more_bits(e.what());
       }
@@ -87,8 +88,8 @@ CertifiedValue certify(const std::function<EnclosureOutcome()>& attempt, long di
   return last;
 }
 
-CertifiedValue certify(const std::function<Interval()>& evaluate, long digits) {
-  return certify([&] { return EnclosureOutcome::enclosed(evaluate()); }, digits);
+CertifiedValue certify(const std::function<Interval(const Precision&)>& evaluate, long digits) {
+  return certify([&](const Precision& p) { return EnclosureOutcome::enclosed(evaluate(p)); }, digits);
 }
 
 }  // namespace qwell

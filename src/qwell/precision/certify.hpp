@@ -10,6 +10,7 @@
 #include <utility>
 
 #include "qwell/precision/types.hpp"
+#include "qwell/precision/working_precision.hpp"
 
 namespace qwell {
 
@@ -58,8 +59,8 @@ struct CertifiedValue {
   bool enclosed = false;  // an enclosure was obtained (value and radius are set)
   bool refuted = false;   // the evaluation refuted its premise (not retried)
   std::string reason;     // why not certified, when not
-  long bits = 0;        // working precision of the final attempt
-  Interval enclosure;   // the final enclosure (at `bits`), when enclosed
+  long bits = 0;        // the bits the final attempt asked for (Precision::of_bits(bits))
+  Interval enclosure;   // the final enclosure (it keeps its own precision), when enclosed
 };
 
 // The precision budget of one certified evaluation: the bits for the digits
@@ -68,18 +69,19 @@ struct CertifiedValue {
 constexpr int kPrecisionAttempts = 6;
 constexpr long kPrecisionBudgetExtraBits = 21824;
 
-// `attempt` is called inside a PrecisionScope and must enclose the same true
-// value at every precision. Only needs_more_bits is retried (and an enclosure
+// `attempt` is handed the precision of each try (and runs inside a
+// PrecisionScope of it, for the numbers it makes from literals); it must
+// enclose the same true value at every precision. Only needs_more_bits is retried (and an enclosure
 // that does not decide the rounding); a refuted premise ends the loop at once,
 // not certified, with refuted set and the reason. Past the budget the result
 // is not certified and `reason` says why.
-CertifiedValue certify(const std::function<EnclosureOutcome()>& attempt, long digits);
+CertifiedValue certify(const std::function<EnclosureOutcome(const Precision&)>& attempt, long digits);
 
 // The same for an evaluation that returns its enclosure and throws
 // PrecisionTooLow for needs_more_bits (as may `attempt` above: either way it
 // is never propagated from here); anything else thrown (std::logic_error for
 // a bug) propagates.
-CertifiedValue certify(const std::function<Interval()>& evaluate, long digits);
+CertifiedValue certify(const std::function<Interval(const Precision&)>& evaluate, long digits);
 
 // Rounds an enclosure already in hand (no retry).
 CertifiedValue describe(const Interval& enclosure, long digits);

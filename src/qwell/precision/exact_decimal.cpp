@@ -1,5 +1,7 @@
 #include "qwell/precision/exact_decimal.hpp"
 
+#include "qwell/precision/working_precision.hpp"
+
 #include <gmp.h>
 
 #include <cctype>
@@ -147,6 +149,11 @@ int ExactDecimal::compare_exact(const ExactDecimal& other) const {
   Rational a(digits_, exponent_, negative_), b(other.digits_, other.exponent_, other.negative_);
   const int c = mpq_cmp(a.q, b.q);
   return (c > 0) - (c < 0);
+}
+
+Interval ExactDecimal::to_interval(const Precision& precision) const {
+  const PrecisionScope scope(precision);
+  return to_interval();
 }
 
 Interval ExactDecimal::to_interval() const {

@@ -7,6 +7,7 @@
 #include <string_view>
 
 #include "qwell/precision/types.hpp"
+#include "qwell/precision/working_precision.hpp"
 
 namespace qwell {
 
@@ -25,7 +26,10 @@ class ExactDecimal {
   int compare(long n) const;
   // Sign of (value - other), exactly.
   int compare_exact(const ExactDecimal& other) const;
-  // An enclosure of the exact value at the current working precision.
+  // The tightest enclosure of the exact value at `precision`.
+  Interval to_interval(const Precision& precision) const;
+  // The same at the precision of the enclosing PrecisionScope (for code that
+  // runs inside one its caller entered from an explicit Precision).
   Interval to_interval() const;
   // Significant digits the text supplies (leading zeros do not count;
   // trailing zeros do: "0.2500" supplies 4). Zero supplies the digits typed.

@@ -1,6 +1,6 @@
 #include "qwell/precision/working_precision.hpp"
 
-#include <array>
+#include <boost/multiprecision/detail/digits.hpp>
 #include <cmath>
 
 #include "qwell/precision/types.hpp"
@@ -24,37 +24,26 @@ long digits_for_bits(long bits) {
   return static_cast<long>(std::floor(static_cast<double>(bits) / kLog2Of10));
 }
 
-PrecisionScope::PrecisionScope(long bits)
-    : bits_(bits),
+Precision Precision::of_bits(long bits) {
+  const unsigned digits10 = digits10_covering(bits);
+  // The map mpfr_float_backend and mpfi_float_backend apply to a decimal
+  // precision when they allocate (boost/multiprecision/mpfi.hpp).
+  return {digits10, static_cast<long>(boost::multiprecision::detail::digits10_2_2(digits10))};
+}
+
+long Precision::digits() const { return digits_for_bits(bits_); }
+
+PrecisionScope::PrecisionScope(const Precision& precision)
+    : precision_(precision),
       saved_real_digits10_(Real::thread_default_precision()),
       saved_interval_digits10_(Interval::thread_default_precision()) {
-  Real::thread_default_precision(digits10_covering(bits));
-  Interval::thread_default_precision(digits10_covering(bits));
+  Real::thread_default_precision(precision.boost_digits10());
+  Interval::thread_default_precision(precision.boost_digits10());
 }
 
 PrecisionScope::~PrecisionScope() {
   Real::thread_default_precision(saved_real_digits10_);
   Interval::thread_default_precision(saved_interval_digits10_);
-}
-
-long current_bits() {
-  // The bits a new Interval gets, probed once per thread default (Boost's
-  // digits10 -> bits map is fixed) and kept for the last few defaults: this
-  // runs several times a row of `qwell check`, which alternates precisions.
-  struct Probed {
-    unsigned digits10 = 0;
-    long bits = 0;
-  };
-  thread_local std::array<Probed, 4> probed{};
-  thread_local std::size_t next = 0;
-  const unsigned digits10 = Interval::thread_default_precision();
-  for (const Probed& p : probed)
-    if (p.bits != 0 && p.digits10 == digits10) return p.bits;
-  Interval probe;
-  const long bits = static_cast<long>(mpfi_get_prec(probe.backend().data()));
-  probed[next] = {digits10, bits};
-  next = (next + 1) % probed.size();
-  return bits;
 }
 
 }  // namespace qwell
