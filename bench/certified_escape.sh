@@ -6,11 +6,16 @@
 #                                              Fig. 15(a) grid of tables/simulation at T = 300, certified, one
 #                                              Omega line per shard (~15 min on one core); the shards
 #                                              concatenate to the unsharded scan's bytes
-#   bench/certified_escape.sh QWELL bench    - wall time of the reference verdict alone and with --certify for
-#                                              the issue's classes: early escape (t ~ 28), Fig. 14 (t ~ 109),
-#                                              late escape (Fig. 13, t ~ 1820) and no escape to T = 2000
-#                                              (the last two are minutes each)
-#   bench/certified_escape.sh QWELL quick    - the bench without the two long classes
+#   bench/certified_escape.sh QWELL bench    - CPU seconds (user + sys, /usr/bin/time) of `qwell escape --certify`
+#                                              against its reference pair (`qwell escape`, the P and 2P runs the
+#                                              certified run also makes) per class: early escape (t ~ 28), no escape
+#                                              to T = 300, Fig. 14 (t ~ 109), Fig. 13 (late escape, t ~ 1820); medians
+#                                              of ROUNDS (default 5) interleaved rounds, Fig. 13 one round (its
+#                                              certified run takes minutes; FIG13_ROUNDS to change), with the
+#                                              ratio certified/reference (target <= 3), the certified part alone
+#                                              (certified - reference) over the reference, and the load average
+#                                              around each class. LONG=1 adds no escape to T = 2000 (minutes).
+#   bench/certified_escape.sh QWELL quick    - the bench without Fig. 13
 #   bench/certified_escape.sh QWELL digits   - digits against T: at fixed certified digits D, how long the
 #                                              enclosure stays narrower than 1e-6 (enclosed_until), for
 #                                              three points; no reference run (--integrator taylor-double)
@@ -19,15 +24,39 @@ qwell=${1:?usage: certified_escape.sh path/to/qwell tables|fig15|bench|quick|dig
 mode=${2:-bench}
 here=$(cd "$(dirname "$0")/.." && pwd)
 out="$here/tables/certified"
-timed() {  # Omega f T: the reference alone, then with --certify
-  local t0 t1 t2 digits
-  t0=$(date +%s.%N)
-  "$qwell" escape --Omega "$1" --f "$2" --T "$3" --format json > /dev/null || true
-  t1=$(date +%s.%N)
-  digits=$("$qwell" escape --Omega "$1" --f "$2" --T "$3" --certify --format json |
-           python3 -c "import json,sys; j=json.load(sys.stdin); print(j['certified_verdict'], j['certified_digits_used'])" || true)
-  t2=$(date +%s.%N)
-  python3 -c "r=$t1-$t0; c=$t2-$t1-r; print(f'Omega=$1 f=$2 T=$3: reference {r:.2f} s, certified {c:.2f} s ($digits digits), ratio {c/r:.2f}')"
+cpu() {  # OUT command...: prints user + sys CPU seconds of the whole process, its output to OUT
+  local f rc=0 out=$1
+  shift
+  f=$(mktemp)
+  /usr/bin/time -f "%U %S" -o "$f" "$@" > "$out" || rc=$?
+  [ "$rc" -le 1 ] || { echo "failed ($rc): $*" >&2; rm -f "$f"; exit 3; }
+  python3 -c "import sys; u, s = open(sys.argv[1]).read().split()[-2:]; print(float(u) + float(s))" "$f"
+  rm -f "$f"
+}
+median() { python3 -c "import statistics, sys; print(statistics.median(map(float, sys.argv[1:])))" "$@"; }
+timed() {  # class Omega f T rounds: interleaved rounds of the reference pair, then the same run with --certify
+  local class=$1 rounds=$5 refs=() certs=() load0 load1 verdict r json
+  shift
+  json=$(mktemp)
+  load0=$(cut -d' ' -f1 /proc/loadavg)
+  for r in $(seq "$rounds"); do
+    refs+=("$(cpu /dev/null "$qwell" escape --Omega "$1" --f "$2" --T "$3" --format json)")
+    certs+=("$(cpu "$json" "$qwell" escape --Omega "$1" --f "$2" --T "$3" --certify --format json)")
+  done
+  load1=$(cut -d' ' -f1 /proc/loadavg)
+  verdict=$(python3 -c "import json, sys; j = json.load(open(sys.argv[1]))
+print(f\"reference {j['class']} at {j['digits_used']} digits, certified {j['certified_verdict']} at {j['certified_digits_used']}\")" "$json")
+  rm -f "$json"
+  python3 - "$class" "$1" "$2" "$3" "$rounds" "$load0" "$load1" "$verdict" \
+    "$(median "${refs[@]}")" "$(median "${certs[@]}")" "${refs[*]}" "${certs[*]}" <<'PY'
+import sys
+cls, W, f, T, rounds, l0, l1, verdict = sys.argv[1:9]
+ref, cert = float(sys.argv[9]), float(sys.argv[10])
+print(f"{cls:18s} Omega={W} f={f} T={T}: reference {ref:7.2f} s, --certify {cert:7.2f} s CPU; "
+      f"ratio {cert / ref:5.2f} ({'<=' if cert <= 3 * ref else 'ABOVE'} 3), certified part {(cert - ref) / ref:5.2f}x; "
+      f"median of {rounds} round{'s' if rounds != '1' else ''}, load {l0} -> {l1}")
+print(f"{'':18s} {verdict}; rounds: reference {sys.argv[11]}; --certify {sys.argv[12]}")
+PY
 }
 case "$mode" in
   tables)
@@ -54,12 +83,14 @@ case "$mode" in
     rm -rf "$tmp"
     ;;
   bench|quick)
-    timed 1.1 0.225 40        # early escape, t ~ 28
-    timed 1.184 0.19 300      # no escape to T = 300
-    timed 1.184 0.25 2000     # Fig. 14: escape at t ~ 109
+    rounds=${ROUNDS:-5}
+    echo "$(nproc) cores, load average $(cut -d' ' -f1-3 /proc/loadavg); CPU = user + sys of the whole process"
+    timed "early escape" 1.1 0.225 40 "$rounds"        # t ~ 28
+    timed "no escape T=300" 1.184 0.19 300 "$rounds"
+    timed "Fig. 14" 1.184 0.25 2000 "$rounds"           # escape at t ~ 109
     if [ "$mode" = bench ]; then
-      timed 1.115 0.219 2000  # Fig. 13: late escape, t ~ 1820 (minutes)
-      timed 1.1 0.23 2000     # no escape to T = 2000 (minutes)
+      timed "Fig. 13" 1.115 0.219 2000 "${FIG13_ROUNDS:-1}"  # late escape, t ~ 1820 (minutes)
+      [ -z "${LONG:-}" ] || timed "no escape T=2000" 1.1 0.23 2000 "${FIG13_ROUNDS:-1}"  # (minutes)
     fi
     ;;
   digits)
