@@ -24,14 +24,17 @@ qwell=${1:?usage: certified_escape.sh path/to/qwell tables|fig15|bench|quick|dig
 mode=${2:-bench}
 here=$(cd "$(dirname "$0")/.." && pwd)
 out="$here/tables/certified"
-cpu() {  # OUT command...: prints user + sys CPU seconds of the whole process, its output to OUT
-  local f rc=0 out=$1
-  shift
-  f=$(mktemp)
-  /usr/bin/time -f "%U %S" -o "$f" "$@" > "$out" || rc=$?
-  [ "$rc" -le 1 ] || { echo "failed ($rc): $*" >&2; rm -f "$f"; exit 3; }
-  python3 -c "import sys; u, s = open(sys.argv[1]).read().split()[-2:]; print(float(u) + float(s))" "$f"
-  rm -f "$f"
+cpu() {  # OUT command...: prints user + sys CPU seconds of the whole process (wait4's rusage), its output to OUT
+  python3 - "$@" <<'PY'
+import os, subprocess, sys
+with open(sys.argv[1], "w") as out:
+    child = subprocess.Popen(sys.argv[2:], stdout=out)
+    _, status, usage = os.wait4(child.pid, 0)
+code = os.waitstatus_to_exitcode(status)
+if code not in (0, 1):
+    sys.exit(f"failed ({code}): {' '.join(sys.argv[2:])}")
+print(f"{usage.ru_utime + usage.ru_stime:.3f}")
+PY
 }
 median() { python3 -c "import statistics, sys; print(statistics.median(map(float, sys.argv[1:])))" "$@"; }
 timed() {  # class Omega f T rounds: interleaved rounds of the reference pair, then the same run with --certify
@@ -55,7 +58,7 @@ ref, cert = float(sys.argv[9]), float(sys.argv[10])
 print(f"{cls:18s} Omega={W} f={f} T={T}: reference {ref:7.2f} s, --certify {cert:7.2f} s CPU; "
       f"ratio {cert / ref:5.2f} ({'<=' if cert <= 3 * ref else 'ABOVE'} 3), certified part {(cert - ref) / ref:5.2f}x; "
       f"median of {rounds} round{'s' if rounds != '1' else ''}, load {l0} -> {l1}")
-print(f"{'':18s} {verdict}; rounds: reference {sys.argv[11]}; --certify {sys.argv[12]}")
+print(f"{'':18s} {verdict}; rounds (s): reference {sys.argv[11]}; --certify {sys.argv[12]}")
 PY
 }
 case "$mode" in
