@@ -120,10 +120,11 @@ for method in ("DOP853", "Radau"):
         exponent, d, per = best[method]
         print(f"equal accuracy: scipy {method} needs tol 1e-{exponent} for taylor-double's {q_double[1]:.1f} digits "
               f"({d:.1f}): {per / q_double[2]:.1f}x taylor-double's CPU; the reference ({agree} digits agree, "
-              f"beyond double) costs {q_reference[2] / per:.1f}x that scipy run")
+              f"beyond double) costs {q_reference[2] / per:.2f}x that scipy run")
     else:
         print(f"equal accuracy: scipy {method} never reaches taylor-double's {q_double[1]:.1f} digits (best "
-              f"{top[1]:.1f} at {top[0].split()[-1]}, {top[2] / q_double[2]:.1f}x taylor-double's CPU)")
+              f"{top[1]:.1f} at {top[0].split()[-1]}, {top[2] / q_double[2]:.1f}x taylor-double's CPU; the reference "
+              f"costs {q_reference[2] / top[2]:.2f}x that scipy run)")
 PY
 fi
 "$build/bench/bench_dynamics" --benchmark_filter=taylor_double
