@@ -23,10 +23,27 @@ Interval power(const Interval& x, int n) {
 Interval StepEnclosure::q(const Interval& s) const { return component(at_box->q, 0, s); }
 Interval StepEnclosure::p(const Interval& s) const { return component(at_box->p, 1, s); }
 
+const Interval* StepEnclosure::find_kept(int what, const Interval& argument) const {
+  for (const Kept& k : kept_)
+    if (k.what == what && same_ends(k.argument, argument)) return &k.value;
+  return nullptr;
+}
+
+const Interval& StepEnclosure::keep(int what, const Interval& argument, Interval value) const {
+  Kept& k = kept_[next_kept_];
+  next_kept_ = (next_kept_ + 1) % kept_.size();
+  k.what = what;
+  k.argument = argument;
+  k.value = std::move(value);
+  return k.value;
+}
+
 Interval StepEnclosure::component(const std::vector<Interval>& c, std::size_t i, const Interval& s) const {
+  const int what = static_cast<int>(i);
+  if (const Interval* kept = find_kept(what, s)) return *kept;
   const int n = at_box->order;
   Interval direct = evaluate_interval_polynomial(c, n - 1, s) + apriori.remainder_coefficient[i] * power(s, n);
-  return boost::multiprecision::intersect(direct, apriori.enclosure[i]);
+  return keep(what, s, boost::multiprecision::intersect(direct, apriori.enclosure[i]));
 }
 
 Interval StepEnclosure::q_range(const Interval& S) const {
@@ -41,9 +58,10 @@ Interval StepEnclosure::energy_at(const Interval& s) const {
 }
 
 Interval StepEnclosure::energy_slope(const Interval& S) const {
+  if (const Interval* kept = find_kept(2, S)) return *kept;
   const Interval theta = forcing->Omega * (t + S) + forcing->phi;
   const Interval g = forcing->phase == ForcingPhase::cosine ? Interval(cos(theta)) : Interval(sin(theta));
-  return p(S) * forcing->f * g;
+  return keep(2, S, p(S) * forcing->f * g);
 }
 
 Interval StepEnclosure::energy_range(const Interval& S) const {

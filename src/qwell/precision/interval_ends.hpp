@@ -16,5 +16,7 @@ bool is_empty(const Interval& x);
 // True when inner lies in the interior of outer (the interval Newton and a
 // priori enclosure tests: N(X) inside int X proves a unique root in X).
 bool strictly_inside(const Interval& inner, const Interval& outer);
+// True when a and b have the same two ends (the same set, not merely overlapping).
+bool same_ends(const Interval& a, const Interval& b);
 
 }  // namespace qwell

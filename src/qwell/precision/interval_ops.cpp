@@ -207,5 +207,9 @@ bool is_empty(const Interval& x) { return mpfi_is_empty(x.backend().data()) != 0
 bool strictly_inside(const Interval& inner, const Interval& outer) {
   return mpfi_is_strictly_inside(inner.backend().data(), outer.backend().data()) > 0;
 }
+bool same_ends(const Interval& a, const Interval& b) {
+  return mpfr_equal_p(&a.backend().data()->left, &b.backend().data()->left) != 0 &&
+         mpfr_equal_p(&a.backend().data()->right, &b.backend().data()->right) != 0;
+}
 
 }  // namespace qwell
