@@ -32,6 +32,8 @@ target_link_libraries(test_catalogue PRIVATE qwell::qwell qwell::catalogue GTest
 target_compile_options(test_catalogue PRIVATE ${QWELL_WARNINGS})
 gtest_discover_tests(test_catalogue DISCOVERY_TIMEOUT 60)
 qwell_test(test_dynamics test_dynamics.cpp)
+# FixedLimbFloat (the lower reference run's Cauchy sums) bit for bit MPFR's products and sums (issue 19).
+qwell_test(test_fixed_limb_float test_fixed_limb_float.cpp)
 qwell_test(test_averaged_energy test_averaged_energy.cpp)
 qwell_test(test_simulation_verdicts test_simulation_verdicts.cpp)
 qwell_test(test_certified_escape test_certified_escape.cpp)

@@ -1,0 +1,286 @@
+// Binary floating point in a fixed number of limbs, rounded exactly as MPFR rounds.
+//
+// A FixedLimbFloat<N> holds an MPFR number of precision p, 64 (N - 1) < p <= 64 N, in MPFR's own layout
+// (N limbs, the most significant bit of the top limb set, the 64 N - p lowest bits zero, value 0.m 2^exp)
+// so that reading and writing an mpfr_t of that precision copies limbs. Its multiplication and addition
+// are those of mpfr_mul and mpfr_add in MPFR_RNDN: the exact product (schoolbook on 128-bit limb products)
+// or the exact sum (the smaller operand aligned into one extra limb, the bits beyond jammed into its lowest
+// bit, which decides every rounding as the exact tail would) rounded once to p bits, to nearest, ties to
+// even; zeros signed as IEEE 754 and MPFR sign them (a product's sign is the operands' xor; an exact
+// cancellation and the sum of two zeros of opposite sign are +0). Same inputs, same bits as MPFR: what the
+// Taylor integrator's lower run records (its agreements and agreeing digits) does not change, it only
+// costs less -- no precision field, allocation or exponent-range check per operation, the loop over
+// limbs unrolled at compile time.
+//
+// Guaranteed for exponents in [-kExponentLimit, kExponentLimit] (far inside MPFR's default range):
+// an operation whose result would leave it sets `out_of_range` (sticky), and its result is not MPFR's;
+// the caller then recomputes with MPFR. NaN and infinities are not represented (the caller's series
+// never has them; from_mpfr reports them as out of range).
+#pragma once
+
+#include <gmp.h>
+#include <mpfr.h>
+
+#include <bit>
+#include <cstdint>
+
+namespace qwell {
+
+template <int N>
+struct FixedLimbFloat {
+  static_assert(N >= 1);
+  mp_limb_t m[N];  // m[N - 1] the most significant; all zero for a zero
+  long exp = 0;
+  bool negative = false;
+  bool zero = true;
+};
+
+template <int N>
+class FixedLimbArithmetic {
+ public:
+  static constexpr long kExponentLimit = 1L << 40;
+  using Number = FixedLimbFloat<N>;
+
+  explicit FixedLimbArithmetic(mpfr_prec_t precision)
+      : unused_(static_cast<int>(64 * N - precision)) {}
+
+  bool out_of_range = false;
+
+  static void set_zero(Number& r, bool negative = false) {
+    for (int j = 0; j < N; ++j) r.m[j] = 0;
+    r.exp = 0;
+    r.zero = true;
+    r.negative = negative;
+  }
+
+  // From an mpfr_t of this precision (exact).
+  void from_mpfr(Number& r, mpfr_srcptr x) {
+    if (mpfr_zero_p(x)) {
+      set_zero(r, mpfr_signbit(x) != 0);
+      return;
+    }
+    if (!mpfr_number_p(x)) {
+      out_of_range = true;
+      set_zero(r);
+      return;
+    }
+    const auto* s = static_cast<const mp_limb_t*>(mpfr_custom_get_significand(x));
+    for (int j = 0; j < N; ++j) r.m[j] = s[j];
+    r.exp = mpfr_get_exp(x);
+    r.negative = mpfr_signbit(x) != 0;
+    r.zero = false;
+    check(r);
+  }
+
+  // Into an mpfr_t of this precision (exact).
+  static void to_mpfr(mpfr_ptr x, const Number& a) {
+    if (a.zero) {
+      mpfr_set_zero(x, a.negative ? -1 : 1);
+      return;
+    }
+    if (!mpfr_regular_p(x)) mpfr_set_ui(x, 1, MPFR_RNDN);  // a regular number whose significand we may write
+    auto* s = static_cast<mp_limb_t*>(mpfr_custom_get_significand(x));
+    for (int j = 0; j < N; ++j) s[j] = a.m[j];
+    mpfr_set_exp(x, static_cast<mpfr_exp_t>(a.exp));
+    mpfr_setsign(x, x, a.negative, MPFR_RNDN);
+  }
+
+  // r = a 2 (exact, as mpfr_mul_ui by 2).
+  void twice(Number& r) {
+    if (r.zero) return;
+    ++r.exp;
+    check(r);
+  }
+
+  // r = a b rounded (mpfr_mul, MPFR_RNDN). r may alias a or b.
+  void multiply(Number& r, const Number& a, const Number& b) {
+    const bool negative = a.negative != b.negative;
+    if (a.zero || b.zero) {
+      set_zero(r, negative);
+      return;
+    }
+    mp_limb_t t[2 * N];
+    product(t, a.m, b.m);
+    long e = a.exp + b.exp;
+    if (!(t[2 * N - 1] >> 63)) {  // the product of two mantissas in [1/2, 1) is in [1/4, 1)
+      for (int j = 2 * N - 1; j > 0; --j) t[j] = (t[j] << 1) | (t[j - 1] >> 63);
+      t[0] <<= 1;
+      --e;
+    }
+    // Keep t[N .. 2N - 1]; the round bit and the sticky bits lie below.
+    bool sticky = false;
+    for (int j = 0; j < N - 1; ++j) sticky |= t[j] != 0;
+    round_into(r, t + N, t[N - 1], sticky, e);
+    r.negative = negative;
+  }
+
+  // r = a + b rounded (mpfr_add, MPFR_RNDN). r may alias a or b.
+  void add(Number& r, const Number& a, const Number& b) {
+    if (b.zero) {
+      if (a.zero) {
+        set_zero(r, a.negative && b.negative);
+        return;
+      }
+      if (&r != &a) r = a;
+      return;
+    }
+    if (a.zero) {
+      if (&r != &b) r = b;
+      return;
+    }
+    // x the larger in magnitude.
+    const bool a_larger = a.exp != b.exp ? a.exp > b.exp : compare_mantissas(a.m, b.m) >= 0;
+    const Number& x = a_larger ? a : b;
+    const Number& y = a_larger ? b : a;
+    const long d = x.exp - y.exp;
+    // W = N + 1 limbs: w[0] the extra low limb, w[1..N] the mantissa.
+    mp_limb_t X[N + 1], Y[N + 1];
+    X[0] = 0;
+    for (int j = 0; j < N; ++j) X[j + 1] = x.m[j];
+    shifted_right(Y, y.m, d);
+    const bool negative = x.negative;
+    long e = x.exp;
+    mp_limb_t S[N + 1];
+    if (x.negative == y.negative) {
+      unsigned char carry = 0;
+      for (int j = 0; j <= N; ++j) {
+        const unsigned __int128 s = static_cast<unsigned __int128>(X[j]) + Y[j] + carry;
+        S[j] = static_cast<mp_limb_t>(s);
+        carry = static_cast<unsigned char>(s >> 64);
+      }
+      if (carry) {  // one bit up: shift right, the bit shifted out jammed
+        const mp_limb_t lost = S[0] & 1;
+        for (int j = 0; j < N; ++j) S[j] = (S[j] >> 1) | (S[j + 1] << 63);
+        S[N] = (S[N] >> 1) | (static_cast<mp_limb_t>(1) << 63);
+        S[0] |= lost;
+        ++e;
+      }
+    } else {
+      unsigned char borrow = 0;
+      bool any = false;
+      for (int j = 0; j <= N; ++j) {
+        const unsigned __int128 s = static_cast<unsigned __int128>(X[j]) - Y[j] - borrow;
+        S[j] = static_cast<mp_limb_t>(s);
+        borrow = static_cast<unsigned char>((s >> 64) != 0);
+        any |= S[j] != 0;
+      }
+      if (!any) {  // exact cancellation: +0 in round-to-nearest
+        set_zero(r, false);
+        return;
+      }
+      int top = N;
+      while (S[top] == 0) --top;
+      const int limbs = N - top;
+      const int bits = std::countl_zero(S[top]);
+      if (limbs > 0 || bits > 0) {
+        mp_limb_t T[N + 1];
+        for (int j = N; j >= 0; --j) {
+          const int source = j - limbs;
+          const mp_limb_t hi = source >= 0 ? S[source] : 0;
+          const mp_limb_t lo = source >= 1 ? S[source - 1] : 0;
+          T[j] = bits == 0 ? hi : (hi << bits) | (lo >> (64 - bits));
+        }
+        for (int j = 0; j <= N; ++j) S[j] = T[j];
+        e -= 64L * limbs + bits;
+      }
+    }
+    round_into(r, S + 1, S[0], false, e);
+    r.negative = negative;
+  }
+
+  // acc = acc + a b, each operation rounded (mpfr_mul into a scratch, then mpfr_add).
+  void add_product(Number& acc, const Number& a, const Number& b) {
+    Number p;
+    multiply(p, a, b);
+    add(acc, acc, p);
+  }
+
+ private:
+  void check(const Number& r) {
+    if (r.exp > kExponentLimit || r.exp < -kExponentLimit) out_of_range = true;
+  }
+
+  static int compare_mantissas(const mp_limb_t* a, const mp_limb_t* b) {
+    for (int j = N - 1; j >= 0; --j)
+      if (a[j] != b[j]) return a[j] > b[j] ? 1 : -1;
+    return 0;
+  }
+
+  // t[0 .. 2N - 1] = a b, exactly.
+  static void product(mp_limb_t* t, const mp_limb_t* a, const mp_limb_t* b) {
+    for (int j = 0; j < 2 * N; ++j) t[j] = 0;
+    for (int i = 0; i < N; ++i) {
+      mp_limb_t carry = 0;
+      const unsigned __int128 ai = a[i];
+      for (int j = 0; j < N; ++j) {
+        const unsigned __int128 s = ai * b[j] + t[i + j] + carry;
+        t[i + j] = static_cast<mp_limb_t>(s);
+        carry = static_cast<mp_limb_t>(s >> 64);
+      }
+      t[i + N] = carry;
+    }
+  }
+
+  // w[0 .. N] = the mantissa m (as w[1 .. N], w[0] = 0) shifted right by d bits, the bits shifted out of
+  // w[0] jammed into its lowest bit.
+  static void shifted_right(mp_limb_t* w, const mp_limb_t* m, long d) {
+    mp_limb_t src[N + 1];
+    src[0] = 0;
+    for (int j = 0; j < N; ++j) src[j + 1] = m[j];
+    if (d >= 64L * (N + 1)) {
+      for (int j = 0; j <= N; ++j) w[j] = 0;
+      w[0] = 1;  // m is nonzero
+      return;
+    }
+    const int limbs = static_cast<int>(d / 64), bits = static_cast<int>(d % 64);
+    bool lost = false;
+    for (int j = 0; j < limbs; ++j) lost |= src[j] != 0;
+    if (bits > 0) lost |= (src[limbs] << (64 - bits)) != 0;
+    for (int j = 0; j <= N; ++j) {
+      const int source = j + limbs;
+      const mp_limb_t lo = source <= N ? src[source] : 0;
+      const mp_limb_t hi = source + 1 <= N ? src[source + 1] : 0;
+      w[j] = bits == 0 ? lo : (lo >> bits) | (hi << (64 - bits));
+    }
+    if (lost) w[0] |= 1;
+  }
+
+  // r = the N limbs `kept` (top bit set) rounded to p bits, the round bit and sticky bits being the
+  // kept limbs' unused low bits, then `below` (the next limb down), then `sticky_beyond`.
+  void round_into(Number& r, const mp_limb_t* kept, mp_limb_t below, bool sticky_beyond, long e) {
+    mp_limb_t k[N];
+    for (int j = 0; j < N; ++j) k[j] = kept[j];
+    bool round_bit, sticky;
+    if (unused_ == 0) {
+      round_bit = below >> 63;
+      sticky = (below << 1) != 0 || sticky_beyond;
+    } else {
+      round_bit = (k[0] >> (unused_ - 1)) & 1;
+      const mp_limb_t below_round = unused_ == 1 ? 0 : k[0] & ((static_cast<mp_limb_t>(1) << (unused_ - 1)) - 1);
+      sticky = below_round != 0 || below != 0 || sticky_beyond;
+      k[0] &= ~((static_cast<mp_limb_t>(1) << unused_) - 1);
+    }
+    const mp_limb_t unit = static_cast<mp_limb_t>(1) << unused_;
+    const bool odd = (k[0] & unit) != 0;
+    if (round_bit && (sticky || odd)) {
+      mp_limb_t carry = unit;
+      for (int j = 0; j < N && carry; ++j) {
+        k[j] += carry;
+        carry = k[j] == 0 ? 1 : 0;
+      }
+      if (carry) {  // 0.111..1 rounded up to 1.000..0
+        for (int j = 0; j < N; ++j) k[j] = 0;
+        k[N - 1] = static_cast<mp_limb_t>(1) << 63;
+        ++e;
+      }
+    }
+    for (int j = 0; j < N; ++j) r.m[j] = k[j];
+    r.exp = e;
+    r.zero = false;
+    check(r);
+  }
+
+  int unused_;  // 64 N - p, in [0, 63]
+};
+
+}  // namespace qwell

@@ -1,0 +1,180 @@
+// FixedLimbFloat's products and sums bit for bit MPFR's (mpfr_mul, mpfr_add in MPFR_RNDN) at every limb
+// count and a spread of precisions per limb count: random operands, sparse mantissas (exact ties),
+// exponent gaps around the limb and precision boundaries, cancellations to a few ulps and to zero,
+// signed zeros. A fixed seed, so a failure reproduces; the operands are printed with it.
+#include <gtest/gtest.h>
+
+#include <mpfr.h>
+
+#include <random>
+#include <string>
+
+#include "qwell/precision/fixed_limb_float.hpp"
+
+namespace {
+
+std::string hex(mpfr_srcptr x) {
+  char* s = nullptr;
+  mpfr_asprintf(&s, "%Ra", x);
+  std::string out = s;
+  mpfr_free_str(s);
+  return out;
+}
+
+bool identical(mpfr_srcptr a, mpfr_srcptr b) {
+  if (mpfr_zero_p(a) || mpfr_zero_p(b)) return mpfr_zero_p(a) && mpfr_zero_p(b) && mpfr_signbit(a) == mpfr_signbit(b);
+  return mpfr_equal_p(a, b) && mpfr_signbit(a) == mpfr_signbit(b);
+}
+
+struct Operands {
+  std::mt19937_64 random{20261217};
+
+  // A random regular number of precision p: dense, sparse (a few bits: exact ties), or all ones.
+  void draw(mpfr_ptr x, long exponent_spread) {
+    const mpfr_prec_t p = mpfr_get_prec(x);
+    const int kind = static_cast<int>(random() % 4);
+    mpfr_set_ui(x, 0, MPFR_RNDN);
+    if (kind == 0 || kind == 1) {  // dense: uniform bits
+      do mpfr_urandomb(x, state_);
+      while (mpfr_zero_p(x));
+      mpfr_mul_2si(x, x, 1 - mpfr_get_exp(x), MPFR_RNDN);  // into [1, 2)
+    } else if (kind == 2) {  // sparse: the leading bit and a few others
+      mpfr_set_ui(x, 1, MPFR_RNDN);
+      const int count = static_cast<int>(random() % 4);
+      for (int i = 0; i < count; ++i) {
+        const long bit = static_cast<long>(random() % static_cast<unsigned long>(p));
+        mpfr_set_prec(one_, 2);
+        mpfr_set_ui_2exp(one_, 1, -bit, MPFR_RNDN);
+        mpfr_add(x, x, one_, MPFR_RNDN);
+      }
+      if (mpfr_cmp_ui(x, 2) >= 0) mpfr_set_ui(x, 1, MPFR_RNDN);
+    } else {  // 2 - 2^(1-p): every bit set
+      mpfr_set_ui(x, 2, MPFR_RNDN);
+      mpfr_set_prec(one_, 2);
+      mpfr_set_ui_2exp(one_, 1, 1 - p, MPFR_RNDN);
+      mpfr_sub(x, x, one_, MPFR_RNDN);
+    }
+    const long shift = exponent_spread > 0 ? static_cast<long>(random() % static_cast<unsigned long>(2 * exponent_spread + 1)) - exponent_spread : 0;
+    mpfr_mul_2si(x, x, shift, MPFR_RNDN);
+    if (random() & 1) mpfr_neg(x, x, MPFR_RNDN);
+  }
+  Operands() {
+    mpfr_init2(one_, 2);
+    gmp_randinit_default(state_);
+    gmp_randseed_ui(state_, 20261217);
+  }
+  ~Operands() {
+    mpfr_clear(one_);
+    gmp_randclear(state_);
+  }
+  Operands(const Operands&) = delete;
+  Operands& operator=(const Operands&) = delete;
+  gmp_randstate_t state_;
+  mpfr_t one_;
+};
+
+template <int N>
+void check_precision(mpfr_prec_t p, Operands& operands, int rounds) {
+  qwell::FixedLimbArithmetic<N> arithmetic(p);
+  using Number = typename qwell::FixedLimbArithmetic<N>::Number;
+  mpfr_t a, b, expected, got, tiny;
+  mpfr_inits2(p, a, b, expected, got, tiny, static_cast<mpfr_ptr>(nullptr));
+  Number x, y, r;
+  auto both = [&](const char* what) {
+    arithmetic.from_mpfr(x, a);
+    arithmetic.from_mpfr(y, b);
+    {
+      mpfr_mul(expected, a, b, MPFR_RNDN);
+      arithmetic.multiply(r, x, y);
+      arithmetic.to_mpfr(got, r);
+      ASSERT_TRUE(identical(expected, got)) << what << " product at p = " << p << ": " << hex(a) << " * " << hex(b)
+                                            << " = " << hex(expected) << ", fixed limbs " << hex(got);
+    }
+    {
+      mpfr_add(expected, a, b, MPFR_RNDN);
+      arithmetic.add(r, x, y);
+      arithmetic.to_mpfr(got, r);
+      ASSERT_TRUE(identical(expected, got)) << what << " sum at p = " << p << ": " << hex(a) << " + " << hex(b)
+                                            << " = " << hex(expected) << ", fixed limbs " << hex(got);
+      mpfr_add(expected, b, a, MPFR_RNDN);
+      arithmetic.add(r, y, x);
+      arithmetic.to_mpfr(got, r);
+      ASSERT_TRUE(identical(expected, got)) << what << " sum at p = " << p << ": " << hex(b) << " + " << hex(a);
+    }
+    {  // fused as the Cauchy sums use it: acc += a b, acc starting at a
+      mpfr_mul(tiny, a, b, MPFR_RNDN);
+      mpfr_add(expected, a, tiny, MPFR_RNDN);
+      Number acc = x;
+      arithmetic.add_product(acc, x, y);
+      arithmetic.to_mpfr(got, acc);
+      ASSERT_TRUE(identical(expected, got)) << what << " a + a b at p = " << p << ": " << hex(a) << ", " << hex(b);
+    }
+    ASSERT_FALSE(arithmetic.out_of_range);
+  };
+  for (int round = 0; round < rounds; ++round) {
+    // Random operands, exponents within a few limbs of each other.
+    operands.draw(a, 3 * 64);
+    operands.draw(b, 3 * 64);
+    both("random");
+    if (::testing::Test::HasFatalFailure()) break;
+    // Exponent gaps at the boundaries: 0, 1, 2, limb edges, p - 1 .. p + 2, beyond the buffer.
+    operands.draw(a, 0);
+    operands.draw(b, 0);
+    const long gaps[] = {0, 1, 2, 3, 63, 64, 65, 127, 128, 129, p - 2, p - 1, p, p + 1, p + 2, p + 64, 64 * N + 64, 64 * N + 65, 5 * p};
+    const long gap = gaps[static_cast<std::size_t>(round) % (sizeof gaps / sizeof gaps[0])];
+    mpfr_mul_2si(b, b, -gap, MPFR_RNDN);
+    both("gap");
+    if (::testing::Test::HasFatalFailure()) break;
+    // Cancellation: b = -(a + k ulp), k small, or exactly -a.
+    operands.draw(a, 64);
+    mpfr_neg(b, a, MPFR_RNDN);
+    const int ulps = static_cast<int>(operands.random() % 5);
+    for (int i = 0; i < ulps; ++i) (operands.random() & 1) ? mpfr_nextabove(b) : mpfr_nextbelow(b);
+    both("cancellation");
+    if (::testing::Test::HasFatalFailure()) break;
+    // Half an ulp and a quarter ulp below a: ties and near-ties in the sum.
+    operands.draw(a, 0);
+    mpfr_set(b, a, MPFR_RNDN);
+    mpfr_mul_2si(b, b, -(p + static_cast<long>(operands.random() % 3) - 1), MPFR_RNDN);
+    if (operands.random() & 1) mpfr_neg(b, b, MPFR_RNDN);
+    both("tie");
+    if (::testing::Test::HasFatalFailure()) break;
+  }
+  // Signed zeros.
+  for (int sa = 0; sa < 2; ++sa)
+    for (int sb = 0; sb < 2; ++sb) {
+      mpfr_set_zero(a, sa ? -1 : 1);
+      mpfr_set_zero(b, sb ? -1 : 1);
+      both("zeros");
+      operands.draw(b, 4);
+      both("zero and number");
+    }
+  mpfr_clears(a, b, expected, got, tiny, static_cast<mpfr_ptr>(nullptr));
+}
+
+template <int N>
+void check_limbs(int rounds) {
+  Operands operands;
+  for (const int unused : {0, 1, 2, 5, 31, 62, 63}) {
+    const mpfr_prec_t p = 64 * N - unused;
+    if (p < 2) continue;
+    check_precision<N>(p, operands, rounds);
+    if (::testing::Test::HasFatalFailure()) return;
+  }
+}
+
+TEST(FixedLimbFloat, OneLimbIsMpfr) { check_limbs<1>(3000); }
+TEST(FixedLimbFloat, TwoLimbsAreMpfr) { check_limbs<2>(3000); }
+TEST(FixedLimbFloat, ThreeLimbsAreMpfr) { check_limbs<3>(2000); }
+TEST(FixedLimbFloat, FourLimbsAreMpfr) { check_limbs<4>(2000); }
+TEST(FixedLimbFloat, FiveLimbsAreMpfr) { check_limbs<5>(2000); }
+TEST(FixedLimbFloat, SixLimbsAreMpfr) { check_limbs<6>(1000); }
+TEST(FixedLimbFloat, EightLimbsAreMpfr) { check_limbs<8>(1000); }
+
+// The precision the Fig. 13 pair's lower run uses (68 digits: 226 + 32 guard bits, five limbs).
+TEST(FixedLimbFloat, TheLowerRunsPrecisionIsMpfr) {
+  Operands operands;
+  check_precision<5>(258, operands, 20000);
+}
+
+}  // namespace
