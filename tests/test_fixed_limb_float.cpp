@@ -86,19 +86,19 @@ void check_precision(mpfr_prec_t p, Operands& operands, int rounds) {
     {
       mpfr_mul(expected, a, b, MPFR_RNDN);
       arithmetic.multiply(r, x, y);
-      arithmetic.to_mpfr(got, r);
+      ASSERT_TRUE(arithmetic.to_mpfr(got, r));
       ASSERT_TRUE(identical(expected, got)) << what << " product at p = " << p << ": " << hex(a) << " * " << hex(b)
                                             << " = " << hex(expected) << ", fixed limbs " << hex(got);
     }
     {
       mpfr_add(expected, a, b, MPFR_RNDN);
       arithmetic.add(r, x, y);
-      arithmetic.to_mpfr(got, r);
+      ASSERT_TRUE(arithmetic.to_mpfr(got, r));
       ASSERT_TRUE(identical(expected, got)) << what << " sum at p = " << p << ": " << hex(a) << " + " << hex(b)
                                             << " = " << hex(expected) << ", fixed limbs " << hex(got);
       mpfr_add(expected, b, a, MPFR_RNDN);
       arithmetic.add(r, y, x);
-      arithmetic.to_mpfr(got, r);
+      ASSERT_TRUE(arithmetic.to_mpfr(got, r));
       ASSERT_TRUE(identical(expected, got)) << what << " sum at p = " << p << ": " << hex(b) << " + " << hex(a);
     }
     {  // fused as the Cauchy sums use it: acc += a b, acc starting at a
@@ -106,7 +106,7 @@ void check_precision(mpfr_prec_t p, Operands& operands, int rounds) {
       mpfr_add(expected, a, tiny, MPFR_RNDN);
       Number acc = x;
       arithmetic.add_product(acc, x, y);
-      arithmetic.to_mpfr(got, acc);
+      ASSERT_TRUE(arithmetic.to_mpfr(got, acc));
       ASSERT_TRUE(identical(expected, got)) << what << " a + a b at p = " << p << ": " << hex(a) << ", " << hex(b);
     }
     ASSERT_FALSE(arithmetic.out_of_range);

@@ -1,5 +1,6 @@
 #include "qwell/dynamics/taylor_integrator.hpp"
 
+#include "qwell/precision/fixed_limb_float.hpp"
 #include "qwell/precision/scaled_fixed_point.hpp"
 
 #include <boost/math/constants/constants.hpp>
@@ -169,6 +170,103 @@ struct FixedPointSeries {
   }
 };
 
+// The MPFR series of a run (TaylorSeries<Real>::compute, QuarticWellRightHandSide<Real>) with its two
+// Cauchy sums, S_k = sum q_i q_(k-i) and C_k = sum S_i q_(k-i), in FixedLimbFloat: the same operations in
+// the same order, each rounded as MPFR rounds it (fixed_limb_float.hpp), so every coefficient has the
+// bits TaylorSeries<Real> gives it; the O(order) rest (the forcing's coefficients, -4 C_k, the divisions)
+// stays in MPFR as it was. compute() returns false when an exponent leaves FixedLimbFloat's range; the
+// caller then computes the step by TaylorSeries<Real>.
+class LowerRunSeries {
+ public:
+  virtual ~LowerRunSeries() = default;
+  virtual bool compute(TaylorSeries<Real>& series, const Forcing<Real>& forcing, const Real& theta0, const Real& q0,
+                       const Real& p0) = 0;
+};
+
+template <int N>
+class FixedLimbSeries final : public LowerRunSeries {
+ public:
+  FixedLimbSeries(int order, mpfr_prec_t bits)
+      : arithmetic_(bits), q_(static_cast<std::size_t>(order + 1)), square_(static_cast<std::size_t>(order + 1)) {
+    mpfr_inits2(bits, cube_, forcing_, amplitude_, scratch_, static_cast<mpfr_ptr>(nullptr));
+  }
+  ~FixedLimbSeries() override { mpfr_clears(cube_, forcing_, amplitude_, scratch_, static_cast<mpfr_ptr>(nullptr)); }
+  FixedLimbSeries(const FixedLimbSeries&) = delete;
+  FixedLimbSeries& operator=(const FixedLimbSeries&) = delete;
+
+  bool compute(TaylorSeries<Real>& series, const Forcing<Real>& forcing, const Real& theta0, const Real& q0,
+               const Real& p0) override {
+    using std::cos;
+    using std::sin;
+    using Arithmetic = FixedLimbArithmetic<N>;
+    arithmetic_.out_of_range = false;
+    series.q[0] = q0;
+    series.p[0] = p0;
+    const Real c0 = cos(theta0), s0 = sin(theta0);  // as QuarticWellRightHandSide::start
+    // g^(k)(theta0) cycles with period 4: cos -> (c, -s, -c, s), sin -> (s, c, -s, -c).
+    const Real minus_c0 = -c0, minus_s0 = -s0;
+    const std::array<mpfr_srcptr, 4> g =
+        forcing.phase == ForcingPhase::cosine
+            ? std::array<mpfr_srcptr, 4>{c0.backend().data(), minus_s0.backend().data(), minus_c0.backend().data(),
+                                         s0.backend().data()}
+            : std::array<mpfr_srcptr, 4>{s0.backend().data(), c0.backend().data(), minus_s0.backend().data(),
+                                         minus_c0.backend().data()};
+    mpfr_set(amplitude_, forcing.f.backend().data(), MPFR_RNDN);  // f Omega^k / k!
+    typename Arithmetic::Number acc, product;
+    for (int k = 0; k < series.order; ++k) {
+      const auto uk = static_cast<std::size_t>(k);
+      arithmetic_.from_mpfr(q_[uk], series.q[uk].backend().data());
+      Arithmetic::set_zero(acc);
+      for (int i = 0; 2 * i < k; ++i) {
+        arithmetic_.multiply(product, q_[static_cast<std::size_t>(i)], q_[static_cast<std::size_t>(k - i)]);
+        arithmetic_.add(acc, acc, product);
+      }
+      arithmetic_.twice(acc);
+      if (k % 2 == 0) {
+        arithmetic_.multiply(product, q_[uk / 2], q_[uk / 2]);
+        arithmetic_.add(acc, acc, product);
+      }
+      square_[uk] = acc;
+      if (!arithmetic_.to_mpfr(series.square[uk].backend().data(), acc)) return false;
+      Arithmetic::set_zero(acc);
+      for (int i = 0; i <= k; ++i) {
+        arithmetic_.multiply(product, square_[static_cast<std::size_t>(i)], q_[static_cast<std::size_t>(k - i)]);
+        arithmetic_.add(acc, acc, product);
+      }
+      if (!arithmetic_.to_mpfr(cube_, acc)) return false;
+      const auto divisor = static_cast<unsigned long>(k + 1);
+      mpfr_mul(forcing_, amplitude_, g[uk % 4], MPFR_RNDN);
+      mpfr_mul(amplitude_, amplitude_, forcing.Omega.backend().data(), MPFR_RNDN);
+      mpfr_div_ui(amplitude_, amplitude_, divisor, MPFR_RNDN);
+      mpfr_mul_2ui(cube_, cube_, 2, MPFR_RNDN);  // 4 C_k, exact
+      mpfr_sub(scratch_, forcing_, cube_, MPFR_RNDN);
+      mpfr_div_ui(series.p[uk + 1].backend().data(), scratch_, divisor, MPFR_RNDN);
+      mpfr_div_ui(series.q[uk + 1].backend().data(), series.p[uk].backend().data(), divisor, MPFR_RNDN);
+    }
+    return !arithmetic_.out_of_range;
+  }
+
+ private:
+  FixedLimbArithmetic<N> arithmetic_;
+  std::vector<typename FixedLimbArithmetic<N>::Number> q_, square_;
+  mpfr_t cube_, forcing_, amplitude_, scratch_;
+};
+
+// The fixed-limb series for a run at `bits` (up to eight limbs), else none (the run keeps TaylorSeries).
+std::unique_ptr<LowerRunSeries> lower_run_series(int order, mpfr_prec_t bits) {
+  switch ((bits + 63) / 64) {
+    case 1: return std::make_unique<FixedLimbSeries<1>>(order, bits);
+    case 2: return std::make_unique<FixedLimbSeries<2>>(order, bits);
+    case 3: return std::make_unique<FixedLimbSeries<3>>(order, bits);
+    case 4: return std::make_unique<FixedLimbSeries<4>>(order, bits);
+    case 5: return std::make_unique<FixedLimbSeries<5>>(order, bits);
+    case 6: return std::make_unique<FixedLimbSeries<6>>(order, bits);
+    case 7: return std::make_unique<FixedLimbSeries<7>>(order, bits);
+    case 8: return std::make_unique<FixedLimbSeries<8>>(order, bits);
+    default: return nullptr;
+  }
+}
+
 constexpr double kMaxStep = 1.0;        // the forcing's series is entire; keep steps bounded anyway
 constexpr int kTurningPointProbes = 4;  // sign probes of p per step; p's zeros are ~1 time unit apart
 constexpr double kRenormalise = 1e50;   // rescale the first variation past this size
@@ -231,10 +329,19 @@ Trajectory<S> integrate_taylor(const Forcing<S>& forcing, const S& q0, const S& 
     return rho;
   };
   std::unique_ptr<FixedPointSeries> fixed_point;
+  std::unique_ptr<LowerRunSeries> fixed_limbs;  // MPFR's series, bit for bit, at a fraction of the cost
   if constexpr (!std::is_same_v<S, double>) {
     if (options.scaled_fixed_point && !options.variational)
       fixed_point = std::make_unique<FixedPointSeries>(order, mpfr_get_prec(series.q[0].backend().data()));
+    fixed_limbs = lower_run_series(order, mpfr_get_prec(series.q[0].backend().data()));
   }
+  // The series by MPFR's arithmetic: by fixed limbs where they reach, else TaylorSeries.
+  auto mpfr_series = [&](const S& theta0, const std::array<S, 4>* variation_in_series) {
+    if constexpr (!std::is_same_v<S, double>) {
+      if (fixed_limbs && !variation_in_series && fixed_limbs->compute(series, forcing, theta0, q, p)) return;
+    }
+    series.compute(forcing, theta0, q, p, variation_in_series);
+  };
   double previous_rho = std::numeric_limits<double>::infinity();
 
   while (t < t_end) {
@@ -249,13 +356,12 @@ Trajectory<S> integrate_taylor(const Forcing<S>& forcing, const S& q0, const S& 
         by_fixed_point = fixed_point->compute(series, forcing, theta0, q, p, static_cast<unsigned>(sigma));
       }
     }
-    if (!by_fixed_point)
-      series.compute(forcing, theta0, q, p, options.variational && !variation_in_double ? &variation : nullptr);
+    if (!by_fixed_point) mpfr_series(theta0, options.variational && !variation_in_double ? &variation : nullptr);
     if (options.variational && variation_in_double) double_variation.compute(series);
 
     double rho = radius();
     if (by_fixed_point && std::min(rho * safety, kMaxStep) > lambda) {  // the scale was above the step: redo by MPFR
-      series.compute(forcing, theta0, q, p, nullptr);
+      mpfr_series(theta0, nullptr);
       rho = radius();
     }
     previous_rho = rho;

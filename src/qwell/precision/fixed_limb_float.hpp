@@ -26,6 +26,10 @@
 
 namespace qwell {
 
+namespace fixed_limb_detail {
+__extension__ typedef unsigned __int128 Wide;  // a 64 x 64-bit limb product (GCC and Clang on 64-bit targets)
+}
+
 template <int N>
 struct FixedLimbFloat {
   static_assert(N >= 1);
@@ -42,7 +46,7 @@ class FixedLimbArithmetic {
   using Number = FixedLimbFloat<N>;
 
   explicit FixedLimbArithmetic(mpfr_prec_t precision)
-      : unused_(static_cast<int>(64 * N - precision)) {}
+      : precision_(precision), unused_(static_cast<int>(64 * N - precision)) {}
 
   bool out_of_range = false;
 
@@ -53,8 +57,13 @@ class FixedLimbArithmetic {
     r.negative = negative;
   }
 
-  // From an mpfr_t of this precision (exact).
+  // From an mpfr_t of this precision (exact; another precision is reported as out of range).
   void from_mpfr(Number& r, mpfr_srcptr x) {
+    if (mpfr_get_prec(x) != precision_) {
+      out_of_range = true;
+      set_zero(r);
+      return;
+    }
     if (mpfr_zero_p(x)) {
       set_zero(r, mpfr_signbit(x) != 0);
       return;
@@ -72,17 +81,19 @@ class FixedLimbArithmetic {
     check(r);
   }
 
-  // Into an mpfr_t of this precision (exact).
-  static void to_mpfr(mpfr_ptr x, const Number& a) {
+  // Into an mpfr_t of this precision (exact); false, x unchanged, for another precision.
+  bool to_mpfr(mpfr_ptr x, const Number& a) const {
+    if (mpfr_get_prec(x) != precision_) return false;
     if (a.zero) {
       mpfr_set_zero(x, a.negative ? -1 : 1);
-      return;
+      return true;
     }
     if (!mpfr_regular_p(x)) mpfr_set_ui(x, 1, MPFR_RNDN);  // a regular number whose significand we may write
     auto* s = static_cast<mp_limb_t*>(mpfr_custom_get_significand(x));
     for (int j = 0; j < N; ++j) s[j] = a.m[j];
     mpfr_set_exp(x, static_cast<mpfr_exp_t>(a.exp));
     mpfr_setsign(x, x, a.negative, MPFR_RNDN);
+    return true;
   }
 
   // r = a 2 (exact, as mpfr_mul_ui by 2).
@@ -93,7 +104,7 @@ class FixedLimbArithmetic {
   }
 
   // r = a b rounded (mpfr_mul, MPFR_RNDN). r may alias a or b.
-  void multiply(Number& r, const Number& a, const Number& b) {
+  [[gnu::always_inline]] void multiply(Number& r, const Number& a, const Number& b) {
     const bool negative = a.negative != b.negative;
     if (a.zero || b.zero) {
       set_zero(r, negative);
@@ -115,7 +126,7 @@ class FixedLimbArithmetic {
   }
 
   // r = a + b rounded (mpfr_add, MPFR_RNDN). r may alias a or b.
-  void add(Number& r, const Number& a, const Number& b) {
+  [[gnu::always_inline]] void add(Number& r, const Number& a, const Number& b) {
     if (b.zero) {
       if (a.zero) {
         set_zero(r, a.negative && b.negative);
@@ -144,7 +155,7 @@ class FixedLimbArithmetic {
     if (x.negative == y.negative) {
       unsigned char carry = 0;
       for (int j = 0; j <= N; ++j) {
-        const unsigned __int128 s = static_cast<unsigned __int128>(X[j]) + Y[j] + carry;
+        const fixed_limb_detail::Wide s = static_cast<fixed_limb_detail::Wide>(X[j]) + Y[j] + carry;
         S[j] = static_cast<mp_limb_t>(s);
         carry = static_cast<unsigned char>(s >> 64);
       }
@@ -159,7 +170,7 @@ class FixedLimbArithmetic {
       unsigned char borrow = 0;
       bool any = false;
       for (int j = 0; j <= N; ++j) {
-        const unsigned __int128 s = static_cast<unsigned __int128>(X[j]) - Y[j] - borrow;
+        const fixed_limb_detail::Wide s = static_cast<fixed_limb_detail::Wide>(X[j]) - Y[j] - borrow;
         S[j] = static_cast<mp_limb_t>(s);
         borrow = static_cast<unsigned char>((s >> 64) != 0);
         any |= S[j] != 0;
@@ -172,15 +183,12 @@ class FixedLimbArithmetic {
       while (S[top] == 0) --top;
       const int limbs = N - top;
       const int bits = std::countl_zero(S[top]);
-      if (limbs > 0 || bits > 0) {
-        mp_limb_t T[N + 1];
-        for (int j = N; j >= 0; --j) {
-          const int source = j - limbs;
-          const mp_limb_t hi = source >= 0 ? S[source] : 0;
-          const mp_limb_t lo = source >= 1 ? S[source - 1] : 0;
-          T[j] = bits == 0 ? hi : (hi << bits) | (lo >> (64 - bits));
-        }
-        for (int j = 0; j <= N; ++j) S[j] = T[j];
+      if (limbs > 0 || bits > 0) {  // normalise: shift left by 64 limbs + bits
+        mp_limb_t padded[2 * N + 3];  // N + 2 zeros below S
+        for (int j = 0; j < N + 2; ++j) padded[j] = 0;
+        for (int j = 0; j <= N; ++j) padded[j + N + 2] = S[j];
+        const mp_limb_t* from = padded + N + 2 - limbs;
+        for (int j = 0; j <= N; ++j) S[j] = (from[j] << bits) | ((from[j - 1] >> 1) >> (63 - bits));
         e -= 64L * limbs + bits;
       }
     }
@@ -207,13 +215,13 @@ class FixedLimbArithmetic {
   }
 
   // t[0 .. 2N - 1] = a b, exactly.
-  static void product(mp_limb_t* t, const mp_limb_t* a, const mp_limb_t* b) {
+  [[gnu::always_inline]] static void product(mp_limb_t* t, const mp_limb_t* a, const mp_limb_t* b) {
     for (int j = 0; j < 2 * N; ++j) t[j] = 0;
     for (int i = 0; i < N; ++i) {
       mp_limb_t carry = 0;
-      const unsigned __int128 ai = a[i];
+      const fixed_limb_detail::Wide ai = a[i];
       for (int j = 0; j < N; ++j) {
-        const unsigned __int128 s = ai * b[j] + t[i + j] + carry;
+        const fixed_limb_detail::Wide s = ai * b[j] + t[i + j] + carry;
         t[i + j] = static_cast<mp_limb_t>(s);
         carry = static_cast<mp_limb_t>(s >> 64);
       }
@@ -223,31 +231,29 @@ class FixedLimbArithmetic {
 
   // w[0 .. N] = the mantissa m (as w[1 .. N], w[0] = 0) shifted right by d bits, the bits shifted out of
   // w[0] jammed into its lowest bit.
-  static void shifted_right(mp_limb_t* w, const mp_limb_t* m, long d) {
-    mp_limb_t src[N + 1];
-    src[0] = 0;
-    for (int j = 0; j < N; ++j) src[j + 1] = m[j];
+  [[gnu::always_inline]] static void shifted_right(mp_limb_t* w, const mp_limb_t* m, long d) {
     if (d >= 64L * (N + 1)) {
       for (int j = 0; j <= N; ++j) w[j] = 0;
       w[0] = 1;  // m is nonzero
       return;
     }
-    const int limbs = static_cast<int>(d / 64), bits = static_cast<int>(d % 64);
-    bool lost = false;
-    for (int j = 0; j < limbs; ++j) lost |= src[j] != 0;
-    if (bits > 0) lost |= (src[limbs] << (64 - bits)) != 0;
-    for (int j = 0; j <= N; ++j) {
-      const int source = j + limbs;
-      const mp_limb_t lo = source <= N ? src[source] : 0;
-      const mp_limb_t hi = source + 1 <= N ? src[source + 1] : 0;
-      w[j] = bits == 0 ? lo : (lo >> bits) | (hi << (64 - bits));
-    }
-    if (lost) w[0] |= 1;
+    // src[0] = 0, src[1 .. N] = m, zeros above: every index below reads inside.
+    mp_limb_t src[2 * N + 3];
+    src[0] = 0;
+    for (int j = 0; j < N; ++j) src[j + 1] = m[j];
+    for (int j = N + 1; j < 2 * N + 3; ++j) src[j] = 0;
+    const int limbs = static_cast<int>(d >> 6), bits = static_cast<int>(d & 63);
+    mp_limb_t lost = 0;
+    for (int j = 0; j <= N; ++j) lost |= j < limbs ? src[j] : 0;
+    lost |= (src[limbs] << 1) << (63 - bits);  // the low `bits` bits of src[limbs] (none when bits = 0)
+    const mp_limb_t* from = src + limbs;
+    for (int j = 0; j <= N; ++j) w[j] = (from[j] >> bits) | ((from[j + 1] << 1) << (63 - bits));
+    w[0] |= lost != 0;
   }
 
   // r = the N limbs `kept` (top bit set) rounded to p bits, the round bit and sticky bits being the
   // kept limbs' unused low bits, then `below` (the next limb down), then `sticky_beyond`.
-  void round_into(Number& r, const mp_limb_t* kept, mp_limb_t below, bool sticky_beyond, long e) {
+  [[gnu::always_inline]] void round_into(Number& r, const mp_limb_t* kept, mp_limb_t below, bool sticky_beyond, long e) {
     mp_limb_t k[N];
     for (int j = 0; j < N; ++j) k[j] = kept[j];
     bool round_bit, sticky;
@@ -280,6 +286,7 @@ class FixedLimbArithmetic {
     check(r);
   }
 
+  mpfr_prec_t precision_;
   int unused_;  // 64 N - p, in [0, 63]
 };
 
