@@ -19,6 +19,7 @@
 #include <mpfr.h>
 
 #include <cstddef>
+#include <utility>
 #include <vector>
 
 namespace qwell {
@@ -31,6 +32,7 @@ class ScaledFixedPoint {
     F_ = 64L * n_ - kHeadroom;
     magnitude_.assign(static_cast<std::size_t>(count) * static_cast<std::size_t>(n_), 0);
     negative_.assign(static_cast<std::size_t>(count), false);
+    size_.assign(static_cast<std::size_t>(count), 0);
     const auto width = static_cast<std::size_t>(2 * n_ + 1);
     positive_sum_.assign(width, 0);
     negative_sum_.assign(width, 0);
@@ -49,6 +51,7 @@ class ScaledFixedPoint {
     mp_limb_t* x = limbs(i);
     for (int j = 0; j < n_; ++j) x[j] = static_cast<std::size_t>(j) < size ? mpz_getlimbn(integer, j) : 0;
     negative_[static_cast<std::size_t>(i)] = mpz_sgn(integer) < 0;
+    size_[static_cast<std::size_t>(i)] = static_cast<int>(size);
     return true;
   }
 
@@ -65,15 +68,26 @@ class ScaledFixedPoint {
     for (auto& l : positive_sum_) l = 0;
     for (auto& l : negative_sum_) l = 0;
   }
+  // The products skip the numbers' high zero limbs (a scaled series' coefficients fall like lambda^k /
+  // rho^k, a few limbs of zeros at high order): the same exact sum, fewer limb products.
   void add_product(int i, int j) {  // sum += x_i x_j
-    mpn_mul_n(product_.data(), limbs(i), limbs(j), n_);
+    int na = size_[static_cast<std::size_t>(i)], nb = size_[static_cast<std::size_t>(j)];
+    if (na == 0 || nb == 0) return;
+    const mp_limb_t* a = limbs(i);
+    const mp_limb_t* b = limbs(j);
+    if (na < nb) {
+      std::swap(a, b);
+      std::swap(na, nb);
+    }
+    mpn_mul(product_.data(), a, na, b, nb);
     std::vector<mp_limb_t>& sum = negative_[static_cast<std::size_t>(i)] != negative_[static_cast<std::size_t>(j)] ? negative_sum_ : positive_sum_;
-    sum[static_cast<std::size_t>(2 * n_)] += mpn_add_n(sum.data(), sum.data(), product_.data(), 2 * n_);
+    mpn_add(sum.data(), sum.data(), 2 * n_ + 1, product_.data(), na + nb);
   }
   void add_square(int i) {  // sum += x_i^2
-    mpn_sqr(product_.data(), limbs(i), n_);
-    positive_sum_[static_cast<std::size_t>(2 * n_)] +=
-        mpn_add_n(positive_sum_.data(), positive_sum_.data(), product_.data(), 2 * n_);
+    const int na = size_[static_cast<std::size_t>(i)];
+    if (na == 0) return;
+    mpn_sqr(product_.data(), limbs(i), na);
+    mpn_add(positive_sum_.data(), positive_sum_.data(), 2 * n_ + 1, product_.data(), 2 * na);
   }
   void add_value(int i) {  // sum += x_i: m 2^F, F = 64 (n - 1) + (64 - kHeadroom)
     std::vector<mp_limb_t>& sum = negative_[static_cast<std::size_t>(i)] ? negative_sum_ : positive_sum_;
@@ -107,6 +121,7 @@ class ScaledFixedPoint {
     if ((result_[static_cast<std::size_t>(n_ - 1)] >> (63 - kHeadroom)) & 1) mpn_add_1(x, x, n_, 1);
     if (x[n_ - 1] >> 62) return false;
     negative_[static_cast<std::size_t>(target)] = negative;
+    size_[static_cast<std::size_t>(target)] = static_cast<int>(significant_limbs(x, n_));
     return true;
   }
 
@@ -116,11 +131,17 @@ class ScaledFixedPoint {
     return magnitude_.data() + static_cast<std::size_t>(i) * static_cast<std::size_t>(n_);
   }
 
+  static mp_size_t significant_limbs(const mp_limb_t* x, int n) {  // limbs below the highest nonzero one
+    while (n > 0 && x[n - 1] == 0) --n;
+    return n;
+  }
+
   static constexpr int kHeadroom = 6;  // bits above the unit in the top limb
   int n_ = 1;
   long F_ = 64 - kHeadroom;
   std::vector<mp_limb_t> magnitude_;
   std::vector<bool> negative_;
+  std::vector<int> size_;  // limbs up to the highest nonzero one (0 for zero)
   std::vector<mp_limb_t> positive_sum_, negative_sum_, product_, result_, shifted_;
 };
 
