@@ -131,8 +131,14 @@ struct FixedPointSeries {
   int S(int k) const { return 2 * order + 2 + k; }
   int F() const { return 3 * order + 2; }
 
+  // taper: the step h is at most lambda 2^-taper (the caller checks it once h is known), so coefficient
+  // k + 1's error weighs at most 2^(-taper (k + 1)) in the step's value: the sums giving it are taken
+  // to an absolute 2^(-F + taper (k + 1) - kTaperGuard) (ScaledFixedPoint::drop_low_limbs), kTaperGuard
+  // covering the sum of k + 1 products' truncation errors (each below 2^(64 drop - F + 8), k + 1 < 2^9
+  // of them at the orders used: 2^(64 drop - F + 17)).
+  static constexpr double kTaperGuard = 24;
   bool compute(TaylorSeries<Real>& series, const Forcing<Real>& forcing, const Real& theta0, const Real& q0,
-               const Real& p0, unsigned sigma) {
+               const Real& p0, unsigned sigma, double taper = 0) {
     using std::cos;
     using std::sin;
     if (!x.set(Q(0), q0.backend().data(), 0, scratch, integer)) return false;
@@ -143,6 +149,7 @@ struct FixedPointSeries {
     Real amplitude = forcing.f;  // f Omega^k / k!
     for (int k = 0; k < order; ++k) {
       const auto divisor = static_cast<mp_limb_t>(k + 1);
+      x.drop_low_limbs(static_cast<int>(std::max(0.0, std::floor((taper * (k + 1) - kTaperGuard) / 64))));
       x.clear_sum();  // S_k, by the symmetry of the sum
       for (int i = 0; 2 * i < k; ++i) x.add_product(Q(i), Q(k - i));
       x.shift_sum(1);
@@ -152,6 +159,7 @@ struct FixedPointSeries {
       if (!x.set(F(), value, -static_cast<long>(sigma) * k, scratch, integer)) return false;
       x.clear_sum();  // P_(k+1) from the exact C_k
       for (int i = 0; i <= k; ++i) x.add_product(S(i), Q(k - i));
+      x.drop_low_limbs(0);
       x.shift_sum(2);
       x.negate_sum();
       x.add_value(F());
@@ -348,19 +356,34 @@ Trajectory<S> integrate_taylor(const Forcing<S>& forcing, const S& q0, const S& 
     const S theta0 = forcing.Omega * t + forcing.phi;
     bool by_fixed_point = false;
     double lambda = 1;  // the fixed point's scale, 2^-sigma <= min(1, previous rho / 2)
+    double taper = 0;   // bits per order the fixed point's sums may drop (h <= lambda 2^-taper)
+    int sigma = 0;
     if constexpr (!std::is_same_v<S, double>) {
       // A scale far below one (a step of 2^-60) is left to MPFR.
       if (fixed_point && previous_rho > 0x1p-60) {
-        const int sigma = previous_rho >= 2 ? 0 : -static_cast<int>(std::floor(std::log2(previous_rho / 2)));
+        sigma = previous_rho >= 2 ? 0 : -static_cast<int>(std::floor(std::log2(previous_rho / 2)));
         lambda = std::ldexp(1.0, -sigma);
-        by_fixed_point = fixed_point->compute(series, forcing, theta0, q, p, static_cast<unsigned>(sigma));
+        // The step this rho predicts, with room for the next rho to be 20% larger.
+        const double predicted = std::min(previous_rho * safety, kMaxStep) * 1.2 / lambda;
+        taper = predicted < 1 ? -std::log2(predicted) : 0;
+        by_fixed_point = fixed_point->compute(series, forcing, theta0, q, p, static_cast<unsigned>(sigma), taper);
       }
     }
     if (!by_fixed_point) mpfr_series(theta0, options.variational && !variation_in_double ? &variation : nullptr);
     if (options.variational && variation_in_double) double_variation.compute(series);
 
     double rho = radius();
-    if (by_fixed_point && std::min(rho * safety, kMaxStep) > lambda) {  // the scale was above the step: redo by MPFR
+    bool redo_overflowed = false;
+    if constexpr (!std::is_same_v<S, double>) {
+      if (by_fixed_point && taper > 0 && std::min(rho * safety, kMaxStep) > lambda * std::exp2(-taper)) {
+        // The step is longer than the taper allowed: redo untapered (the scale's check follows).
+        by_fixed_point = fixed_point->compute(series, forcing, theta0, q, p, static_cast<unsigned>(sigma), 0);
+        if (by_fixed_point) rho = radius();
+        else redo_overflowed = true;
+      }
+    }
+    if ((by_fixed_point && std::min(rho * safety, kMaxStep) > lambda) || redo_overflowed) {
+      // The scale was above the step: redo by MPFR.
       mpfr_series(theta0, nullptr);
       rho = radius();
     }

@@ -18,6 +18,7 @@
 #include <gmp.h>
 #include <mpfr.h>
 
+#include <algorithm>
 #include <cstddef>
 #include <utility>
 #include <vector>
@@ -70,24 +71,36 @@ class ScaledFixedPoint {
   }
   // The products skip the numbers' high zero limbs (a scaled series' coefficients fall like lambda^k /
   // rho^k, a few limbs of zeros at high order): the same exact sum, fewer limb products.
+  // Products to an absolute accuracy: of x_i (s_i limbs up to its highest nonzero one) only the limbs
+  // from n + drop - s_j up enter x_i x_j, and likewise for x_j, so that each left-out part times the
+  // other factor is below 2^(64 (n + drop) - 2 F) = 2^(64 drop - F + kHeadroom): an error below
+  // 2^(64 drop - F + kHeadroom + 2) per product (drop = 0 included: the sums are no longer exact, their
+  // error lies 40 - kHeadroom - 2 - log2(terms) bits below the run's precision). A scaled series'
+  // coefficients fall like (lambda / rho)^k: at high order most of their limbs are left out.
+  void drop_low_limbs(int drop_limbs) { drop_ = drop_limbs < n_ ? drop_limbs : n_; }
   void add_product(int i, int j) {  // sum += x_i x_j
-    int na = size_[static_cast<std::size_t>(i)], nb = size_[static_cast<std::size_t>(j)];
-    if (na == 0 || nb == 0) return;
-    const mp_limb_t* a = limbs(i);
-    const mp_limb_t* b = limbs(j);
+    const int si = size_[static_cast<std::size_t>(i)], sj = size_[static_cast<std::size_t>(j)];
+    const int di = std::max(0, n_ + drop_ - sj), dj = std::max(0, n_ + drop_ - si);
+    int na = si - di, nb = sj - dj;
+    if (na <= 0 || nb <= 0) return;
+    const mp_limb_t* a = limbs(i) + di;
+    const mp_limb_t* b = limbs(j) + dj;
     if (na < nb) {
       std::swap(a, b);
       std::swap(na, nb);
     }
     mpn_mul(product_.data(), a, na, b, nb);
     std::vector<mp_limb_t>& sum = negative_[static_cast<std::size_t>(i)] != negative_[static_cast<std::size_t>(j)] ? negative_sum_ : positive_sum_;
-    mpn_add(sum.data(), sum.data(), 2 * n_ + 1, product_.data(), na + nb);
+    const int offset = di + dj;
+    mpn_add(sum.data() + offset, sum.data() + offset, 2 * n_ + 1 - offset, product_.data(), na + nb);
   }
   void add_square(int i) {  // sum += x_i^2
-    const int na = size_[static_cast<std::size_t>(i)];
-    if (na == 0) return;
-    mpn_sqr(product_.data(), limbs(i), na);
-    mpn_add(positive_sum_.data(), positive_sum_.data(), 2 * n_ + 1, product_.data(), 2 * na);
+    const int si = size_[static_cast<std::size_t>(i)];
+    const int di = std::max(0, n_ + drop_ - si);
+    const int na = si - di;
+    if (na <= 0) return;
+    mpn_sqr(product_.data(), limbs(i) + di, na);
+    mpn_add(positive_sum_.data() + 2 * di, positive_sum_.data() + 2 * di, 2 * n_ + 1 - 2 * di, product_.data(), 2 * na);
   }
   void add_value(int i) {  // sum += x_i: m 2^F, F = 64 (n - 1) + (64 - kHeadroom)
     std::vector<mp_limb_t>& sum = negative_[static_cast<std::size_t>(i)] ? negative_sum_ : positive_sum_;
@@ -142,6 +155,7 @@ class ScaledFixedPoint {
   std::vector<mp_limb_t> magnitude_;
   std::vector<bool> negative_;
   std::vector<int> size_;  // limbs up to the highest nonzero one (0 for zero)
+  int drop_ = 0;
   std::vector<mp_limb_t> positive_sum_, negative_sum_, product_, result_, shifted_;
 };
 
