@@ -28,6 +28,19 @@ double log_magnitude(const Real& x) {
   const double mantissa = mpfr_get_d_2exp(&exponent, x.backend().data(), MPFR_RNDN);
   return std::log(std::abs(mantissa)) + static_cast<double>(exponent) * std::log(2.0);
 }
+// Horner's rule for Real in place (mpfr_mul, then mpfr_add, into one variable): the same roundings as
+// evaluate_polynomial's value * s + c[k], without two multiprecision temporaries per coefficient.
+Real evaluate_polynomial(const std::vector<Real>& c, const Real& s) {
+  Real value = c.back();
+  mpfr_ptr v = value.backend().data();
+  for (std::size_t k = c.size() - 1; k-- > 0;) {
+    mpfr_mul(v, v, s.backend().data(), MPFR_RNDN);
+    mpfr_add(v, v, c[k].backend().data(), MPFR_RNDN);
+  }
+  return value;
+}
+using qwell::evaluate_polynomial;
+
 int root_bits(double) { return std::numeric_limits<double>::digits - 3; }
 int root_bits(const Real& x) { return static_cast<int>(mpfr_get_prec(x.backend().data())) - 4; }
 
