@@ -15,15 +15,24 @@ struct Point {
 };
 constexpr Point kEarly[] = {{1.1, 0.225, "1.1", "0.225"}, {1.184, 0.22, "1.184", "0.22"}, {1.184, 0.25, "1.184", "0.25"}};
 
+// Against its operation count (issue 19): steps x order^2, the Cauchy products' multiply-adds up to a
+// constant, summed over the three trajectories; per_order2_step_ns is the CPU time per unit of it.
 void taylor_double_early_escapes(benchmark::State& state) {
+  double operations = 0;  // steps x order^2 of one pass over the three points
   for (auto _ : state) {
+    operations = 0;
     for (const Point& p : kEarly) {
       auto t = qwell::integrate_taylor(qwell::Forcing<double>{p.Omega, p.f, 0.0}, 0.0, 0.0, 500.0, qwell::IntegrationOptions{});
       benchmark::DoNotOptimize(t.t_end);
+      operations += static_cast<double>(t.steps) * t.order * t.order;
     }
   }
+  const double iterations = static_cast<double>(state.iterations());
   state.counters["per_trajectory_us"] =
-      benchmark::Counter(static_cast<double>(state.iterations()) * 3, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+      benchmark::Counter(iterations * 3, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["steps_x_order2"] = operations / 3;
+  state.counters["per_order2_step_ns"] =
+      benchmark::Counter(iterations * operations * 1e-9, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 BENCHMARK(taylor_double_early_escapes)->Unit(benchmark::kMicrosecond);
 
