@@ -8,8 +8,11 @@
 
 #include <random>
 #include <string>
+#include <tuple>
 
+#include "qwell/dynamics/taylor_integrator.hpp"
 #include "qwell/precision/fixed_limb_float.hpp"
+#include "qwell/precision/working_precision.hpp"
 
 namespace {
 
@@ -175,6 +178,37 @@ TEST(FixedLimbFloat, EightLimbsAreMpfr) { check_limbs<8>(1000); }
 TEST(FixedLimbFloat, TheLowerRunsPrecisionIsMpfr) {
   Operands operands;
   check_precision<5>(258, operands, 20000);
+}
+
+// The integrator's MPFR runs (the reference pair's lower run, with its first variation) by fixed limbs
+// and by TaylorSeries<Real>: every number of the trajectory the same bits, at two to six limbs and past
+// eight (where the fixed limbs step aside), Eq. (2)'s cos and Eq. (4)'s sin forcing.
+TEST(FixedLimbFloat, LowerRunsAreTaylorSeriesBitForBit) {
+  for (const long digits : {20L, 39L, 68L, 100L, 160L}) {
+    for (const auto phase : {qwell::ForcingPhase::cosine, qwell::ForcingPhase::sine}) {
+      qwell::PrecisionScope scope(qwell::bits_for_digits(digits));
+      const qwell::Forcing<qwell::Real> forcing{qwell::Real("1.115"), qwell::Real("0.219"), qwell::Real(0), phase};
+      qwell::IntegrationOptions options;
+      options.digits = digits;
+      options.variational = true;
+      options.energy_checkpoint = 20;
+      const auto fast = qwell::integrate_taylor(forcing, qwell::Real(0), qwell::Real(0), qwell::Real(40), options);
+      options.fixed_limbs = false;
+      const auto plain = qwell::integrate_taylor(forcing, qwell::Real(0), qwell::Real(0), qwell::Real(40), options);
+      const auto context = "at " + std::to_string(digits) + " digits, " + (phase == qwell::ForcingPhase::cosine ? "cos" : "sin");
+      EXPECT_EQ(fast.steps, plain.steps) << context;
+      EXPECT_EQ(fast.escaped, plain.escaped) << context;
+      EXPECT_EQ(fast.log10_variational_growth, plain.log10_variational_growth) << context;
+      for (const auto& [name, a, b] : {std::tuple{"t_end", &fast.t_end, &plain.t_end}, std::tuple{"q_end", &fast.q_end, &plain.q_end},
+                                       std::tuple{"p_end", &fast.p_end, &plain.p_end},
+                                       std::tuple{"max_abs_q", &fast.max_abs_q, &plain.max_abs_q},
+                                       std::tuple{"max_energy", &fast.max_energy, &plain.max_energy},
+                                       std::tuple{"max_energy_to_checkpoint", &fast.max_energy_to_checkpoint,
+                                                  &plain.max_energy_to_checkpoint}})
+        EXPECT_TRUE(identical(a->backend().data(), b->backend().data()))
+            << name << " " << context << ": " << hex(a->backend().data()) << " vs " << hex(b->backend().data());
+    }
+  }
 }
 
 }  // namespace

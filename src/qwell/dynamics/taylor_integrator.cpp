@@ -354,7 +354,7 @@ Trajectory<S> integrate_taylor(const Forcing<S>& forcing, const S& q0, const S& 
   if constexpr (!std::is_same_v<S, double>) {
     if (options.scaled_fixed_point && !options.variational)
       fixed_point = std::make_unique<FixedPointSeries>(order, mpfr_get_prec(series.q[0].backend().data()));
-    fixed_limbs = lower_run_series(order, mpfr_get_prec(series.q[0].backend().data()));
+    if (options.fixed_limbs) fixed_limbs = lower_run_series(order, mpfr_get_prec(series.q[0].backend().data()));
   }
   // The series by MPFR's arithmetic: by fixed limbs where they reach, else TaylorSeries.
   auto mpfr_series = [&](const S& theta0, const std::array<S, 4>* variation_in_series) {

@@ -31,6 +31,9 @@ struct IntegrationOptions {
   // the run's precision) instead of MPFR's rounding of every term. As accurate,
   // several times faster, but not the same last bits as the MPFR run.
   bool scaled_fixed_point = false;
+  // Real runs: the MPFR series' Cauchy sums in FixedLimbFloat (up to eight limbs), MPFR's roundings
+  // bit for bit; false keeps TaylorSeries<Real> (the same bits, slower; for the test that says so).
+  bool fixed_limbs = true;
 };
 
 struct TrajectorySample {
