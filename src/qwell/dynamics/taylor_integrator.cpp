@@ -1,5 +1,6 @@
 #include "qwell/dynamics/taylor_integrator.hpp"
 
+#include "qwell/precision/fixed_limb_float.hpp"
 #include "qwell/precision/scaled_fixed_point.hpp"
 
 #include <boost/math/constants/constants.hpp>
@@ -27,6 +28,19 @@ double log_magnitude(const Real& x) {
   const double mantissa = mpfr_get_d_2exp(&exponent, x.backend().data(), MPFR_RNDN);
   return std::log(std::abs(mantissa)) + static_cast<double>(exponent) * std::log(2.0);
 }
+// Horner's rule for Real in place (mpfr_mul, then mpfr_add, into one variable): the same roundings as
+// evaluate_polynomial's value * s + c[k], without two multiprecision temporaries per coefficient.
+Real evaluate_polynomial(const std::vector<Real>& c, const Real& s) {
+  Real value = c.back();
+  mpfr_ptr v = value.backend().data();
+  for (std::size_t k = c.size() - 1; k-- > 0;) {
+    mpfr_mul(v, v, s.backend().data(), MPFR_RNDN);
+    mpfr_add(v, v, c[k].backend().data(), MPFR_RNDN);
+  }
+  return value;
+}
+using qwell::evaluate_polynomial;
+
 int root_bits(double) { return std::numeric_limits<double>::digits - 3; }
 int root_bits(const Real& x) { return static_cast<int>(mpfr_get_prec(x.backend().data())) - 4; }
 
@@ -130,8 +144,14 @@ struct FixedPointSeries {
   int S(int k) const { return 2 * order + 2 + k; }
   int F() const { return 3 * order + 2; }
 
+  // taper: the step h is at most lambda 2^-taper (the caller checks it once h is known), so coefficient
+  // k + 1's error weighs at most 2^(-taper (k + 1)) in the step's value: the sums giving it are taken
+  // to an absolute 2^(-F + taper (k + 1) - kTaperGuard) (ScaledFixedPoint::drop_low_limbs), kTaperGuard
+  // covering the sum of k + 1 products' truncation errors (each below 2^(64 drop - F + 8), k + 1 < 2^9
+  // of them at the orders used: 2^(64 drop - F + 17)).
+  static constexpr double kTaperGuard = 24;
   bool compute(TaylorSeries<Real>& series, const Forcing<Real>& forcing, const Real& theta0, const Real& q0,
-               const Real& p0, unsigned sigma) {
+               const Real& p0, unsigned sigma, double taper = 0) {
     using std::cos;
     using std::sin;
     if (!x.set(Q(0), q0.backend().data(), 0, scratch, integer)) return false;
@@ -142,6 +162,7 @@ struct FixedPointSeries {
     Real amplitude = forcing.f;  // f Omega^k / k!
     for (int k = 0; k < order; ++k) {
       const auto divisor = static_cast<mp_limb_t>(k + 1);
+      x.drop_low_limbs(static_cast<int>(std::max(0.0, std::floor((taper * (k + 1) - kTaperGuard) / 64))));
       x.clear_sum();  // S_k, by the symmetry of the sum
       for (int i = 0; 2 * i < k; ++i) x.add_product(Q(i), Q(k - i));
       x.shift_sum(1);
@@ -151,6 +172,7 @@ struct FixedPointSeries {
       if (!x.set(F(), value, -static_cast<long>(sigma) * k, scratch, integer)) return false;
       x.clear_sum();  // P_(k+1) from the exact C_k
       for (int i = 0; i <= k; ++i) x.add_product(S(i), Q(k - i));
+      x.drop_low_limbs(0);
       x.shift_sum(2);
       x.negate_sum();
       x.add_value(F());
@@ -168,6 +190,103 @@ struct FixedPointSeries {
     return true;
   }
 };
+
+// The MPFR series of a run (TaylorSeries<Real>::compute, QuarticWellRightHandSide<Real>) with its two
+// Cauchy sums, S_k = sum q_i q_(k-i) and C_k = sum S_i q_(k-i), in FixedLimbFloat: the same operations in
+// the same order, each rounded as MPFR rounds it (fixed_limb_float.hpp), so every coefficient has the
+// bits TaylorSeries<Real> gives it; the O(order) rest (the forcing's coefficients, -4 C_k, the divisions)
+// stays in MPFR as it was. compute() returns false when an exponent leaves FixedLimbFloat's range; the
+// caller then computes the step by TaylorSeries<Real>.
+class LowerRunSeries {
+ public:
+  virtual ~LowerRunSeries() = default;
+  virtual bool compute(TaylorSeries<Real>& series, const Forcing<Real>& forcing, const Real& theta0, const Real& q0,
+                       const Real& p0) = 0;
+};
+
+template <int N>
+class FixedLimbSeries final : public LowerRunSeries {
+ public:
+  FixedLimbSeries(int order, mpfr_prec_t bits)
+      : arithmetic_(bits), q_(static_cast<std::size_t>(order + 1)), square_(static_cast<std::size_t>(order + 1)) {
+    mpfr_inits2(bits, cube_, forcing_, amplitude_, scratch_, static_cast<mpfr_ptr>(nullptr));
+  }
+  ~FixedLimbSeries() override { mpfr_clears(cube_, forcing_, amplitude_, scratch_, static_cast<mpfr_ptr>(nullptr)); }
+  FixedLimbSeries(const FixedLimbSeries&) = delete;
+  FixedLimbSeries& operator=(const FixedLimbSeries&) = delete;
+
+  bool compute(TaylorSeries<Real>& series, const Forcing<Real>& forcing, const Real& theta0, const Real& q0,
+               const Real& p0) override {
+    using std::cos;
+    using std::sin;
+    using Arithmetic = FixedLimbArithmetic<N>;
+    arithmetic_.out_of_range = false;
+    series.q[0] = q0;
+    series.p[0] = p0;
+    const Real c0 = cos(theta0), s0 = sin(theta0);  // as QuarticWellRightHandSide::start
+    // g^(k)(theta0) cycles with period 4: cos -> (c, -s, -c, s), sin -> (s, c, -s, -c).
+    const Real minus_c0 = -c0, minus_s0 = -s0;
+    const std::array<mpfr_srcptr, 4> g =
+        forcing.phase == ForcingPhase::cosine
+            ? std::array<mpfr_srcptr, 4>{c0.backend().data(), minus_s0.backend().data(), minus_c0.backend().data(),
+                                         s0.backend().data()}
+            : std::array<mpfr_srcptr, 4>{s0.backend().data(), c0.backend().data(), minus_s0.backend().data(),
+                                         minus_c0.backend().data()};
+    mpfr_set(amplitude_, forcing.f.backend().data(), MPFR_RNDN);  // f Omega^k / k!
+    typename Arithmetic::Number acc, product;
+    for (int k = 0; k < series.order; ++k) {
+      const auto uk = static_cast<std::size_t>(k);
+      arithmetic_.from_mpfr(q_[uk], series.q[uk].backend().data());
+      Arithmetic::set_zero(acc);
+      for (int i = 0; 2 * i < k; ++i) {
+        arithmetic_.multiply(product, q_[static_cast<std::size_t>(i)], q_[static_cast<std::size_t>(k - i)]);
+        arithmetic_.add(acc, acc, product);
+      }
+      arithmetic_.twice(acc);
+      if (k % 2 == 0) {
+        arithmetic_.multiply(product, q_[uk / 2], q_[uk / 2]);
+        arithmetic_.add(acc, acc, product);
+      }
+      square_[uk] = acc;
+      if (!arithmetic_.to_mpfr(series.square[uk].backend().data(), acc)) return false;
+      Arithmetic::set_zero(acc);
+      for (int i = 0; i <= k; ++i) {
+        arithmetic_.multiply(product, square_[static_cast<std::size_t>(i)], q_[static_cast<std::size_t>(k - i)]);
+        arithmetic_.add(acc, acc, product);
+      }
+      if (!arithmetic_.to_mpfr(cube_, acc)) return false;
+      const auto divisor = static_cast<unsigned long>(k + 1);
+      mpfr_mul(forcing_, amplitude_, g[uk % 4], MPFR_RNDN);
+      mpfr_mul(amplitude_, amplitude_, forcing.Omega.backend().data(), MPFR_RNDN);
+      mpfr_div_ui(amplitude_, amplitude_, divisor, MPFR_RNDN);
+      mpfr_mul_2ui(cube_, cube_, 2, MPFR_RNDN);  // 4 C_k, exact
+      mpfr_sub(scratch_, forcing_, cube_, MPFR_RNDN);
+      mpfr_div_ui(series.p[uk + 1].backend().data(), scratch_, divisor, MPFR_RNDN);
+      mpfr_div_ui(series.q[uk + 1].backend().data(), series.p[uk].backend().data(), divisor, MPFR_RNDN);
+    }
+    return !arithmetic_.out_of_range;
+  }
+
+ private:
+  FixedLimbArithmetic<N> arithmetic_;
+  std::vector<typename FixedLimbArithmetic<N>::Number> q_, square_;
+  mpfr_t cube_, forcing_, amplitude_, scratch_;
+};
+
+// The fixed-limb series for a run at `bits` (up to eight limbs), else none (the run keeps TaylorSeries).
+std::unique_ptr<LowerRunSeries> lower_run_series(int order, mpfr_prec_t bits) {
+  switch ((bits + 63) / 64) {
+    case 1: return std::make_unique<FixedLimbSeries<1>>(order, bits);
+    case 2: return std::make_unique<FixedLimbSeries<2>>(order, bits);
+    case 3: return std::make_unique<FixedLimbSeries<3>>(order, bits);
+    case 4: return std::make_unique<FixedLimbSeries<4>>(order, bits);
+    case 5: return std::make_unique<FixedLimbSeries<5>>(order, bits);
+    case 6: return std::make_unique<FixedLimbSeries<6>>(order, bits);
+    case 7: return std::make_unique<FixedLimbSeries<7>>(order, bits);
+    case 8: return std::make_unique<FixedLimbSeries<8>>(order, bits);
+    default: return nullptr;
+  }
+}
 
 constexpr double kMaxStep = 1.0;        // the forcing's series is entire; keep steps bounded anyway
 constexpr int kTurningPointProbes = 4;  // sign probes of p per step; p's zeros are ~1 time unit apart
@@ -231,31 +350,54 @@ Trajectory<S> integrate_taylor(const Forcing<S>& forcing, const S& q0, const S& 
     return rho;
   };
   std::unique_ptr<FixedPointSeries> fixed_point;
+  std::unique_ptr<LowerRunSeries> fixed_limbs;  // MPFR's series, bit for bit, at a fraction of the cost
   if constexpr (!std::is_same_v<S, double>) {
     if (options.scaled_fixed_point && !options.variational)
       fixed_point = std::make_unique<FixedPointSeries>(order, mpfr_get_prec(series.q[0].backend().data()));
+    if (options.fixed_limbs) fixed_limbs = lower_run_series(order, mpfr_get_prec(series.q[0].backend().data()));
   }
+  // The series by MPFR's arithmetic: by fixed limbs where they reach, else TaylorSeries.
+  auto mpfr_series = [&](const S& theta0, const std::array<S, 4>* variation_in_series) {
+    if constexpr (!std::is_same_v<S, double>) {
+      if (fixed_limbs && !variation_in_series && fixed_limbs->compute(series, forcing, theta0, q, p)) return;
+    }
+    series.compute(forcing, theta0, q, p, variation_in_series);
+  };
   double previous_rho = std::numeric_limits<double>::infinity();
 
   while (t < t_end) {
     const S theta0 = forcing.Omega * t + forcing.phi;
     bool by_fixed_point = false;
     double lambda = 1;  // the fixed point's scale, 2^-sigma <= min(1, previous rho / 2)
+    double taper = 0;   // bits per order the fixed point's sums may drop (h <= lambda 2^-taper)
+    int sigma = 0;
     if constexpr (!std::is_same_v<S, double>) {
       // A scale far below one (a step of 2^-60) is left to MPFR.
       if (fixed_point && previous_rho > 0x1p-60) {
-        const int sigma = previous_rho >= 2 ? 0 : -static_cast<int>(std::floor(std::log2(previous_rho / 2)));
+        sigma = previous_rho >= 2 ? 0 : -static_cast<int>(std::floor(std::log2(previous_rho / 2)));
         lambda = std::ldexp(1.0, -sigma);
-        by_fixed_point = fixed_point->compute(series, forcing, theta0, q, p, static_cast<unsigned>(sigma));
+        // The step this rho predicts, with room for the next rho to be 20% larger.
+        const double predicted = std::min(previous_rho * safety, kMaxStep) * 1.2 / lambda;
+        taper = predicted < 1 ? -std::log2(predicted) : 0;
+        by_fixed_point = fixed_point->compute(series, forcing, theta0, q, p, static_cast<unsigned>(sigma), taper);
       }
     }
-    if (!by_fixed_point)
-      series.compute(forcing, theta0, q, p, options.variational && !variation_in_double ? &variation : nullptr);
+    if (!by_fixed_point) mpfr_series(theta0, options.variational && !variation_in_double ? &variation : nullptr);
     if (options.variational && variation_in_double) double_variation.compute(series);
 
     double rho = radius();
-    if (by_fixed_point && std::min(rho * safety, kMaxStep) > lambda) {  // the scale was above the step: redo by MPFR
-      series.compute(forcing, theta0, q, p, nullptr);
+    bool redo_overflowed = false;
+    if constexpr (!std::is_same_v<S, double>) {
+      if (by_fixed_point && taper > 0 && std::min(rho * safety, kMaxStep) > lambda * std::exp2(-taper)) {
+        // The step is longer than the taper allowed: redo untapered (the scale's check follows).
+        by_fixed_point = fixed_point->compute(series, forcing, theta0, q, p, static_cast<unsigned>(sigma), 0);
+        if (by_fixed_point) rho = radius();
+        else redo_overflowed = true;
+      }
+    }
+    if ((by_fixed_point && std::min(rho * safety, kMaxStep) > lambda) || redo_overflowed) {
+      // The scale was above the step: redo by MPFR.
+      mpfr_series(theta0, nullptr);
       rho = radius();
     }
     previous_rho = rho;
