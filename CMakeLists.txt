@@ -174,6 +174,41 @@ qwell_layer(qwell_atlas_threads LINKS qwell::atlas SOURCES
   src/qwell/atlas/chunk_distribution_threads.cpp
 )
 
+# ---- precompiled Boost.Multiprecision headers ----
+# <boost/multiprecision/mpfi.hpp> and <mpfr.hpp> (precision/types.hpp, which nearly every
+# source includes) are ~180k lines: parsing them was ~5 s of CPU in each of ~140 sources,
+# over half of a cold build. They are precompiled once per set of flags GCC requires to
+# match (-fPIC: the layers and the Python module; -fPIC -fopenmp: the model and the atlas;
+# none: the verify library, the tests and the benchmarks; -fopenmp: the command's objects)
+# and reused (REUSE_FROM). Only these
+# external headers are precompiled: a source still includes what it uses, and the
+# layering (which qwell headers a source sees) is unchanged.
+option(QWELL_PRECOMPILE_HEADERS "Precompile the Boost.Multiprecision headers" ON)
+set(QWELL_PCH_HEADERS <boost/multiprecision/mpfi.hpp> <boost/multiprecision/mpfr.hpp>)
+# qwell_pch(target host): target precompiles the headers itself (host = target) or reuses host's.
+function(qwell_pch target host)
+  if(NOT QWELL_PRECOMPILE_HEADERS)
+    return()
+  endif()
+  if(target STREQUAL host)
+    target_precompile_headers(${target} PRIVATE ${QWELL_PCH_HEADERS})
+  else()
+    target_precompile_headers(${target} REUSE_FROM ${host})
+  endif()
+  # Through the precompiled header GCC 12 no longer treats libstdc++'s inlined std::string
+  # copies as system-header code and reports its known -Wstringop-overflow false positives
+  # there ("bound between 9223372036854775810 and 18446744073709551615"), which a build
+  # without it never shows.
+  target_compile_options(${target} PRIVATE -Wno-stringop-overflow)
+endfunction()
+qwell_pch(qwell_precision qwell_precision)
+foreach(layer qwell_elliptic qwell_dynamics qwell_tables_check qwell_figures qwell_atlas_threads)
+  qwell_pch(${layer} qwell_precision)
+endforeach()
+# The model and the atlas are compiled with OpenMP (they link it): their own header.
+qwell_pch(qwell_model qwell_model)
+qwell_pch(qwell_atlas qwell_model)
+
 # qwell::qwell: every layer (and the threaded atlas backend), for the tests, the
 # benchmarks, the Python module and the installed package.
 add_library(qwell INTERFACE)
@@ -216,6 +251,10 @@ add_library(qwell::catalogue ALIAS qwell_catalogue)
 target_include_directories(qwell_catalogue PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/verify>)
 target_link_libraries(qwell_catalogue PUBLIC qwell::tables_check PRIVATE nlohmann_json::nlohmann_json)
 target_compile_options(qwell_catalogue PRIVATE ${QWELL_WARNINGS})
+qwell_pch(qwell_catalogue qwell_catalogue)
+# The generated data sources are string literals only.
+set_source_files_properties(${QWELL_GENERATED}/claims_data.cpp ${QWELL_GENERATED}/simulation_tables_data.cpp
+  ${QWELL_GENERATED}/certified_tables_data.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
 
 add_library(qwell_verify
   verify/check_support.cpp
@@ -246,6 +285,7 @@ add_library(qwell::verify ALIAS qwell_verify)
 target_include_directories(qwell_verify PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/verify>)
 target_link_libraries(qwell_verify PUBLIC qwell::catalogue qwell::dynamics GiNaC::GiNaC PRIVATE nlohmann_json::nlohmann_json fmt::fmt)
 target_compile_options(qwell_verify PRIVATE ${QWELL_WARNINGS})
+qwell_pch(qwell_verify qwell_catalogue)
 
 # ---- the command line ----
 # The command's objects, compiled once: linked into `qwell` (threads) and, with
@@ -274,6 +314,7 @@ target_link_libraries(qwell_command PUBLIC qwell::figures qwell::atlas qwell::io
 target_compile_options(qwell_command PRIVATE ${QWELL_WARNINGS})
 # One version for `qwell --version` and the atlas manifest: the project's.
 target_compile_definitions(qwell_command PRIVATE QWELL_VERSION="${PROJECT_VERSION}")
+qwell_pch(qwell_command qwell_command)
 add_executable(qwell_cli)
 target_link_libraries(qwell_cli PRIVATE qwell_command qwell::atlas_threads)
 set_target_properties(qwell_cli PROPERTIES OUTPUT_NAME qwell)
@@ -329,4 +370,27 @@ endif()
 option(QWELL_PYTHON "Build the Python module (import qwell, into build/python)" ON)
 if(QWELL_PYTHON)
   add_subdirectory(python)
+endif()
+# The precompiled headers for the executables of tests/ and bench/ that link the library
+# (reusing the verify library's) and for the Python module (the layers'); not for the MPI
+# backend's (MPI's flags) nor for executables that do not link qwell.
+set(dirs "")
+if(QWELL_BUILD_TESTS)
+  list(APPEND dirs tests)
+endif()
+if(QWELL_BUILD_BENCH)
+  list(APPEND dirs bench)
+endif()
+foreach(dir ${dirs})
+  get_property(targets DIRECTORY ${dir} PROPERTY BUILDSYSTEM_TARGETS)
+  foreach(target ${targets})
+    get_target_property(type ${target} TYPE)
+    get_target_property(links ${target} LINK_LIBRARIES)
+    if(type STREQUAL "EXECUTABLE" AND "qwell::qwell" IN_LIST links AND NOT "qwell::atlas_mpi" IN_LIST links)
+      qwell_pch(${target} qwell_catalogue)
+    endif()
+  endforeach()
+endforeach()
+if(TARGET qwell_python)
+  qwell_pch(qwell_python qwell_precision)
 endif()

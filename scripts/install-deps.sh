@@ -4,12 +4,13 @@
 # is thread-local, which qwell's per-thread PrecisionScope relies on.
 # The Python module (python/, `import qwell`): pybind11, numpy and pytest; none of them pulls in
 # another Boost (python3-scipy cannot be installed beside libboost1.81-dev: it wants libboost1.74-dev).
+# ninja-build: .ci/run builds with Ninja (CMAKE_GENERATOR).
 # Installs only what is missing; runs `apt-get update` once, and only if something is missing.
 # Optional lists (add their flag): --mpi  OpenMPI for the -DQWELL_MPI=ON build (scripts/test-mpi.sh).
 set -euo pipefail
 mpi_packages=(openmpi-bin libopenmpi-dev)
 packages=(
-  build-essential cmake pkg-config
+  build-essential cmake pkg-config ninja-build
   libboost1.81-dev libmpfr-dev libmpfi-dev libgmp-dev
   libginac-dev libcln-dev
   libcli11-dev libfmt-dev nlohmann-json3-dev

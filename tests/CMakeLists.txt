@@ -188,6 +188,7 @@ function(qwell_layer_probe name layer expect)
   add_library(layer_probe_${name} OBJECT EXCLUDE_FROM_ALL ${source})
   target_link_libraries(layer_probe_${name} PRIVATE ${layer})
   target_compile_options(layer_probe_${name} PRIVATE ${QWELL_WARNINGS})
+  qwell_pch(layer_probe_${name} qwell_catalogue)
   list(GET ARGN -1 header)
   add_test(NAME layer_probe_${name}
     COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DTARGET=layer_probe_${name} -DEXPECT=${expect}
@@ -216,3 +217,17 @@ qwell_layer_probe(atlas_includes_lower qwell::atlas compile
 # beside it and bypass the include roots: every include in src/qwell is "qwell/<folder>/<file>".
 add_test(NAME layer_includes_are_rooted
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/layer_includes.cmake)
+
+# A fresh clone has no ctest timing history, so ctest -j2 would start tests in the order
+# above and could end on a long one running alone: the long ones (seconds on a quiet
+# 2-core machine, build/Testing/Temporary/CTestCostData.txt) start first.
+foreach(long fuzz_check_input_smoke:60 scipy_trajectory_example:30 adversarial_numerics_sweep:24
+             installed_package_is_usable:12 atlas_tables_subset:7 certified_fig15_rows_regenerate_identically:6
+             certified_scan_threads_identical:5 figures_regenerate_identically:4 adversarial_io:4)
+  string(REPLACE ":" ";" long ${long})
+  list(GET long 0 name)
+  list(GET long 1 seconds)
+  if(TEST ${name})
+    set_tests_properties(${name} PROPERTIES COST ${seconds})
+  endif()
+endforeach()

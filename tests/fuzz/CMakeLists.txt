@@ -22,3 +22,5 @@ target_include_directories(fuzz_check_input PRIVATE ${root}/src)
 target_compile_options(fuzz_check_input PRIVATE -g -O1 -fsanitize=fuzzer,address,undefined)
 target_link_options(fuzz_check_input PRIVATE -fsanitize=fuzzer,address,undefined)
 target_link_libraries(fuzz_check_input PRIVATE Boost::headers MPFI::MPFI nlohmann_json::nlohmann_json)
+# Boost.Multiprecision's MPFR/MPFI headers parsed once, not in each source (as in the main build).
+target_precompile_headers(fuzz_check_input PRIVATE <boost/multiprecision/mpfi.hpp> <boost/multiprecision/mpfr.hpp>)
