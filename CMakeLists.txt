@@ -195,11 +195,12 @@ function(qwell_pch target host)
   else()
     target_precompile_headers(${target} REUSE_FROM ${host})
   endif()
-  # Through the precompiled header GCC 12 no longer treats libstdc++'s inlined std::string
-  # copies as system-header code and reports its known -Wstringop-overflow false positives
-  # there ("bound between 9223372036854775810 and 18446744073709551615"), which a build
-  # without it never shows.
-  target_compile_options(${target} PRIVATE -Wno-stringop-overflow)
+  # With the precompiled header GCC 12 inlines libstdc++'s std::string copies differently
+  # and reports its known false positives inside them (char_traits.h's __builtin_memcpy:
+  # -Wstringop-overflow "bound between 9223372036854775810 and 18446744073709551615",
+  # -Warray-bounds "pointer overflow between offset [2, 9223372036854775807]"), which the
+  # same sources compiled without it do not show, even with -Wsystem-headers.
+  target_compile_options(${target} PRIVATE "$<$<CXX_COMPILER_ID:GNU>:-Wno-stringop-overflow;-Wno-array-bounds>")
 endfunction()
 qwell_pch(qwell_precision qwell_precision)
 foreach(layer qwell_elliptic qwell_dynamics qwell_tables_check qwell_figures qwell_atlas_threads)
