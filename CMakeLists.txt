@@ -185,13 +185,15 @@ qwell_layer(qwell_atlas_threads LINKS qwell::atlas SOURCES
 # layering (which qwell headers a source sees) is unchanged.
 option(QWELL_PRECOMPILE_HEADERS "Precompile the Boost.Multiprecision headers" ON)
 set(QWELL_PCH_HEADERS <boost/multiprecision/mpfi.hpp> <boost/multiprecision/mpfr.hpp>)
-# qwell_pch(target host): target precompiles the headers itself (host = target) or reuses host's.
+# qwell_pch(target host [EXTRA header...]): target precompiles the headers (and any EXTRA
+# ones) itself (host = target) or reuses host's.
 function(qwell_pch target host)
   if(NOT QWELL_PRECOMPILE_HEADERS)
     return()
   endif()
+  cmake_parse_arguments(PCH "" "" "EXTRA" ${ARGN})
   if(target STREQUAL host)
-    target_precompile_headers(${target} PRIVATE ${QWELL_PCH_HEADERS})
+    target_precompile_headers(${target} PRIVATE ${QWELL_PCH_HEADERS} ${PCH_EXTRA})
   else()
     target_precompile_headers(${target} REUSE_FROM ${host})
   endif()
@@ -315,7 +317,8 @@ target_link_libraries(qwell_command PUBLIC qwell::figures qwell::atlas qwell::io
 target_compile_options(qwell_command PRIVATE ${QWELL_WARNINGS})
 # One version for `qwell --version` and the atlas manifest: the project's.
 target_compile_definitions(qwell_command PRIVATE QWELL_VERSION="${PROJECT_VERSION}")
-qwell_pch(qwell_command qwell_command)
+# The command's sources also parse CLI11, nlohmann-json and fmt (~10 s of each one's 16-19 s).
+qwell_pch(qwell_command qwell_command EXTRA <CLI/CLI.hpp> <nlohmann/json.hpp> <fmt/format.h>)
 add_executable(qwell_cli)
 target_link_libraries(qwell_cli PRIVATE qwell_command qwell::atlas_threads)
 set_target_properties(qwell_cli PROPERTIES OUTPUT_NAME qwell)

@@ -34,7 +34,7 @@ Interval branch_root(const Interval& Omega, const Interval& f, Mechanism branch,
       if (l.bits == bits) return *l.equation;
     Level& l = levels[next_level];
     next_level = 1 - next_level;
-    const PrecisionScope scope(Precision::of_bits(bits));
+    const PrecisionScope level_scope(Precision::of_bits(bits));
     l.equation.reset();
     l.beta = at_precision(w.beta, bits);
     l.alpha = at_precision(w.alpha, bits);
