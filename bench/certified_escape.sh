@@ -2,10 +2,12 @@
 # Certified escape verdicts (issue 13) and their cost against the reference run.
 #   bench/certified_escape.sh QWELL tables   - writes tables/certified/fig13.json, fig14.json
 #                                              (qwell escape --certify; Fig. 13 takes ~10 min on one core)
-#   bench/certified_escape.sh QWELL fig15    - writes tables/certified/fig15_T300.csv and its summary: the
-#                                              Fig. 15(a) grid of tables/simulation at T = 300, certified, one
-#                                              Omega line per shard (~15 min on one core); the shards
-#                                              concatenate to the unsharded scan's bytes
+#   [T=1000] bench/certified_escape.sh QWELL fig15
+#                                            - writes tables/certified/fig15_T$T.csv and its summary (T = 300 by
+#                                              default): the Fig. 15(a) grid of tables/simulation at T = 300,
+#                                              certified at horizon T, one Omega line per shard (T = 300 ~15 min
+#                                              on one core, T = 1000 ~45 min); the shards concatenate to the
+#                                              unsharded scan's bytes
 #   bench/certified_escape.sh QWELL bench    - CPU seconds (user + sys, /usr/bin/time) of `qwell escape --certify`
 #                                              against its reference pair (`qwell escape`, the P and 2P runs the
 #                                              certified run also makes) per class: early escape (t ~ 28), no escape
@@ -75,14 +77,16 @@ case "$mode" in
     # The grid of scripts/simulation-tables.sh (grid300); shard k is the k-th Omega line (17 points).
     mkdir -p "$out"
     tmp=$(mktemp -d)
+    # The horizon: T=300 (default), 1000 or 2000 writes fig15_T$T.csv and its summary.
+    T=${T:-300}
     for k in 1 2 3 4 5 6 7 8 9; do
-      "$qwell" escape-scan --quiet --Omega 1.10:1.18:9 --f 0.18:0.26:17 --T 300 --certify --threads 1 \
+      "$qwell" escape-scan --quiet --Omega 1.10:1.18:9 --f 0.18:0.26:17 --T "$T" --certify --threads 1 \
         --shard $k/9 --out "$tmp/rows_$k.csv" --summary "$tmp/summary_$k.csv" || [ $? -eq 1 ]
     done
-    { cat "$tmp/rows_1.csv"; for k in 2 3 4 5 6 7 8 9; do tail -n +2 "$tmp/rows_$k.csv"; done; } > "$out/fig15_T300.csv.tmp"
-    { cat "$tmp/summary_1.csv"; for k in 2 3 4 5 6 7 8 9; do tail -n +2 "$tmp/summary_$k.csv"; done; } > "$out/fig15_T300_summary.csv.tmp"
-    mv "$out/fig15_T300.csv.tmp" "$out/fig15_T300.csv"
-    mv "$out/fig15_T300_summary.csv.tmp" "$out/fig15_T300_summary.csv"
+    { cat "$tmp/rows_1.csv"; for k in 2 3 4 5 6 7 8 9; do tail -n +2 "$tmp/rows_$k.csv"; done; } > "$out/fig15_T$T.csv.tmp"
+    { cat "$tmp/summary_1.csv"; for k in 2 3 4 5 6 7 8 9; do tail -n +2 "$tmp/summary_$k.csv"; done; } > "$out/fig15_T${T}_summary.csv.tmp"
+    mv "$out/fig15_T$T.csv.tmp" "$out/fig15_T$T.csv"
+    mv "$out/fig15_T${T}_summary.csv.tmp" "$out/fig15_T${T}_summary.csv"
     rm -rf "$tmp"
     ;;
   bench|quick)

@@ -4,7 +4,10 @@ include(GoogleTest)
 function(qwell_test name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE qwell::qwell qwell::verify GTest::gtest_main)
-  target_compile_options(${name} PRIVATE ${QWELL_WARNINGS})
+  # The tests' own sources at -O1: what they exercise is the library (-O3); their gtest
+  # expansions compile in ~60 % of the time (test_check.cpp: 13.6 s -> 8.1 s of CPU).
+  # The same IEEE arithmetic (no -ffast-math, no FMA contraction at -std=c++20).
+  target_compile_options(${name} PRIVATE ${QWELL_WARNINGS} $<$<CONFIG:Release>:-O1>)
   target_compile_definitions(${name} PRIVATE
     QWELL_CLI="$<TARGET_FILE:qwell_cli>"
     QWELL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -120,6 +123,10 @@ add_test(NAME certified_scan_threads_identical
 # 0.22), are what the committed code proves, byte for byte (seconds).
 add_test(NAME certified_fig15_rows_regenerate_identically
   COMMAND bash -c "table=${PROJECT_SOURCE_DIR}/tables/certified/fig15_T300.csv && diff <($<TARGET_FILE:qwell_cli> escape-scan --quiet --Omega 1.13:1.13:1 --f 0.215:0.22:2 --T 300 --certify --threads 2) <(head -1 $table && grep -E '^1[.]13,0[.](215|22),' $table)")
+# The certified grid at T = 1000 (T=1000 bench/certified_escape.sh fig15): its row at (1.12, 0.22), an
+# escape proved at t = 319.6, after T = 300 (no escape there), byte for byte (3 s).
+add_test(NAME certified_fig15_T1000_row_regenerates_identically
+  COMMAND bash -c "table=${PROJECT_SOURCE_DIR}/tables/certified/fig15_T1000.csv && diff <($<TARGET_FILE:qwell_cli> escape-scan --quiet --Omega 1.12:1.12:1 --f 0.22:0.22:1 --T 1000 --certify --threads 1) <(head -1 $table && grep -E '^1[.]12,0[.]22,' $table)")
 qwell_test(test_check_first_pass test_check_first_pass.cpp)
 add_dependencies(test_check_first_pass qwell_cli)
 

@@ -703,7 +703,8 @@ TEST_F(CheckFiles, UlpOptionsAreValidated) {
 TEST_F(CheckFiles, MessagesShowControlCharactersVisibly) {
   // A NUL byte and an escape in a value and an expression: the message on
   // standard error shows them as \xNN, never raw.
-  const std::string file = write("nul.csv", std::string("expr,value\nbeta,0.78\0\x1b\n", 25));
+  constexpr char kText[] = "expr,value\nbeta,0.78\0\x1b\n";  // 23 bytes and the terminator
+  const std::string file = write("nul.csv", std::string(kText, sizeof kText - 1));
   const auto r = run("check " + file);
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("\\x00\\x1B"), std::string::npos) << r.output;

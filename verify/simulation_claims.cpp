@@ -91,6 +91,7 @@ Analysis analysis(const std::string& Omega_text, const std::string& f_text, long
 std::string certified_evidence(const std::string& Omega, const std::string& f, const std::string& T,
                                const std::string& reference_t_escape) {
   for (const auto& [name, text] : certified_tables()) {
+    if (name.size() < 5 || name.compare(name.size() - 5, 5, ".json") != 0) continue;  // the grids' summaries
     const nlohmann::json j = nlohmann::json::parse(text);
     if (j.value("Omega", "") != Omega || j.value("f", "") != f || j.value("T", "") != T) continue;
     const std::string source = "tables/certified/" + name;
@@ -433,6 +434,65 @@ double omega_star(long digits) {
 struct Grid {
   std::string file, label;
 };
+
+// The committed certified Fig. 15(a) grid at horizon T (tables/certified/fig15_T<T>_summary.csv, written by
+// bench/certified_escape.sh), as one clause of evidence: its proved verdicts and how many of its
+// alternations along f are proved (both neighbours' verdicts proved, and different). Empty when none is
+// committed for T.
+std::string certified_grid_evidence(const std::string& T) {
+  const std::string name = "fig15_T" + T + "_summary.csv";
+  const auto found = certified_tables().find(name);
+  if (found == certified_tables().end()) return "";
+  std::istringstream in(found->second);
+  auto cells = [](const std::string& line) {
+    std::vector<std::string> out;
+    std::string cell;
+    std::istringstream row(line);
+    while (std::getline(row, cell, ',')) out.push_back(cell);
+    return out;
+  };
+  std::string line;
+  std::getline(in, line);
+  const std::vector<std::string> header = cells(line);
+  auto column = [&](const std::string& key) {
+    const auto at = std::find(header.begin(), header.end(), key);
+    if (at == header.end()) throw std::runtime_error("tables/certified/" + name + " has no column " + key);
+    return static_cast<std::size_t>(at - header.begin());
+  };
+  const std::size_t points = column("points"), proved = column("proved_alternations"),
+                    unproved = column("unproved_alternations"), counts = column("certified_counts");
+  long lines = 0, point_count = 0, proved_count = 0, unproved_count = 0;
+  std::map<std::string, long> verdicts;
+  while (std::getline(in, line)) {
+    if (line.empty()) continue;
+    const std::vector<std::string> row = cells(line);
+    if (row.size() != header.size()) throw std::runtime_error("tables/certified/" + name + ": a row of " +
+                                                               std::to_string(row.size()) + " cells");
+    ++lines;
+    point_count += std::stol(row[points]);
+    proved_count += std::stol(row[proved]);
+    unproved_count += std::stol(row[unproved]);
+    std::istringstream tally(row[counts]);  // "escape:7 no-escape:10"
+    std::string item;
+    while (tally >> item) {
+      const auto colon = item.rfind(':');
+      verdicts[item.substr(0, colon)] += std::stol(item.substr(colon + 1));
+    }
+  }
+  std::vector<std::string> shown;
+  for (const auto& [verdict, n] : verdicts) shown.push_back(fmt::format("{} {}", n, verdict));
+  return fmt::format("certified at T = {} (tables/certified/{}): {} lines, {} points, {}; {} of {} verdict changes "
+                     "between adjacent f proved (both verdicts proved)",
+                     T, name, lines, point_count, join(shown, ", "), proved_count, proved_count + unproved_count);
+}
+
+// The horizon of a converged Fig. 15(a) cos grid ("fig15a_T300.csv" -> "300"), or empty.
+std::string cos_grid_horizon(const std::string& file) {
+  const std::string head = "fig15a_T", tail = ".csv";
+  if (file.rfind(head, 0) != 0 || file.size() <= head.size() + tail.size()) return "";
+  const std::string T = file.substr(head.size(), file.size() - head.size() - tail.size());
+  return T.find_first_not_of("0123456789") == std::string::npos ? T : "";
+}
 std::vector<Grid> threshold_grids(const Claim& c) {
   std::vector<Grid> g = {{"fig15a_T300.csv", "T = 300, cos"}};
   if (in_set(c, "phase")) g.push_back({"fig15a_T300_sin.csv", "T = 300, sin"});
@@ -470,6 +530,8 @@ std::vector<Perturbation> escape_curve_set(const Claim& c, double Omega_star, st
                             "Omega = {}",
                             evidence.empty() ? "" : "; ", g.label, lo, hi, alternations,
                             non_monotone.empty() ? "none" : join(non_monotone, ", "));
+    if (const std::string certified = certified_grid_evidence(cos_grid_horizon(g.file)); !certified.empty())
+      evidence += "; " + certified;
     for (double window : kWindowsNearOmegaStar)
       for (double factor : kToleranceFactors) {
         long inside = 0, outside = 0;
@@ -784,6 +846,8 @@ ClaimResult saddle_sensitivity_claim(const Claim& c, const CheckContext& context
         "lines, {} non-monotone, {} alternations; first variation grows by up to 10^{:.1f} on the SM side",
         g.label, sm_lines, sm_bad, sm_alt, mm_lines, mm_bad, mm_alt, growth);
     evidence += (evidence.empty() ? "" : "; ") + text;
+    if (const std::string certified = certified_grid_evidence(cos_grid_horizon(g.file)); !certified.empty())
+      evidence += "; " + certified;
     const double sm_share = sm_lines ? static_cast<double>(sm_bad) / static_cast<double>(sm_lines) : 0;
     const double mm_share = mm_lines ? static_cast<double>(mm_bad) / static_cast<double>(mm_lines) : 0;
     for (double threshold : kGrowthThresholds) {
