@@ -287,7 +287,9 @@ add_library(qwell_verify
 add_library(qwell::verify ALIAS qwell_verify)
 target_include_directories(qwell_verify PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/verify>)
 target_link_libraries(qwell_verify PUBLIC qwell::catalogue qwell::dynamics GiNaC::GiNaC PRIVATE nlohmann_json::nlohmann_json fmt::fmt)
-target_compile_options(qwell_verify PRIVATE ${QWELL_WARNINGS})
+# The claims' glue (catalogue reading, GiNaC calls, evidence text) at -O1, as the command's: the
+# numbers it checks are computed by the -O3 layers below, and a cold build spends ~1/7 of its CPU here.
+target_compile_options(qwell_verify PRIVATE ${QWELL_WARNINGS} $<$<CONFIG:Release>:-O1>)
 qwell_pch(qwell_verify qwell_catalogue)
 
 # ---- the command line ----
@@ -314,7 +316,9 @@ add_library(qwell_command OBJECT
 )
 target_link_libraries(qwell_command PUBLIC qwell::figures qwell::atlas qwell::io qwell::parallel qwell::catalogue qwell::verify
                       CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX)
-target_compile_options(qwell_command PRIVATE ${QWELL_WARNINGS})
+# Option parsing and reporting at -O1 (CLI11, fmt and nlohmann-json instantiations: ~1/4 of a cold
+# build's CPU at -O3, ~30 % less at -O1); every number is computed by the -O3 library layers.
+target_compile_options(qwell_command PRIVATE ${QWELL_WARNINGS} $<$<CONFIG:Release>:-O1>)
 # One version for `qwell --version` and the atlas manifest: the project's.
 target_compile_definitions(qwell_command PRIVATE QWELL_VERSION="${PROJECT_VERSION}")
 # The command's sources also parse CLI11, nlohmann-json and fmt (~10 s of each one's 16-19 s).
