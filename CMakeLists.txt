@@ -168,6 +168,11 @@ qwell_layer(qwell_atlas FOLDERS atlas LINKS qwell::tables_check qwell::io SOURCE
   src/qwell/atlas/box_counting.cpp
 )
 target_link_libraries(qwell_atlas PRIVATE $<LINK_ONLY:OpenMP::OpenMP_CXX> nlohmann_json::nlohmann_json)
+# The figures' and the atlas's own code (gnuplot text, sample grids, manifests, chunk queues) at -O1,
+# as the command's: what they draw and map is computed by the -O3 model and dynamics layers.
+foreach(glue qwell_figures qwell_atlas)
+  target_compile_options(${glue} PRIVATE $<$<CONFIG:Release>:-O1>)
+endforeach()
 # The atlas's distribution entry points (chunk_distribution.hpp), one backend per executable:
 # threads here (in qwell::qwell); MPI ranks in qwell_atlas_mpi (-DQWELL_MPI=ON, below).
 qwell_layer(qwell_atlas_threads LINKS qwell::atlas SOURCES

@@ -146,7 +146,7 @@ add_test(NAME atlas_tables_subset
 if(QWELL_MPI)
   add_executable(mpi_distribution_probe mpi_distribution_probe.cpp)
   target_link_libraries(mpi_distribution_probe PRIVATE qwell::atlas qwell::atlas_mpi CLI11::CLI11 fmt::fmt)
-  target_compile_options(mpi_distribution_probe PRIVATE ${QWELL_WARNINGS})
+  target_compile_options(mpi_distribution_probe PRIVATE ${QWELL_WARNINGS} $<$<CONFIG:Release>:-O1>)
   set_target_properties(mpi_distribution_probe PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/mpi/tests)
   foreach(scenario bytes_identical worker_throws manager_throws manager_exits_early rank_killed)
     add_test(NAME mpi_probe_${scenario}
