@@ -443,42 +443,23 @@ std::string certified_grid_evidence(const std::string& T) {
   const std::string name = "fig15_T" + T + "_summary.csv";
   const auto found = certified_tables().find(name);
   if (found == certified_tables().end()) return "";
-  std::istringstream in(found->second);
-  auto cells = [](const std::string& line) {
-    std::vector<std::string> out;
-    std::string cell;
-    std::istringstream row(line);
-    while (std::getline(row, cell, ',')) out.push_back(cell);
-    return out;
-  };
-  std::string line;
-  std::getline(in, line);
-  const std::vector<std::string> header = cells(line);
-  auto column = [&](const std::string& key) {
-    const auto at = std::find(header.begin(), header.end(), key);
-    if (at == header.end()) throw std::runtime_error("tables/certified/" + name + " has no column " + key);
-    return static_cast<std::size_t>(at - header.begin());
-  };
-  const std::size_t points = column("points"), proved = column("proved_alternations"),
-                    unproved = column("unproved_alternations"), counts = column("certified_counts");
-  long lines = 0, point_count = 0, proved_count = 0, unproved_count = 0;
+  const Table t = parse_table(found->second);
+  const std::size_t points = t.column("points"), proved = t.column("proved_alternations"),
+                    unproved = t.column("unproved_alternations"), counts = t.column("certified_counts");
+  long point_count = 0, proved_count = 0, unproved_count = 0;
   std::map<std::string, long> verdicts;
-  while (std::getline(in, line)) {
-    if (line.empty()) continue;
-    const std::vector<std::string> row = cells(line);
-    if (row.size() != header.size()) throw std::runtime_error("tables/certified/" + name + ": a row of " +
-                                                               std::to_string(row.size()) + " cells");
-    ++lines;
-    point_count += std::stol(row[points]);
-    proved_count += std::stol(row[proved]);
-    unproved_count += std::stol(row[unproved]);
-    std::istringstream tally(row[counts]);  // "escape:7 no-escape:10"
+  for (const auto& row : t.rows) {
+    point_count += std::stol(row.at(points));
+    proved_count += std::stol(row.at(proved));
+    unproved_count += std::stol(row.at(unproved));
+    std::istringstream tally(row.at(counts));  // "escape:7 no-escape:10"
     std::string item;
     while (tally >> item) {
       const auto colon = item.rfind(':');
       verdicts[item.substr(0, colon)] += std::stol(item.substr(colon + 1));
     }
   }
+  const auto lines = static_cast<long>(t.rows.size());
   std::vector<std::string> shown;
   for (const auto& [verdict, n] : verdicts) shown.push_back(fmt::format("{} {}", n, verdict));
   return fmt::format("certified at T = {} (tables/certified/{}): {} lines, {} points, {}; {} of {} verdict changes "
