@@ -83,6 +83,7 @@ qwell_layer(qwell_precision FOLDERS precision LINKS Boost::headers MPFI::MPFI MP
   src/qwell/precision/working_precision.cpp
   src/qwell/precision/interval_ops.cpp
   src/qwell/precision/interval_matrix2.cpp
+  src/qwell/precision/interval_cauchy_sums.cpp
   src/qwell/precision/exact_decimal.cpp
   src/qwell/precision/decimal_output.cpp
   src/qwell/precision/certify.cpp

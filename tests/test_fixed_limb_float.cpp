@@ -1,5 +1,5 @@
-// FixedLimbFloat's products and sums bit for bit MPFR's (mpfr_mul, mpfr_add in MPFR_RNDN) at every limb
-// count and a spread of precisions per limb count: random operands, sparse mantissas (exact ties),
+// FixedLimbFloat's products and sums bit for bit MPFR's (mpfr_mul, mpfr_add in MPFR_RNDN, and in
+// MPFR_RNDD and MPFR_RNDU, the roundings of an interval's ends) at every limb count and a spread of precisions per limb count: random operands, sparse mantissas (exact ties),
 // exponent gaps around the limb and precision boundaries, cancellations to a few ulps and to zero,
 // signed zeros. A fixed seed, so a failure reproduces; the operands are printed with it.
 #include <gtest/gtest.h>
@@ -76,8 +76,10 @@ struct Operands {
   mpfr_t one_;
 };
 
-template <int N>
+template <int N, qwell::Rounding R = qwell::Rounding::nearest>
 void check_precision(mpfr_prec_t p, Operands& operands, int rounds) {
+  constexpr mpfr_rnd_t rnd = R == qwell::Rounding::nearest ? MPFR_RNDN : (R == qwell::Rounding::down ? MPFR_RNDD : MPFR_RNDU);
+  const char* mode = R == qwell::Rounding::nearest ? "RNDN" : (R == qwell::Rounding::down ? "RNDD" : "RNDU");
   qwell::FixedLimbArithmetic<N> arithmetic(p);
   using Number = typename qwell::FixedLimbArithmetic<N>::Number;
   mpfr_t a, b, expected, got, tiny;
@@ -87,24 +89,24 @@ void check_precision(mpfr_prec_t p, Operands& operands, int rounds) {
     arithmetic.from_mpfr(x, a);
     arithmetic.from_mpfr(y, b);
     {
-      mpfr_mul(expected, a, b, MPFR_RNDN);
-      arithmetic.multiply(r, x, y);
+      mpfr_mul(expected, a, b, rnd);
+      arithmetic.template multiply<R>(r, x, y);
       ASSERT_TRUE(arithmetic.to_mpfr(got, r));
-      ASSERT_TRUE(identical(expected, got)) << what << " product at p = " << p << ": " << hex(a) << " * " << hex(b)
+      ASSERT_TRUE(identical(expected, got)) << mode << " " << what << " product at p = " << p << ": " << hex(a) << " * " << hex(b)
                                             << " = " << hex(expected) << ", fixed limbs " << hex(got);
     }
     {
-      mpfr_add(expected, a, b, MPFR_RNDN);
-      arithmetic.add(r, x, y);
+      mpfr_add(expected, a, b, rnd);
+      arithmetic.template add<R>(r, x, y);
       ASSERT_TRUE(arithmetic.to_mpfr(got, r));
-      ASSERT_TRUE(identical(expected, got)) << what << " sum at p = " << p << ": " << hex(a) << " + " << hex(b)
+      ASSERT_TRUE(identical(expected, got)) << mode << " " << what << " sum at p = " << p << ": " << hex(a) << " + " << hex(b)
                                             << " = " << hex(expected) << ", fixed limbs " << hex(got);
-      mpfr_add(expected, b, a, MPFR_RNDN);
-      arithmetic.add(r, y, x);
+      mpfr_add(expected, b, a, rnd);
+      arithmetic.template add<R>(r, y, x);
       ASSERT_TRUE(arithmetic.to_mpfr(got, r));
-      ASSERT_TRUE(identical(expected, got)) << what << " sum at p = " << p << ": " << hex(b) << " + " << hex(a);
+      ASSERT_TRUE(identical(expected, got)) << mode << " " << what << " sum at p = " << p << ": " << hex(b) << " + " << hex(a);
     }
-    {  // fused as the Cauchy sums use it: acc += a b, acc starting at a
+    if (R == qwell::Rounding::nearest) {  // fused as the Cauchy sums use it: acc += a b, acc starting at a
       mpfr_mul(tiny, a, b, MPFR_RNDN);
       mpfr_add(expected, a, tiny, MPFR_RNDN);
       Number acc = x;
@@ -162,6 +164,10 @@ void check_limbs(int rounds) {
     const mpfr_prec_t p = 64 * N - unused;
     if (p < 2) continue;
     check_precision<N>(p, operands, rounds);
+    if (::testing::Test::HasFatalFailure()) return;
+    check_precision<N, qwell::Rounding::down>(p, operands, rounds / 2);
+    if (::testing::Test::HasFatalFailure()) return;
+    check_precision<N, qwell::Rounding::up>(p, operands, rounds / 2);
     if (::testing::Test::HasFatalFailure()) return;
   }
 }

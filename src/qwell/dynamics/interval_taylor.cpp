@@ -29,12 +29,118 @@ double magnitude(const Interval& x) {  // an estimate of max |x|, for step sizes
 }
 
 
+// x_n(W, t) in doubles when they hold it, else by the MPFI series `scratch`.
+IntervalVector2 remainder_coefficient(const IntervalForcing& forcing, const Interval& t, const IntervalVector2& W,
+                                      IntervalSeries& scratch) {
+  const int n = scratch.order;
+  if (auto in_doubles = remainder_coefficient_in_doubles(forcing, t, W, n)) return *in_doubles;
+  scratch.compute(forcing, t, W[0], W[1]);
+  return {scratch.q[static_cast<std::size_t>(n)], scratch.p[static_cast<std::size_t>(n)]};
+}
+
 }  // namespace
+
+// In DoubleInterval: the recurrences of taylor_series.hpp (q^2, q^3 by Cauchy products; the forcing's
+// f Omega^k / k! g^(k)(theta), g^(k)(theta) enclosed by MPFI) with every operation rounded outward.
+// Nothing when an end overflows. The remainder x_n(W) [0,h]^n is ~10^-digits of the step's range and as
+// wide as itself (W spans the whole step), so 53 bits hold it as tightly as the working precision does.
+std::optional<IntervalVector2> remainder_coefficient_in_doubles(const IntervalForcing& forcing, const Interval& t,
+                                                                const IntervalVector2& W, int n) {
+  const Interval theta = forcing.Omega * t + forcing.phi;
+  const DoubleInterval c = DoubleInterval::enclosing(cos(theta)), s = DoubleInterval::enclosing(sin(theta));
+  const DoubleInterval minus_c{-c.hi, -c.lo}, minus_s{-s.hi, -s.lo};
+  // g^(k)(theta) cycles with period 4: cos -> (c, -s, -c, s), sin -> (s, c, -s, -c).
+  const std::array<DoubleInterval, 4> cycle =
+      forcing.phase == ForcingPhase::cosine ? std::array<DoubleInterval, 4>{c, minus_s, minus_c, s}
+                                            : std::array<DoubleInterval, 4>{s, c, minus_s, minus_c};
+  const DoubleInterval Omega = DoubleInterval::enclosing(forcing.Omega);
+  DoubleInterval amplitude = DoubleInterval::enclosing(forcing.f);  // f Omega^k / k!
+  const auto size = static_cast<std::size_t>(n + 1);
+  std::vector<DoubleInterval> q(size), p(size), square(size);
+  q[0] = DoubleInterval::enclosing(W[0]);
+  p[0] = DoubleInterval::enclosing(W[1]);
+  if (!q[0].finite() || !p[0].finite()) return std::nullopt;
+  for (int k = 0; k < n; ++k) {
+    const auto uk = static_cast<std::size_t>(k);
+    DoubleInterval acc;
+    for (std::size_t i = 0; 2 * i < uk; ++i) acc = acc + q[i] * q[uk - i];
+    acc = acc * 2.0;
+    if (k % 2 == 0) acc = acc + q[uk / 2] * q[uk / 2];
+    square[uk] = acc;
+    DoubleInterval cube;
+    for (std::size_t i = 0; i <= uk; ++i) cube = cube + square[i] * q[uk - i];
+    const DoubleInterval forcing_k = amplitude * cycle[uk % 4];
+    amplitude = amplitude * Omega / (k + 1);
+    p[uk + 1] = (forcing_k + cube * -4.0) / (k + 1);
+    q[uk + 1] = p[uk] / (k + 1);
+    // Products and sums of finite ends are finite or infinite, never NaN: stopping at the first
+    // infinite end (every value of this round is tested) keeps 0 inf out of every product.
+    if (!square[uk].finite() || !p[uk + 1].finite() || !q[uk + 1].finite() || !amplitude.finite()) return std::nullopt;
+  }
+  return IntervalVector2{q[static_cast<std::size_t>(n)].to_interval(W[0]), p[static_cast<std::size_t>(n)].to_interval(W[1])};
+}
 
 void IntervalSeries::compute(const IntervalForcing& forcing, const Interval& t0, const Interval& q0,
                              const Interval& p0) {
   static const std::array<Interval, 4> identity{Interval(1), Interval(0), Interval(0), Interval(1)};
-  TaylorSeries<Interval>::compute(forcing, forcing.Omega * t0 + forcing.phi, q0, p0, variational ? &identity : nullptr);
+  const Interval theta0 = forcing.Omega * t0 + forcing.phi;
+  variation_is_double_ = false;
+  if (!variational || !variation_in_double_intervals) {
+    TaylorSeries<Interval>::compute(forcing, theta0, q0, p0, variational ? &identity : nullptr);
+    return;
+  }
+  // q and p do not depend on the variation: their coefficients are the same bits either way.
+  variational = false;
+  TaylorSeries<Interval>::compute(forcing, theta0, q0, p0, nullptr);
+  variational = true;
+  variation_is_double_ = double_variation();
+  if (!variation_is_double_) TaylorSeries<Interval>::compute(forcing, theta0, q0, p0, &identity);
+}
+
+// (u, v)' = (v, -12 q^2 u), (k + 1) v_(k+1) = -12 sum_i (q^2)_i u_(k-i), (k + 1) u_(k+1) = v_k, as
+// QuarticWellRightHandSide::variation, from enclosures of the box's (q^2)_i.
+bool IntervalSeries::double_variation() {
+  const auto size = static_cast<std::size_t>(order + 1);
+  square_enclosure_.resize(size);
+  for (int c = 0; c < 2; ++c) {
+    double_u_[c].assign(size, DoubleInterval{});
+    double_v_[c].assign(size, DoubleInterval{});
+  }
+  double_u_[0][0] = DoubleInterval::point(1);
+  double_v_[1][0] = DoubleInterval::point(1);
+  for (int k = 0; k < order; ++k) {
+    const auto uk = static_cast<std::size_t>(k);
+    square_enclosure_[uk] = DoubleInterval::enclosing(square[uk]);
+    if (!square_enclosure_[uk].finite()) return false;
+    for (int c = 0; c < 2; ++c) {
+      DoubleInterval acc;
+      for (std::size_t i = 0; i <= uk; ++i) {
+        const DoubleInterval term = square_enclosure_[i] * double_u_[c][uk - i];
+        if (!term.finite()) return false;
+        acc = acc + term;
+      }
+      double_v_[c][uk + 1] = acc * -12.0 / (k + 1);
+      double_u_[c][uk + 1] = double_v_[c][uk] / (k + 1);
+      if (!double_v_[c][uk + 1].finite() || !double_u_[c][uk + 1].finite()) return false;
+    }
+  }
+  return true;
+}
+
+IntervalMatrix2 IntervalSeries::polynomial_jacobian(const Interval& h, int degree) const {
+  if (!variation_is_double_)
+    return {evaluate_interval_polynomial(u[0], degree, h), evaluate_interval_polynomial(u[1], degree, h),
+            evaluate_interval_polynomial(v[0], degree, h), evaluate_interval_polynomial(v[1], degree, h)};
+  const DoubleInterval s = DoubleInterval::enclosing(h);
+  auto horner = [&](const std::vector<DoubleInterval>& c) {
+    DoubleInterval value = c[static_cast<std::size_t>(degree)];
+    for (int k = degree; k-- > 0;) value = value * s + c[static_cast<std::size_t>(k)];
+    if (value.finite()) return value.to_interval(h);
+    std::vector<Interval> exact;  // the same enclosures of the coefficients, summed in MPFI
+    for (int k = 0; k <= degree; ++k) exact.push_back(c[static_cast<std::size_t>(k)].to_interval(h));
+    return evaluate_interval_polynomial(exact, degree, h);
+  };
+  return {horner(double_u_[0]), horner(double_u_[1]), horner(double_v_[0]), horner(double_v_[1])};
 }
 
 Interval evaluate_interval_polynomial(const std::vector<Interval>& c, int degree, const Interval& s) {
@@ -78,12 +184,10 @@ std::optional<AprioriEnclosure> a_priori_enclosure(const IntervalForcing& forcin
     // Candidate W, resized a few times before the step is halved.
     for (int attempt = 0; attempt < 4; ++attempt) {
       for (std::size_t i = 0; i < 2; ++i) out.enclosure[i] = polynomial[i] + allowance[i];
-      at_enclosure.compute(forcing, t + range, out.enclosure[0], out.enclosure[1]);
+      out.remainder_coefficient = remainder_coefficient(forcing, t + range, out.enclosure, at_enclosure);
       bool inside = true;
       IntervalVector2 actual;
-      const std::array<const std::vector<Interval>*, 2> remainder{&at_enclosure.q, &at_enclosure.p};
       for (std::size_t i = 0; i < 2; ++i) {
-        out.remainder_coefficient[i] = (*remainder[i])[static_cast<std::size_t>(n)];
         actual[i] = range_n * out.remainder_coefficient[i];
         if (!strictly_inside(actual[i], allowance[i])) inside = false;
       }

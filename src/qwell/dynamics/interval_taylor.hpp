@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "qwell/dynamics/taylor_series.hpp"
+#include "qwell/precision/double_interval.hpp"
 #include "qwell/precision/interval_matrix2.hpp"
 #include "qwell/precision/types.hpp"
 
@@ -32,10 +33,36 @@ using IntervalForcing = Forcing<Interval>;
 
 // The reference integrator's recurrences (taylor_series.hpp) in interval
 // arithmetic; the first variation's columns start at the identity.
+//
+// The first variation is wanted only for the Jacobian of the Taylor polynomial over the box, which
+// Lohner's step multiplies into the set's radius r (lohner_enclosure.hpp): its width adds about
+// width(J) |r| to r, i.e. 1e-16 of r per step when J is enclosed in doubles, while r holds the
+// trajectory's own error at the working precision. So its series is computed in DoubleInterval (outward
+// rounded, still an enclosure of every exact coefficient over the box), an eighth of the cost of MPFI at
+// 30-150 digits; in MPFI (u, v of TaylorSeries) only when a double end would overflow.
 struct IntervalSeries : TaylorSeries<Interval> {
   // Coefficients 0..order about the time interval t0, for every state in (q0, p0).
   void compute(const IntervalForcing& forcing, const Interval& t0, const Interval& q0, const Interval& p0);
+  // The Jacobian of the degree-`degree` Taylor polynomial with respect to the state, over the box, at
+  // the step h: (sum u_k h^k, sum v_k h^k) for the two columns, as IntervalMatrix2 (row-major).
+  IntervalMatrix2 polynomial_jacobian(const Interval& h, int degree) const;
+
+  bool variation_in_double_intervals = true;  // false: in MPFI (tests compare the two)
+
+ private:
+  bool double_variation();  // the first variation in doubles; false when an end is not finite
+  std::vector<DoubleInterval> square_enclosure_;
+  std::array<std::vector<DoubleInterval>, 2> double_u_, double_v_;
+  bool variation_is_double_ = false;
 };
+
+// x_n, the n-th Taylor coefficient of the solutions of Eq. (2) from every state in the box W about
+// every time in t, in DoubleInterval (outward rounded: an enclosure); nothing when an end would
+// overflow. The a priori enclosure's remainder coefficient: it multiplies [0,h]^n, ~10^-digits of the
+// step's range, and is as wide as itself (W spans the whole step), so 53 bits hold it as tightly as the
+// working precision would, at a small part of the cost.
+std::optional<IntervalVector2> remainder_coefficient_in_doubles(const IntervalForcing& forcing, const Interval& t,
+                                                                const IntervalVector2& W, int n);
 
 // sum_{k <= degree} c[k] s^k (Horner; encloses the range over the interval s).
 Interval evaluate_interval_polynomial(const std::vector<Interval>& c, int degree, const Interval& s);

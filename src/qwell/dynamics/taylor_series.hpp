@@ -10,8 +10,10 @@
 
 #include <array>
 #include <cmath>
+#include <type_traits>
 #include <vector>
 
+#include "qwell/precision/interval_cauchy_sums.hpp"
 #include "qwell/precision/types.hpp"
 
 namespace qwell {
@@ -42,10 +44,15 @@ inline void add_product(Interval& acc, const Interval& a, const Interval& b, Int
 // q_0..q_k, and of the first variation's (dp'/dq) u = -12 q^2 u. Its
 // workspace (the coefficients of q^2, which the variation reuses) becomes
 // part of the series that uses it.
+struct NoFasterSums {};
+
 template <class S>
 struct QuarticWellRightHandSide {
   using Parameters = Forcing<S>;
   std::vector<S> square;  // coefficients of q^2
+  // For Interval, the Cauchy sums below by IntervalCauchySums: the same bits, less time. Off only to
+  // show that (tests).
+  bool fixed_limb_sums = true;
 
   void resize_right_hand_side(std::size_t size) { square.assign(size, S(0)); }
 
@@ -67,12 +74,13 @@ struct QuarticWellRightHandSide {
   S acceleration(const Forcing<S>& forcing, int k, const std::vector<S>& q) {
     // square[k] = sum_{i=0}^{k} q_i q_(k-i), using the symmetry of the sum.
     acc_ = 0;
-    for (int i = 0; 2 * i < k; ++i) add_product(acc_, q[i], q[k - i], scratch_);
-    acc_ *= 2;
-    if (k % 2 == 0) add_product(acc_, q[k / 2], q[k / 2], scratch_);
+    if (!faster_square(k, q)) {
+      for (int i = 0; 2 * i < k; ++i) add_product(acc_, q[i], q[k - i], scratch_);
+      acc_ *= 2;
+      if (k % 2 == 0) add_product(acc_, q[k / 2], q[k / 2], scratch_);
+    }
     square[k] = acc_;
-    cube_ = 0;
-    for (int i = 0; i <= k; ++i) add_product(cube_, square[i], q[k - i], scratch_);
+    convolve(cube_, k, square, q);
     const S forcing_k = amplitude_ * cycle_[static_cast<std::size_t>(k % 4)];
     amplitude_ = amplitude_ * forcing.Omega / (k + 1);
     return forcing_k - 4 * cube_;
@@ -80,12 +88,24 @@ struct QuarticWellRightHandSide {
 
   // (k+1) v_(k+1): the k-th coefficient of -12 q^2 u (after acceleration(k)).
   S variation(int k, const std::vector<S>& u) {
-    acc_ = 0;
-    for (int i = 0; i <= k; ++i) add_product(acc_, square[i], u[k - i], scratch_);
+    convolve(acc_, k, square, u);
     return -12 * acc_;
   }
 
  private:
+  // out = sum_{i=0}^{k} a_i b_(k-i).
+  void convolve(S& out, int k, const std::vector<S>& a, const std::vector<S>& b) {
+    out = 0;
+    if constexpr (std::is_same_v<S, Interval>)
+      if (fixed_limb_sums && faster_sums_.convolve(k, a, b, out, scratch_)) return;
+    for (int i = 0; i <= k; ++i) add_product(out, a[i], b[k - i], scratch_);
+  }
+  bool faster_square([[maybe_unused]] int k, [[maybe_unused]] const std::vector<S>& q) {
+    if constexpr (std::is_same_v<S, Interval>) return fixed_limb_sums && faster_sums_.symmetric_square(k, q, acc_, scratch_);
+    return false;
+  }
+  [[no_unique_address]] std::conditional_t<std::is_same_v<S, Interval>, IntervalCauchySums, NoFasterSums> faster_sums_;
+
   std::array<S, 4> cycle_{};
   S amplitude_{}, scratch_{}, cube_{}, acc_{};
 };

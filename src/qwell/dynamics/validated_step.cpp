@@ -122,10 +122,7 @@ const StepEnclosure* TaylorStepMap::step(const LohnerSet& set, const Interval* e
   step.image.image_of_center = {
       evaluate_interval_polynomial(at_center_.q, n - 1, apriori->h) + apriori->remainder_coefficient[0] * hn,
       evaluate_interval_polynomial(at_center_.p, n - 1, apriori->h) + apriori->remainder_coefficient[1] * hn};
-  step.image.jacobian = {evaluate_interval_polynomial(at_box_.u[0], n - 1, apriori->h),
-                         evaluate_interval_polynomial(at_box_.u[1], n - 1, apriori->h),
-                         evaluate_interval_polynomial(at_box_.v[0], n - 1, apriori->h),
-                         evaluate_interval_polynomial(at_box_.v[1], n - 1, apriori->h)};
+  step.image.jacobian = at_box_.polynomial_jacobian(apriori->h, n - 1);
   step_ = std::move(step);
   return &*step_;
 }

@@ -1,5 +1,11 @@
 // Binary floating point in a fixed number of limbs, rounded exactly as MPFR rounds.
 //
+// Every operation takes its rounding as a template argument: to nearest (MPFR_RNDN, the default, the
+// reference runs'), down (MPFR_RNDD) or up (MPFR_RNDU), the two an interval's ends are rounded with
+// (fixed_limb_interval.hpp). A directed rounding moves the magnitude away from zero exactly when the
+// result is inexact and its sign is the direction's (up and positive, down and negative); an exact
+// cancellation is -0 rounding down and +0 otherwise, and so is the sum of two zeros of opposite sign.
+//
 // A FixedLimbFloat<N> holds an MPFR number of precision p, 64 (N - 1) < p <= 64 N, in MPFR's own layout
 // (N limbs, the most significant bit of the top limb set, the 64 N - p lowest bits zero, value 0.m 2^exp)
 // so that reading and writing an mpfr_t of that precision copies limbs. Its multiplication and addition
@@ -29,6 +35,8 @@ namespace qwell {
 namespace fixed_limb_detail {
 __extension__ typedef unsigned __int128 Wide;  // a 64 x 64-bit limb product (GCC and Clang on 64-bit targets)
 }
+
+enum class Rounding { nearest, down, up };
 
 template <int N>
 struct FixedLimbFloat {
@@ -103,7 +111,8 @@ class FixedLimbArithmetic {
     check(r);
   }
 
-  // r = a b rounded (mpfr_mul, MPFR_RNDN). r may alias a or b.
+  // r = a b rounded (mpfr_mul in MPFR_RNDN, RNDD or RNDU). r may alias a or b.
+  template <Rounding R = Rounding::nearest>
   [[gnu::always_inline]] void multiply(Number& r, const Number& a, const Number& b) {
     const bool negative = a.negative != b.negative;
     if (a.zero || b.zero) {
@@ -121,15 +130,15 @@ class FixedLimbArithmetic {
     // Keep t[N .. 2N - 1]; the round bit and the sticky bits lie below.
     bool sticky = false;
     for (int j = 0; j < N - 1; ++j) sticky |= t[j] != 0;
-    round_into(r, t + N, t[N - 1], sticky, e);
-    r.negative = negative;
+    round_into<R>(r, t + N, t[N - 1], sticky, e, negative);
   }
 
-  // r = a + b rounded (mpfr_add, MPFR_RNDN). r may alias a or b.
+  // r = a + b rounded (mpfr_add in MPFR_RNDN, RNDD or RNDU). r may alias a or b.
+  template <Rounding R = Rounding::nearest>
   [[gnu::always_inline]] void add(Number& r, const Number& a, const Number& b) {
     if (b.zero) {
       if (a.zero) {
-        set_zero(r, a.negative && b.negative);
+        set_zero(r, R == Rounding::down ? a.negative || b.negative : a.negative && b.negative);
         return;
       }
       if (&r != &a) r = a;
@@ -175,15 +184,19 @@ class FixedLimbArithmetic {
         borrow = static_cast<unsigned char>((s >> 64) != 0);
         any |= S[j] != 0;
       }
-      if (!any) {  // exact cancellation: +0 in round-to-nearest
-        set_zero(r, false);
+      if (!any) {  // exact cancellation: -0 rounding down, +0 otherwise
+        set_zero(r, R == Rounding::down);
         return;
       }
       int top = N;
       while (S[top] == 0) --top;
       const int limbs = N - top;
       const int bits = std::countl_zero(S[top]);
-      if (limbs > 0 || bits > 0) {  // normalise: shift left by 64 limbs + bits
+      if (limbs == 0 && bits > 0) {  // the common normalisation: a few bits within the limbs
+        for (int j = N; j > 0; --j) S[j] = (S[j] << bits) | (S[j - 1] >> (64 - bits));
+        S[0] <<= bits;
+        e -= bits;
+      } else if (limbs > 0) {  // normalise: shift left by 64 limbs + bits
         mp_limb_t padded[2 * N + 3];  // N + 2 zeros below S
         for (int j = 0; j < N + 2; ++j) padded[j] = 0;
         for (int j = 0; j <= N; ++j) padded[j + N + 2] = S[j];
@@ -192,8 +205,14 @@ class FixedLimbArithmetic {
         e -= 64L * limbs + bits;
       }
     }
-    round_into(r, S + 1, S[0], false, e);
-    r.negative = negative;
+    round_into<R>(r, S + 1, S[0], false, e, negative);
+  }
+
+  // -1, 0 or 1 as |a| < |b|, |a| = |b| or |a| > |b|.
+  static int compare_magnitudes(const Number& a, const Number& b) {
+    if (a.zero || b.zero) return a.zero == b.zero ? 0 : (a.zero ? -1 : 1);
+    if (a.exp != b.exp) return a.exp < b.exp ? -1 : 1;
+    return compare_mantissas(a.m, b.m);
   }
 
   // acc = acc + a b, each operation rounded (mpfr_mul into a scratch, then mpfr_add).
@@ -232,6 +251,18 @@ class FixedLimbArithmetic {
   // w[0 .. N] = the mantissa m (as w[1 .. N], w[0] = 0) shifted right by d bits, the bits shifted out of
   // w[0] jammed into its lowest bit.
   [[gnu::always_inline]] static void shifted_right(mp_limb_t* w, const mp_limb_t* m, long d) {
+    if (d < 64) {  // the common case: nothing is shifted out of w[0]
+      if (d == 0) {
+        w[0] = 0;
+        for (int j = 0; j < N; ++j) w[j + 1] = m[j];
+        return;
+      }
+      const int left = 64 - static_cast<int>(d);
+      w[0] = m[0] << left;
+      for (int j = 1; j < N; ++j) w[j] = (m[j - 1] >> d) | (m[j] << left);
+      w[N] = m[N - 1] >> d;
+      return;
+    }
     if (d >= 64L * (N + 1)) {
       for (int j = 0; j <= N; ++j) w[j] = 0;
       w[0] = 1;  // m is nonzero
@@ -251,9 +282,11 @@ class FixedLimbArithmetic {
     w[0] |= lost != 0;
   }
 
-  // r = the N limbs `kept` (top bit set) rounded to p bits, the round bit and sticky bits being the
-  // kept limbs' unused low bits, then `below` (the next limb down), then `sticky_beyond`.
-  [[gnu::always_inline]] void round_into(Number& r, const mp_limb_t* kept, mp_limb_t below, bool sticky_beyond, long e) {
+  // r = the N limbs `kept` (top bit set), of sign `negative`, rounded to p bits, the round bit and sticky
+  // bits being the kept limbs' unused low bits, then `below` (the next limb down), then `sticky_beyond`.
+  template <Rounding R>
+  [[gnu::always_inline]] void round_into(Number& r, const mp_limb_t* kept, mp_limb_t below, bool sticky_beyond, long e,
+                                         bool negative) {
     mp_limb_t k[N];
     for (int j = 0; j < N; ++j) k[j] = kept[j];
     bool round_bit, sticky;
@@ -267,8 +300,13 @@ class FixedLimbArithmetic {
       k[0] &= ~((static_cast<mp_limb_t>(1) << unused_) - 1);
     }
     const mp_limb_t unit = static_cast<mp_limb_t>(1) << unused_;
-    const bool odd = (k[0] & unit) != 0;
-    if (round_bit && (sticky || odd)) {
+    bool away;  // the magnitude moves up one unit
+    if constexpr (R == Rounding::nearest) {
+      away = round_bit && (sticky || (k[0] & unit) != 0);
+    } else {
+      away = (round_bit || sticky) && negative == (R == Rounding::down);
+    }
+    if (away) {
       mp_limb_t carry = unit;
       for (int j = 0; j < N && carry; ++j) {
         k[j] += carry;
@@ -283,6 +321,7 @@ class FixedLimbArithmetic {
     for (int j = 0; j < N; ++j) r.m[j] = k[j];
     r.exp = e;
     r.zero = false;
+    r.negative = negative;
     check(r);
   }
 

@@ -1,0 +1,63 @@
+// Intervals of doubles, rounded outward by widening: every end computed in round-to-nearest and moved
+// one ulp outward, which holds the exact end (|RN(x) - x| <= ulp(x) / 2, subnormals included). No
+// rounding-mode switch (Boost.Interval's way), so nothing depends on -frounding-math or on the compiler
+// keeping the FPU's mode: the guarantee holds in any translation unit at any optimisation.
+//
+// Finite ends only: an operation on finite ends gives finite ends or an infinite one (overflow), never
+// NaN, and finite() says which; a caller that sees a non-finite end stops using the value.
+#pragma once
+
+#include <algorithm>
+#include <bit>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+
+#include "qwell/precision/types.hpp"
+
+namespace qwell {
+
+// The next double below (above) x, for finite or infinite x.
+inline double next_down(double x) {
+  if (x == 0) return -std::numeric_limits<double>::denorm_min();
+  if (x == -std::numeric_limits<double>::infinity()) return x;
+  const auto bits = std::bit_cast<std::uint64_t>(x);
+  return std::bit_cast<double>(x > 0 ? bits - 1 : bits + 1);
+}
+inline double next_up(double x) { return -next_down(-x); }
+
+struct DoubleInterval {
+  double lo = 0, hi = 0;
+
+  static DoubleInterval point(double x) { return {x, x}; }
+  // The smallest double interval holding x.
+  static DoubleInterval enclosing(const Interval& x) {
+    return {mpfr_get_d(&x.backend().data()->left, MPFR_RNDD), mpfr_get_d(&x.backend().data()->right, MPFR_RNDU)};
+  }
+  // The same interval at `like`'s precision (exact: it has at least a double's 53 bits).
+  Interval to_interval(const Interval& like) const {
+    Interval out = like;
+    mpfi_interv_d(out.backend().data(), lo, hi);
+    return out;
+  }
+  bool finite() const { return std::isfinite(lo) && std::isfinite(hi); }
+};
+
+inline DoubleInterval operator+(const DoubleInterval& a, const DoubleInterval& b) {
+  return {next_down(a.lo + b.lo), next_up(a.hi + b.hi)};
+}
+inline DoubleInterval operator*(const DoubleInterval& a, const DoubleInterval& b) {
+  const double p1 = a.lo * b.lo, p2 = a.lo * b.hi, p3 = a.hi * b.lo, p4 = a.hi * b.hi;
+  return {next_down(std::min(std::min(p1, p2), std::min(p3, p4))), next_up(std::max(std::max(p1, p2), std::max(p3, p4)))};
+}
+// a c for a double c, a / d for an integer d > 0.
+inline DoubleInterval operator*(const DoubleInterval& a, double c) {
+  const double x = a.lo * c, y = a.hi * c;
+  return {next_down(std::min(x, y)), next_up(std::max(x, y))};
+}
+inline DoubleInterval operator/(const DoubleInterval& a, int d) {
+  const double x = a.lo / d, y = a.hi / d;
+  return {next_down(x), next_up(y)};
+}
+
+}  // namespace qwell
