@@ -46,8 +46,18 @@ IntervalVector2 remainder_coefficient(const IntervalForcing& forcing, const Inte
 // wide as itself (W spans the whole step), so 53 bits hold it as tightly as the working precision does.
 std::optional<IntervalVector2> remainder_coefficient_in_doubles(const IntervalForcing& forcing, const Interval& t,
                                                                 const IntervalVector2& W, int n) {
-  const Interval theta = forcing.Omega * t + forcing.phi;
-  const DoubleInterval c = DoubleInterval::enclosing(cos(theta)), s = DoubleInterval::enclosing(sin(theta));
+  // g(theta) and g'(theta) at 64 bits (outward, from the exact inputs' enclosures): enough for doubles.
+  mpfi_t theta, g;
+  mpfi_init2(theta, 64);
+  mpfi_init2(g, 64);
+  mpfi_mul(theta, forcing.Omega.backend().data(), t.backend().data());
+  mpfi_add(theta, theta, forcing.phi.backend().data());
+  mpfi_cos(g, theta);
+  const DoubleInterval c{mpfr_get_d(&g->left, MPFR_RNDD), mpfr_get_d(&g->right, MPFR_RNDU)};
+  mpfi_sin(g, theta);
+  const DoubleInterval s{mpfr_get_d(&g->left, MPFR_RNDD), mpfr_get_d(&g->right, MPFR_RNDU)};
+  mpfi_clear(theta);
+  mpfi_clear(g);
   const DoubleInterval minus_c{-c.hi, -c.lo}, minus_s{-s.hi, -s.lo};
   // g^(k)(theta) cycles with period 4: cos -> (c, -s, -c, s), sin -> (s, c, -s, -c).
   const std::array<DoubleInterval, 4> cycle =
