@@ -42,6 +42,8 @@ qwell_test(test_fixed_limb_float test_fixed_limb_float.cpp)
 qwell_test(test_averaged_energy test_averaged_energy.cpp)
 qwell_test(test_simulation_verdicts test_simulation_verdicts.cpp)
 qwell_test(test_certified_escape test_certified_escape.cpp)
+# The a priori enclosure: a planted too-small first candidate W is rejected by the HOE test (issue 19).
+qwell_test(test_a_priori_enclosure test_a_priori_enclosure.cpp)
 qwell_test(test_dynamics_cli test_dynamics_cli.cpp)
 # A fixed subset of the committed reference runs, recomputed: rows must be byte-identical.
 add_test(NAME simulation_tables_subset

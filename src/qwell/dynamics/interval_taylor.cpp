@@ -1,6 +1,8 @@
 #include "qwell/dynamics/interval_taylor.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "qwell/precision/interval_ends.hpp"
 #include "qwell/precision/interval_ops.hpp"
@@ -29,6 +31,27 @@ double magnitude(const Interval& x) {  // an estimate of max |x|, for step sizes
 }
 
 
+// log of the series' envelope at the step h: n log(h / rho), rho = min over
+// j = n-1, n and both components of |x_j|^(-1/j); -inf when all vanish.
+double log_envelope(const IntervalSeries& at_box, const Real& h) {
+  const int n = at_box.order;
+  double most = -std::numeric_limits<double>::infinity();
+  for (const std::vector<Interval>* c : {&at_box.q, &at_box.p})
+    for (int j = n - 1; j <= n; ++j) {
+      const double m = magnitude((*c)[static_cast<std::size_t>(j)]);
+      if (m > 0 && std::isfinite(m)) most = std::max(most, static_cast<double>(n) / j * std::log(m));
+    }
+  return n * std::log(h.convert_to<double>()) + most;
+}
+
+// The first allowance over the remainder the history predicts, as a power of
+// two: the remainder over the envelope moves by factors up to ~20 from step to
+// step along the bench's runs (a margin of 16 to 32 passes ~99 % of first
+// attempts; W is wider than its polynomial part by ~1e-30 relative to it, so
+// x_n(W) does not feel the margin). The power of two keeps an ulp of libm's
+// log and exp out of W.
+constexpr int kFirstAllowanceMarginLog2 = 4;
+
 }  // namespace
 
 void IntervalSeries::compute(const IntervalForcing& forcing, const Interval& t0, const Interval& q0,
@@ -48,10 +71,11 @@ Interval evaluate_interval_polynomial(const std::vector<Interval>& c, int degree
 
 std::optional<AprioriEnclosure> a_priori_enclosure(const IntervalForcing& forcing, const Interval& t,
                                                    const IntervalSeries& at_box, const Real& h_trial,
-                                                   const ProofMutation& mutation) {
+                                                   const ProofMutation& mutation, AprioriHistory& history) {
   const int n = at_box.order;
-  IntervalSeries at_enclosure;
-  at_enclosure.resize(n, false);
+  IntervalSeries& at_enclosure = history.at_enclosure;
+  if (at_enclosure.order != n) at_enclosure.resize(n, false);
+  history.series_computed = 0;
   // A floor for the candidate remainder box: a few ulps at the working precision.
   Interval floor_width = 0;
   mpfi_set_si(floor_width.backend().data(), 1);
@@ -67,18 +91,26 @@ std::optional<AprioriEnclosure> a_priori_enclosure(const IntervalForcing& forcin
     out.h = point(h_value);
     const Interval range = unit_interval_times(out.h);
     const Interval range_n = power(range, n);
+    const double envelope = log_envelope(at_box, h_value);
     IntervalVector2 polynomial, allowance;
     const std::array<const std::vector<Interval>*, 2> coefficients{&at_box.q, &at_box.p};
     for (std::size_t i = 0; i < 2; ++i) {
       polynomial[i] = evaluate_interval_polynomial(*coefficients[i], n - 1, range);
-      const Interval guess = range_n * (*coefficients[i])[static_cast<std::size_t>(n)];
-      Interval mag(magnitude(guess));
-      allowance[i] = symmetric2 * (mag + floor_width);
+      // The first candidate: the remainder the flow's last step predicts, with a
+      // margin; without a history, the remainder's coefficient about the box.
+      const double predicted_log2 = (history.log_remainder_over_envelope[i] + envelope) / std::log(2.0);
+      const double size =
+          std::isfinite(predicted_log2)
+              ? std::ldexp(1.0, static_cast<int>(std::clamp(std::ceil(predicted_log2), -1100.0, 1000.0)) +
+                                    kFirstAllowanceMarginLog2)
+              : magnitude(range_n * (*coefficients[i])[static_cast<std::size_t>(n)]);
+      allowance[i] = symmetric2 * (Interval(size) + floor_width);
     }
     // Candidate W, resized a few times before the step is halved.
     for (int attempt = 0; attempt < 4; ++attempt) {
       for (std::size_t i = 0; i < 2; ++i) out.enclosure[i] = polynomial[i] + allowance[i];
       at_enclosure.compute(forcing, t + range, out.enclosure[0], out.enclosure[1]);
+      ++history.series_computed;
       bool inside = true;
       IntervalVector2 actual;
       const std::array<const std::vector<Interval>*, 2> remainder{&at_enclosure.q, &at_enclosure.p};
@@ -94,6 +126,8 @@ std::optional<AprioriEnclosure> a_priori_enclosure(const IntervalForcing& forcin
         inside = true;
       }
       if (inside) {
+        for (std::size_t i = 0; i < 2; ++i)
+          history.log_remainder_over_envelope[i] = std::log(magnitude(actual[i])) - envelope;
         if (mutation.remainder_scale != 1)
           for (auto& c : out.remainder_coefficient) c *= Interval(mutation.remainder_scale);
         return out;

@@ -17,6 +17,7 @@
 #pragma once
 
 #include <array>
+#include <cmath>
 #include <optional>
 #include <vector>
 
@@ -55,11 +56,29 @@ struct AprioriEnclosure {
   IntervalVector2 remainder_coefficient;  // x_n(W, t + [0,h]), scaled by the mutation
 };
 
+// What one flow's a priori enclosures learned from its last step, to size
+// the next step's first candidate W so that the HOE test usually passes on
+// its first series. The validated remainder [0,h]^n x_n(W, t + [0,h]) is
+// measured against the series' envelope (h / rho)^n, rho = min over the two
+// last orders j of |x_j(box, t)|^(-1/j) (Jorba-Zou; smooth along the
+// trajectory, unlike x_n(box) alone, which passes through zeros). A guess
+// only: the test decides. One per flow (TaylorStepMap), never shared: a
+// trajectory's steps depend on its own history alone, at any thread count
+// and shard split.
+struct AprioriHistory {
+  // log(|remainder| / envelope) of the last validated step, per component
+  // (q, p); NaN before the first step (the first candidate is then x_n(box)'s).
+  std::array<double, 2> log_remainder_over_envelope{std::nan(""), std::nan("")};
+  int series_computed = 0;     // x_n(W) series computed by the last call
+  IntervalSeries at_enclosure;  // scratch: the series about W
+};
+
 // `at_box` holds the coefficients about (t, box). Returns nullopt when no
 // step down to h_trial * 2^-20 passes. h_trial is a point at the working
-// precision (the last step of a run ends exactly at T).
+// precision (the last step of a run ends exactly at T). `history` sizes the
+// first candidate W and is updated from the step that passes.
 std::optional<AprioriEnclosure> a_priori_enclosure(const IntervalForcing& forcing, const Interval& t,
                                                    const IntervalSeries& at_box, const Real& h_trial,
-                                                   const ProofMutation& mutation);
+                                                   const ProofMutation& mutation, AprioriHistory& history);
 
 }  // namespace qwell

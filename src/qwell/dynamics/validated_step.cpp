@@ -102,7 +102,7 @@ const StepEnclosure* TaylorStepMap::step(const LohnerSet& set, const Interval* e
     mpfr_sub(h_trial.backend().data(), upper_end(*end).backend().data(), lower_end(t).backend().data(), MPFR_RNDU);
     last = true;
   }
-  const auto apriori = a_priori_enclosure(forcing_, t, at_box_, h_trial, settings_.mutation);
+  const auto apriori = a_priori_enclosure(forcing_, t, at_box_, h_trial, settings_.mutation, apriori_history_);
   if (!apriori) {
     reason_ = "no a priori enclosure (the high-order enclosure test failed down to tiny steps)";
     return nullptr;

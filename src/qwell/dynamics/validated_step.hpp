@@ -83,6 +83,7 @@ class TaylorStepMap {
   double safety_;
   FlowSettings settings_;
   IntervalSeries at_box_, at_center_;
+  AprioriHistory apriori_history_;  // this flow's own, sizes each step's first candidate W
   std::optional<StepEnclosure> step_;
   std::string reason_;
 };
