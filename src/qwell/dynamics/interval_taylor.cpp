@@ -45,12 +45,24 @@ double log_envelope(const IntervalSeries& at_box, const Real& h) {
 }
 
 // The first allowance over the remainder the history predicts, as a power of
-// two: the remainder over the envelope moves by factors up to ~20 from step to
-// step along the bench's runs (a margin of 16 to 32 passes ~99 % of first
-// attempts; W is wider than its polynomial part by ~1e-30 relative to it, so
-// x_n(W) does not feel the margin). The power of two keeps an ulp of libm's
-// log and exp out of W.
-constexpr int kFirstAllowanceMarginLog2 = 4;
+// two (an ulp of libm's log and exp stays out of W): at least 2^4 times it,
+// and up to 2^24 times it while that stays 2^-32 below the width of W's
+// polynomial part, where x_n(W) cannot feel it. Along the bench's runs the
+// remainder over the envelope jumps from step to step by factors up to ~2^4
+// at order 36-39 and up to ~2^22 at order 98 (Fig. 13); these margins pass
+// 99-100 % of first attempts there.
+constexpr long kFirstAllowanceMarginLog2 = 4;
+constexpr long kWideAllowanceMarginLog2 = 24;
+constexpr long kAllowanceBelowWidthLog2 = 32;
+
+// e with 2^(e-1) <= diam(x) < 2^e (exact, from MPFR's exponent); a very
+// negative number for a point.
+long diameter_exponent(const Interval& x) {
+  Real d;
+  mpfi_diam_abs(d.backend().data(), x.backend().data());
+  return mpfr_zero_p(d.backend().data()) || !mpfr_number_p(d.backend().data()) ? -100000
+                                                                               : static_cast<long>(mpfr_get_exp(d.backend().data()));
+}
 
 }  // namespace
 
@@ -99,11 +111,13 @@ std::optional<AprioriEnclosure> a_priori_enclosure(const IntervalForcing& forcin
       // The first candidate: the remainder the flow's last step predicts, with a
       // margin; without a history, the remainder's coefficient about the box.
       const double predicted_log2 = (history.log_remainder_over_envelope[i] + envelope) / std::log(2.0);
-      const double size =
-          std::isfinite(predicted_log2)
-              ? std::ldexp(1.0, static_cast<int>(std::clamp(std::ceil(predicted_log2), -1100.0, 1000.0)) +
-                                    kFirstAllowanceMarginLog2)
-              : magnitude(range_n * (*coefficients[i])[static_cast<std::size_t>(n)]);
+      double size = magnitude(range_n * (*coefficients[i])[static_cast<std::size_t>(n)]);
+      if (std::isfinite(predicted_log2)) {
+        const long predicted = static_cast<long>(std::clamp(std::ceil(predicted_log2), -1100.0, 1000.0));
+        const long wide = std::min(predicted + kWideAllowanceMarginLog2,
+                                   diameter_exponent(polynomial[i]) - kAllowanceBelowWidthLog2);
+        size = std::ldexp(1.0, static_cast<int>(std::clamp(std::max(predicted + kFirstAllowanceMarginLog2, wide), -1100L, 1000L)));
+      }
       allowance[i] = symmetric2 * (Interval(size) + floor_width);
     }
     // Candidate W, resized a few times before the step is halved.
