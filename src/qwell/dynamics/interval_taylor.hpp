@@ -60,7 +60,7 @@ struct AprioriEnclosure {
 // the next step's first candidate W so that the HOE test usually passes on
 // its first series. The validated remainder [0,h]^n x_n(W, t + [0,h]) is
 // measured against the series' envelope (h / rho)^n, rho = min over the two
-// last orders j of |x_j(box, t)|^(-1/j) (Jorba-Zou; smooth along the
+// last orders j of |x_j(box, t)|^(-1/j) (Jorba-Zou; steadier along the
 // trajectory, unlike x_n(box) alone, which passes through zeros). A guess
 // only: the test decides. One per flow (TaylorStepMap), never shared: a
 // trajectory's steps depend on its own history alone, at any thread count
