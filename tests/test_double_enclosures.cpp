@@ -102,7 +102,8 @@ TEST(DoubleEnclosures, TheRemainderCoefficientHoldsItsPoints) {
     box.resize(order, true);
     const Interval t(c.t);
     box.compute(forcing, t, between(c.q_lo, c.q_hi), between(c.p_lo, c.p_hi));
-    const auto apriori = qwell::a_priori_enclosure(forcing, t, box, qwell::Real("0.0625"), {});
+    qwell::AprioriHistory history;
+    const auto apriori = qwell::a_priori_enclosure(forcing, t, box, qwell::Real("0.0625"), {}, history);
     ASSERT_TRUE(apriori);
     const double h = qwell::upper_end(apriori->h).convert_to<double>();
     const double W[2][2] = {{qwell::lower_end(apriori->enclosure[0]).convert_to<double>(), qwell::upper_end(apriori->enclosure[0]).convert_to<double>()},

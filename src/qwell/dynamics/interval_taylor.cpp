@@ -1,6 +1,8 @@
 #include "qwell/dynamics/interval_taylor.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "qwell/precision/interval_ends.hpp"
 #include "qwell/precision/interval_ops.hpp"
@@ -36,6 +38,39 @@ IntervalVector2 remainder_coefficient(const IntervalForcing& forcing, const Inte
   if (auto in_doubles = remainder_coefficient_in_doubles(forcing, t, W, n)) return *in_doubles;
   scratch.compute(forcing, t, W[0], W[1]);
   return {scratch.q[static_cast<std::size_t>(n)], scratch.p[static_cast<std::size_t>(n)]};
+}
+
+// log of the series' envelope at the step h: n log(h / rho), rho = min over
+// j = n-1, n and both components of |x_j|^(-1/j); -inf when all vanish.
+double log_envelope(const IntervalSeries& at_box, const Real& h) {
+  const int n = at_box.order;
+  double most = -std::numeric_limits<double>::infinity();
+  for (const std::vector<Interval>* c : {&at_box.q, &at_box.p})
+    for (int j = n - 1; j <= n; ++j) {
+      const double m = magnitude((*c)[static_cast<std::size_t>(j)]);
+      if (m > 0 && std::isfinite(m)) most = std::max(most, static_cast<double>(n) / j * std::log(m));
+    }
+  return n * std::log(h.convert_to<double>()) + most;
+}
+
+// The first allowance over the remainder the history predicts, as a power of
+// two (an ulp of libm's log and exp stays out of W): at least 2^4 times it,
+// and up to 2^24 times it while that stays 2^-32 below the width of W's
+// polynomial part, where x_n(W) cannot feel it. Along the bench's runs the
+// remainder over the envelope jumps from step to step by factors up to ~2^4
+// at order 36-39 and up to ~2^22 at order 98 (Fig. 13); these margins pass
+// 99-100 % of first attempts there.
+constexpr long kFirstAllowanceMarginLog2 = 4;
+constexpr long kWideAllowanceMarginLog2 = 24;
+constexpr long kAllowanceBelowWidthLog2 = 32;
+
+// e with 2^(e-1) <= diam(x) < 2^e (exact, from MPFR's exponent); a very
+// negative number for a point.
+long diameter_exponent(const Interval& x) {
+  Real d;
+  mpfi_diam_abs(d.backend().data(), x.backend().data());
+  return mpfr_zero_p(d.backend().data()) || !mpfr_number_p(d.backend().data()) ? -100000
+                                                                               : static_cast<long>(mpfr_get_exp(d.backend().data()));
 }
 
 }  // namespace
@@ -164,10 +199,11 @@ Interval evaluate_interval_polynomial(const std::vector<Interval>& c, int degree
 
 std::optional<AprioriEnclosure> a_priori_enclosure(const IntervalForcing& forcing, const Interval& t,
                                                    const IntervalSeries& at_box, const Real& h_trial,
-                                                   const ProofMutation& mutation) {
+                                                   const ProofMutation& mutation, AprioriHistory& history) {
   const int n = at_box.order;
-  IntervalSeries at_enclosure;
-  at_enclosure.resize(n, false);
+  IntervalSeries& at_enclosure = history.at_enclosure;
+  if (at_enclosure.order != n) at_enclosure.resize(n, false);
+  history.series_computed = 0;
   // A floor for the candidate remainder box: a few ulps at the working precision.
   Interval floor_width = 0;
   mpfi_set_si(floor_width.backend().data(), 1);
@@ -183,18 +219,28 @@ std::optional<AprioriEnclosure> a_priori_enclosure(const IntervalForcing& forcin
     out.h = point(h_value);
     const Interval range = unit_interval_times(out.h);
     const Interval range_n = power(range, n);
+    const double envelope = log_envelope(at_box, h_value);
     IntervalVector2 polynomial, allowance;
     const std::array<const std::vector<Interval>*, 2> coefficients{&at_box.q, &at_box.p};
     for (std::size_t i = 0; i < 2; ++i) {
       polynomial[i] = evaluate_interval_polynomial(*coefficients[i], n - 1, range);
-      const Interval guess = range_n * (*coefficients[i])[static_cast<std::size_t>(n)];
-      Interval mag(magnitude(guess));
-      allowance[i] = symmetric2 * (mag + floor_width);
+      // The first candidate: the remainder the flow's last step predicts, with a
+      // margin; without a history, the remainder's coefficient about the box.
+      const double predicted_log2 = (history.log_remainder_over_envelope[i] + envelope) / std::log(2.0);
+      double size = magnitude(range_n * (*coefficients[i])[static_cast<std::size_t>(n)]);
+      if (std::isfinite(predicted_log2)) {
+        const long predicted = static_cast<long>(std::clamp(std::ceil(predicted_log2), -1100.0, 1000.0));
+        const long wide = std::min(predicted + kWideAllowanceMarginLog2,
+                                   diameter_exponent(polynomial[i]) - kAllowanceBelowWidthLog2);
+        size = std::ldexp(1.0, static_cast<int>(std::clamp(std::max(predicted + kFirstAllowanceMarginLog2, wide), -1100L, 1000L)));
+      }
+      allowance[i] = symmetric2 * (Interval(size) + floor_width);
     }
     // Candidate W, resized a few times before the step is halved.
     for (int attempt = 0; attempt < 4; ++attempt) {
       for (std::size_t i = 0; i < 2; ++i) out.enclosure[i] = polynomial[i] + allowance[i];
       out.remainder_coefficient = remainder_coefficient(forcing, t + range, out.enclosure, at_enclosure);
+      ++history.series_computed;
       bool inside = true;
       IntervalVector2 actual;
       for (std::size_t i = 0; i < 2; ++i) {
@@ -208,6 +254,8 @@ std::optional<AprioriEnclosure> a_priori_enclosure(const IntervalForcing& forcin
         inside = true;
       }
       if (inside) {
+        for (std::size_t i = 0; i < 2; ++i)
+          history.log_remainder_over_envelope[i] = std::log(magnitude(actual[i])) - envelope;
         if (mutation.remainder_scale != 1)
           for (auto& c : out.remainder_coefficient) c *= Interval(mutation.remainder_scale);
         return out;
