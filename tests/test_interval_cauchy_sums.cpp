@@ -214,8 +214,8 @@ TEST(IntervalCauchySums, DeclineOutsideTheirReach) {
   EXPECT_TRUE(identical(expected, out));
 }
 
-// Whole series, the reference (fixed_limb_sums off: every sum by MPFI) against the default; the first
-// variation in MPFI on both sides (in doubles it has no Cauchy sums of Intervals).
+// Whole series, the reference (fixed_limb_sums off: every sum by MPFI) against the default, and their
+// Horner sums; the first variation in MPFI on both sides (in doubles it has no Cauchy sums of Intervals).
 TEST(IntervalCauchySums, IntervalSeriesAreTheSameBits) {
   for (const long digits : {20L, 30L, 60L, 84L, 120L, 150L, 200L}) {
     for (const auto phase : {qwell::ForcingPhase::cosine, qwell::ForcingPhase::sine}) {
@@ -249,6 +249,17 @@ TEST(IntervalCauchySums, IntervalSeriesAreTheSameBits) {
                 ASSERT_TRUE(identical(fast.v[c][i], plain.v[c][i])) << "v" << c << "_" << k << " at " << context;
               }
           }
+          // Horner's sums of q and p over [0, h] and at points: evaluate_interval_polynomial's bits.
+          Interval range, at;
+          mpfi_interv_d(range.backend().data(), 0, 0.0625);
+          mpfi_interv_d(at.backend().data(), 0.03125, 0.03125);
+          for (const Interval* s : {&range, &at})
+            for (const int degree : {order - 1, order, 3}) {
+              ASSERT_TRUE(identical(fast.polynomial(fast.q, degree, *s), qwell::evaluate_interval_polynomial(plain.q, degree, *s)))
+                  << "q's polynomial of degree " << degree << " at " << context;
+              ASSERT_TRUE(identical(fast.polynomial(fast.p, degree, *s), qwell::evaluate_interval_polynomial(plain.p, degree, *s)))
+                  << "p's polynomial of degree " << degree << " at " << context;
+            }
           mpfi_interv_d(q0.backend().data(), 0.25, 0.75);  // then a wide box
         }
       }

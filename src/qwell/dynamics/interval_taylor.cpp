@@ -172,6 +172,12 @@ bool IntervalSeries::double_variation() {
   return true;
 }
 
+Interval IntervalSeries::polynomial(const std::vector<Interval>& c, int degree, const Interval& s) const {
+  Interval out = c[static_cast<std::size_t>(degree)];
+  if (faster_horner(c, degree, s, out)) return out;
+  return evaluate_interval_polynomial(c, degree, s);
+}
+
 IntervalMatrix2 IntervalSeries::polynomial_jacobian(const Interval& h, int degree) const {
   if (!variation_is_double_)
     return {evaluate_interval_polynomial(u[0], degree, h), evaluate_interval_polynomial(u[1], degree, h),
@@ -223,7 +229,7 @@ std::optional<AprioriEnclosure> a_priori_enclosure(const IntervalForcing& forcin
     IntervalVector2 polynomial, allowance;
     const std::array<const std::vector<Interval>*, 2> coefficients{&at_box.q, &at_box.p};
     for (std::size_t i = 0; i < 2; ++i) {
-      polynomial[i] = evaluate_interval_polynomial(*coefficients[i], n - 1, range);
+      polynomial[i] = at_box.polynomial(*coefficients[i], n - 1, range);
       // The first candidate: the remainder the flow's last step predicts, with a
       // margin; without a history, the remainder's coefficient about the box.
       const double predicted_log2 = (history.log_remainder_over_envelope[i] + envelope) / std::log(2.0);

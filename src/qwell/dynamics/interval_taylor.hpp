@@ -47,6 +47,8 @@ struct IntervalSeries : TaylorSeries<Interval> {
   // The Jacobian of the degree-`degree` Taylor polynomial with respect to the state, over the box, at
   // the step h: (sum u_k h^k, sum v_k h^k) for the two columns, as IntervalMatrix2 (row-major).
   IntervalMatrix2 polynomial_jacobian(const Interval& h, int degree) const;
+  // sum_{k<=degree} c[k] s^k for c = q or p of this series: evaluate_interval_polynomial's bits.
+  Interval polynomial(const std::vector<Interval>& c, int degree, const Interval& s) const;
 
   bool variation_in_double_intervals = true;  // false: in MPFI (tests compare the two)
 

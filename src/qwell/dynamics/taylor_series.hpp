@@ -65,6 +65,7 @@ struct QuarticWellRightHandSide {
     cycle_ = forcing.phase == ForcingPhase::cosine ? std::array<S, 4>{c0, -s0, -c0, s0}
                                                    : std::array<S, 4>{s0, c0, -s0, -c0};
     amplitude_ = forcing.f;  // f Omega^k / k!
+    if constexpr (std::is_same_v<S, Interval>) faster_sums_.restart();
     scratch_ = 0;
     cube_ = 0;
     acc_ = 0;
@@ -86,6 +87,15 @@ struct QuarticWellRightHandSide {
     return forcing_k - 4 * cube_;
   }
 
+  // For Interval: sum_{j<=degree} c[j] s^j by Horner in the fixed limbs, the bits of
+  // evaluate_interval_polynomial, into out (a copy of c[degree]); false when they do not reach.
+  // c is one of this series' vectors, which stay as they are until the next expansion.
+  bool faster_horner([[maybe_unused]] const std::vector<S>& c, [[maybe_unused]] int degree,
+                     [[maybe_unused]] const S& s, [[maybe_unused]] S& out) const {
+    if constexpr (std::is_same_v<S, Interval>) return fixed_limb_sums && faster_sums_.horner(c, degree, s, out);
+    return false;
+  }
+
   // (k+1) v_(k+1): the k-th coefficient of -12 q^2 u (after acceleration(k)).
   S variation(int k, const std::vector<S>& u) {
     convolve(acc_, k, square, u);
@@ -104,7 +114,8 @@ struct QuarticWellRightHandSide {
     if constexpr (std::is_same_v<S, Interval>) return fixed_limb_sums && faster_sums_.symmetric_square(k, q, acc_, scratch_);
     return false;
   }
-  [[no_unique_address]] std::conditional_t<std::is_same_v<S, Interval>, IntervalCauchySums, NoFasterSums> faster_sums_;
+  // Mutable: its mirrors are a cache of the series' own coefficients (one flow, one thread).
+  [[no_unique_address]] mutable std::conditional_t<std::is_same_v<S, Interval>, IntervalCauchySums, NoFasterSums> faster_sums_;
 
   std::array<S, 4> cycle_{};
   S amplitude_{}, scratch_{}, cube_{}, acc_{};

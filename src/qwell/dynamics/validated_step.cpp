@@ -42,7 +42,7 @@ Interval StepEnclosure::component(const std::vector<Interval>& c, std::size_t i,
   const int what = static_cast<int>(i);
   if (const Interval* kept = find_kept(what, s)) return *kept;
   const int n = at_box->order;
-  Interval direct = evaluate_interval_polynomial(c, n - 1, s) + apriori.remainder_coefficient[i] * power(s, n);
+  Interval direct = at_box->polynomial(c, n - 1, s) + apriori.remainder_coefficient[i] * power(s, n);
   return keep(what, s, boost::multiprecision::intersect(direct, apriori.enclosure[i]));
 }
 
@@ -120,8 +120,8 @@ const StepEnclosure* TaylorStepMap::step(const LohnerSet& set, const Interval* e
   const Interval hn = power(apriori->h, n);
   step.image.h = apriori->h;
   step.image.image_of_center = {
-      evaluate_interval_polynomial(at_center_.q, n - 1, apriori->h) + apriori->remainder_coefficient[0] * hn,
-      evaluate_interval_polynomial(at_center_.p, n - 1, apriori->h) + apriori->remainder_coefficient[1] * hn};
+      at_center_.polynomial(at_center_.q, n - 1, apriori->h) + apriori->remainder_coefficient[0] * hn,
+      at_center_.polynomial(at_center_.p, n - 1, apriori->h) + apriori->remainder_coefficient[1] * hn};
   step.image.jacobian = at_box_.polynomial_jacobian(apriori->h, n - 1);
   step_ = std::move(step);
   return &*step_;

@@ -11,6 +11,8 @@ struct IntervalCauchySums::Workspace {
   virtual mpfr_prec_t precision() const = 0;
   virtual bool convolve(int k, const std::vector<Interval>& a, const std::vector<Interval>& b, mpfi_ptr out) = 0;
   virtual bool symmetric_square(int k, const std::vector<Interval>& q, mpfi_ptr out) = 0;
+  virtual bool horner(const std::vector<Interval>& c, int degree, mpfi_srcptr s, mpfi_ptr out) = 0;
+  virtual void restart() = 0;
 };
 
 namespace {
@@ -66,6 +68,31 @@ class FixedLimbWorkspace final : public IntervalCauchySums::Workspace {
       add(acc, term);
     }
     return store(out, acc);
+  }
+
+  bool horner(const std::vector<Interval>& c, int degree, mpfi_srcptr s, mpfi_ptr out) override {
+    arithmetic_.out_of_range = false;
+    Ends x;
+    arithmetic_.from_mpfr(x.lo, &s->left);
+    arithmetic_.from_mpfr(x.hi, &s->right);
+    if (arithmetic_.out_of_range) return false;
+    Mirror* mc = mirrored(c, degree, nullptr);
+    if (!mc) return false;
+    const Ends* a = mc->ends.data();
+    Ends value = a[degree], product;
+    for (int j = degree; j-- > 0;) {
+      multiply(product, value, x);
+      value = product;
+      add(value, a[j]);
+    }
+    return store(out, value);
+  }
+
+  void restart() override {
+    for (Mirror& m : mirrors_) {
+      m.of = nullptr;
+      m.count = 0;
+    }
   }
 
  private:
@@ -213,6 +240,15 @@ bool IntervalCauchySums::convolve(int k, const std::vector<Interval>& a, const s
                                   const Interval& scratch) {
   Workspace* w = workspace(workspace_, out, scratch);
   return w && w->convolve(k, a, b, out.backend().data());
+}
+
+bool IntervalCauchySums::horner(const std::vector<Interval>& c, int degree, const Interval& s, Interval& out) {
+  Workspace* w = workspace(workspace_, out, out);
+  return w && w->horner(c, degree, s.backend().data(), out.backend().data());
+}
+
+void IntervalCauchySums::restart() {
+  if (workspace_) workspace_->restart();
 }
 
 bool IntervalCauchySums::symmetric_square(int k, const std::vector<Interval>& q, Interval& out, const Interval& scratch) {

@@ -37,6 +37,14 @@ class IntervalCauchySums {
   // out = 2 sum_{2i<k} q[i] q[k-i], then + q[k/2] q[k/2] for even k (the symmetric sum of q^2).
   bool symmetric_square(int k, const std::vector<Interval>& q, Interval& out, const Interval& scratch);
 
+  // out = the polynomial sum_{j<=degree} c[j] s^j by Horner's rule, value = c[degree], then value =
+  // value s (mpfi_mul) + c[j] (mpfi_add) for j = degree - 1 .. 0: the bits of that MPFI loop, with
+  // out and c at one precision. c[0..degree] is mirrored as for the sums, so it must not change until
+  // restart().
+  bool horner(const std::vector<Interval>& c, int degree, const Interval& s, Interval& out);
+  // The vectors mirrored have changed (a new expansion): forget every mirror.
+  void restart();
+
   struct Workspace;
 
  private:
