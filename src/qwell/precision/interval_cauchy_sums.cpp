@@ -36,7 +36,7 @@ class FixedLimbWorkspace final : public IntervalCauchySums::Workspace {
 
   mpfr_prec_t precision() const override { return precision_; }
 
-  bool convolve(int k, const std::vector<Interval>& a, const std::vector<Interval>& b, mpfi_ptr out) override {
+  [[gnu::flatten]] bool convolve(int k, const std::vector<Interval>& a, const std::vector<Interval>& b, mpfi_ptr out) override {
     arithmetic_.out_of_range = false;
     Mirror* ma = mirrored(a, k, nullptr);
     Mirror* mb = ma ? mirrored(b, k, ma) : nullptr;
@@ -51,7 +51,7 @@ class FixedLimbWorkspace final : public IntervalCauchySums::Workspace {
     return store(out, acc);
   }
 
-  bool symmetric_square(int k, const std::vector<Interval>& q, mpfi_ptr out) override {
+  [[gnu::flatten]] bool symmetric_square(int k, const std::vector<Interval>& q, mpfi_ptr out) override {
     arithmetic_.out_of_range = false;
     Mirror* mq = mirrored(q, k, nullptr);
     if (!mq) return false;
@@ -70,7 +70,7 @@ class FixedLimbWorkspace final : public IntervalCauchySums::Workspace {
     return store(out, acc);
   }
 
-  bool horner(const std::vector<Interval>& c, int degree, mpfi_srcptr s, mpfi_ptr out) override {
+  [[gnu::flatten]] bool horner(const std::vector<Interval>& c, int degree, mpfi_srcptr s, mpfi_ptr out) override {
     arithmetic_.out_of_range = false;
     Ends x;
     arithmetic_.from_mpfr(x.lo, &s->left);
