@@ -131,6 +131,10 @@ add_test(NAME certified_fig15_rows_regenerate_identically
 # escape proved at t = 319.6, after T = 300 (no escape there), byte for byte (3 s).
 add_test(NAME certified_fig15_T1000_row_regenerates_identically
   COMMAND bash -c "table=${PROJECT_SOURCE_DIR}/tables/certified/fig15_T1000.csv && diff <($<TARGET_FILE:qwell_cli> escape-scan --quiet --Omega 1.12:1.12:1 --f 0.22:0.22:1 --T 1000 --certify --threads 1) <(head -1 $table && grep -E '^1[.]12,0[.]22,' $table)")
+# The certified grid at T = 2000 (T=2000 bench/certified_escape.sh fig15): its row at (1.17, 0.2), an
+# escape proved at t = 1310.1 with 62 certified digits, where T = 1000 proved no escape (10 s).
+add_test(NAME certified_fig15_T2000_row_regenerates_identically
+  COMMAND bash -c "table=${PROJECT_SOURCE_DIR}/tables/certified/fig15_T2000.csv && diff <($<TARGET_FILE:qwell_cli> escape-scan --quiet --Omega 1.17:1.17:1 --f 0.2:0.2:1 --T 2000 --certify --threads 1) <(head -1 $table && grep -E '^1[.]17,0[.]2,' $table)")
 qwell_test(test_check_first_pass test_check_first_pass.cpp)
 add_dependencies(test_check_first_pass qwell_cli)
 
@@ -237,7 +241,7 @@ add_test(NAME layer_includes_are_rooted
 # above and could end on a long one running alone: the long ones (seconds on a quiet
 # 2-core machine, build/Testing/Temporary/CTestCostData.txt) start first.
 foreach(long fuzz_check_input_smoke:60 scipy_trajectory_example:30 adversarial_numerics_sweep:24
-             installed_package_is_usable:12 atlas_tables_subset:7 certified_fig15_rows_regenerate_identically:6
+             installed_package_is_usable:12 certified_fig15_T2000_row_regenerates_identically:10 atlas_tables_subset:7 certified_fig15_rows_regenerate_identically:6
              certified_scan_threads_identical:5 figures_regenerate_identically:4 adversarial_io:4)
   string(REPLACE ":" ";" long ${long})
   list(GET long 0 name)

@@ -1,4 +1,5 @@
-// Taylor coefficients of Eq. (2) in MPFI intervals, and the a priori
+// Taylor coefficients of Eq. (2) in MPFI intervals (the first variation and the
+// remainder's coefficient in outward-rounded doubles, below), and the a priori
 // enclosure of one step with its Lagrange remainder. Certified: every
 // coefficient encloses the exact Taylor coefficient of every solution through
 // every point of the input box, about every time in the input time interval.
@@ -39,8 +40,8 @@ using IntervalForcing = Forcing<Interval>;
 // Lohner's step multiplies into the set's radius r (lohner_enclosure.hpp): its width adds about
 // width(J) |r| to r, i.e. 1e-16 of r per step when J is enclosed in doubles, while r holds the
 // trajectory's own error at the working precision. So its series is computed in DoubleInterval (outward
-// rounded, still an enclosure of every exact coefficient over the box), an eighth of the cost of MPFI at
-// 30-150 digits; in MPFI (u, v of TaylorSeries) only when a double end would overflow.
+// rounded, still an enclosure of every exact coefficient over the box; 2.6 % of a certified run's time,
+// perf, where MPFI's took a fifth); in MPFI (u, v of TaylorSeries) only when a double end would overflow.
 struct IntervalSeries : TaylorSeries<Interval> {
   // Coefficients 0..order about the time interval t0, for every state in (q0, p0).
   void compute(const IntervalForcing& forcing, const Interval& t0, const Interval& q0, const Interval& p0);
