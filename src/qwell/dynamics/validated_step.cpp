@@ -42,7 +42,9 @@ Interval StepEnclosure::component(const std::vector<Interval>& c, std::size_t i,
   const int what = static_cast<int>(i);
   if (const Interval* kept = find_kept(what, s)) return *kept;
   const int n = at_box->order;
-  Interval direct = at_box->polynomial(c, n - 1, s) + apriori.remainder_coefficient[i] * power(s, n);
+  const Interval* kept_power = find_kept(3, s);  // s^n, the same for q(s) and p(s)
+  const Interval& s_n = kept_power ? *kept_power : keep(3, s, power(s, n));
+  Interval direct = at_box->polynomial(c, n - 1, s) + apriori.remainder_coefficient[i] * s_n;
   return keep(what, s, boost::multiprecision::intersect(direct, apriori.enclosure[i]));
 }
 
