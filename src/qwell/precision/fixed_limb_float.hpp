@@ -27,6 +27,8 @@
 #include <gmp.h>
 #include <mpfr.h>
 
+#include <x86intrin.h>  // _addcarry_u64, _subborrow_u64: the limb sums as adc/sbb chains
+
 #include <bit>
 #include <cstdint>
 
@@ -164,9 +166,9 @@ class FixedLimbArithmetic {
     if (x.negative == y.negative) {
       unsigned char carry = 0;
       for (int j = 0; j <= N; ++j) {
-        const fixed_limb_detail::Wide s = static_cast<fixed_limb_detail::Wide>(X[j]) + Y[j] + carry;
-        S[j] = static_cast<mp_limb_t>(s);
-        carry = static_cast<unsigned char>(s >> 64);
+        unsigned long long sum;
+        carry = _addcarry_u64(carry, X[j], Y[j], &sum);
+        S[j] = sum;
       }
       if (carry) {  // one bit up: shift right, the bit shifted out jammed
         const mp_limb_t lost = S[0] & 1;
@@ -179,9 +181,9 @@ class FixedLimbArithmetic {
       unsigned char borrow = 0;
       bool any = false;
       for (int j = 0; j <= N; ++j) {
-        const fixed_limb_detail::Wide s = static_cast<fixed_limb_detail::Wide>(X[j]) - Y[j] - borrow;
-        S[j] = static_cast<mp_limb_t>(s);
-        borrow = static_cast<unsigned char>((s >> 64) != 0);
+        unsigned long long difference;
+        borrow = _subborrow_u64(borrow, X[j], Y[j], &difference);
+        S[j] = difference;
         any |= S[j] != 0;
       }
       if (!any) {  // exact cancellation: -0 rounding down, +0 otherwise
