@@ -27,7 +27,9 @@
 #include <gmp.h>
 #include <mpfr.h>
 
+#if defined(__x86_64__)
 #include <x86intrin.h>  // _addcarry_u64, _subborrow_u64: the limb sums as adc/sbb chains
+#endif
 
 #include <bit>
 #include <cstdint>
@@ -36,7 +38,33 @@ namespace qwell {
 
 namespace fixed_limb_detail {
 __extension__ typedef unsigned __int128 Wide;  // a 64 x 64-bit limb product (GCC and Clang on 64-bit targets)
+
+// *out = a + b + carry, returning the carry out (a - b - borrow, the borrow out).
+inline unsigned char add_with_carry(unsigned char carry, mp_limb_t a, mp_limb_t b, mp_limb_t* out) {
+#if defined(__x86_64__)
+  unsigned long long sum;
+  carry = _addcarry_u64(carry, a, b, &sum);
+  *out = sum;
+  return carry;
+#else
+  const Wide sum = static_cast<Wide>(a) + b + carry;
+  *out = static_cast<mp_limb_t>(sum);
+  return static_cast<unsigned char>(sum >> 64);
+#endif
 }
+inline unsigned char subtract_with_borrow(unsigned char borrow, mp_limb_t a, mp_limb_t b, mp_limb_t* out) {
+#if defined(__x86_64__)
+  unsigned long long difference;
+  borrow = _subborrow_u64(borrow, a, b, &difference);
+  *out = difference;
+  return borrow;
+#else
+  const Wide difference = static_cast<Wide>(a) - b - borrow;
+  *out = static_cast<mp_limb_t>(difference);
+  return static_cast<unsigned char>((difference >> 64) != 0);
+#endif
+}
+}  // namespace fixed_limb_detail
 
 enum class Rounding { nearest, down, up };
 
@@ -165,11 +193,7 @@ class FixedLimbArithmetic {
     mp_limb_t S[N + 1];
     if (x.negative == y.negative) {
       unsigned char carry = 0;
-      for (int j = 0; j <= N; ++j) {
-        unsigned long long sum;
-        carry = _addcarry_u64(carry, X[j], Y[j], &sum);
-        S[j] = sum;
-      }
+      for (int j = 0; j <= N; ++j) carry = fixed_limb_detail::add_with_carry(carry, X[j], Y[j], &S[j]);
       if (carry) {  // one bit up: shift right, the bit shifted out jammed
         const mp_limb_t lost = S[0] & 1;
         for (int j = 0; j < N; ++j) S[j] = (S[j] >> 1) | (S[j + 1] << 63);
@@ -181,9 +205,7 @@ class FixedLimbArithmetic {
       unsigned char borrow = 0;
       bool any = false;
       for (int j = 0; j <= N; ++j) {
-        unsigned long long difference;
-        borrow = _subborrow_u64(borrow, X[j], Y[j], &difference);
-        S[j] = difference;
+        borrow = fixed_limb_detail::subtract_with_borrow(borrow, X[j], Y[j], &S[j]);
         any |= S[j] != 0;
       }
       if (!any) {  // exact cancellation: -0 rounding down, +0 otherwise
