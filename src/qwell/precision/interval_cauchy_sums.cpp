@@ -123,27 +123,24 @@ class FixedLimbWorkspace final : public IntervalCauchySums::Workspace {
   void multiply(Ends& r, const Ends& a, const Ends& b) {
     const bool a_nonnegative = sign(a.lo) >= 0, a_nonpositive = sign(a.hi) <= 0;
     const bool b_nonnegative = sign(b.lo) >= 0, b_nonpositive = sign(b.hi) <= 0;
+    // The ends whose product is the least (lo_a lo_b) and the greatest (hi_a hi_b).
+    const Number *lo_a, *lo_b, *hi_a, *hi_b;
+    auto ends = [&](const Number& w, const Number& x, const Number& y, const Number& z) {
+      lo_a = &w, lo_b = &x, hi_a = &y, hi_b = &z;
+    };
     if (a_nonnegative) {
-      if (b_nonnegative) {
-        down(r.lo, a.lo, b.lo), up(r.hi, a.hi, b.hi);
-      } else if (b_nonpositive) {
-        down(r.lo, a.hi, b.lo), up(r.hi, a.lo, b.hi);
-      } else {
-        down(r.lo, a.hi, b.lo), up(r.hi, a.hi, b.hi);
-      }
+      if (b_nonnegative) ends(a.lo, b.lo, a.hi, b.hi);
+      else if (b_nonpositive) ends(a.hi, b.lo, a.lo, b.hi);
+      else ends(a.hi, b.lo, a.hi, b.hi);
     } else if (a_nonpositive) {
-      if (b_nonnegative) {
-        down(r.lo, a.lo, b.hi), up(r.hi, a.hi, b.lo);
-      } else if (b_nonpositive) {
-        down(r.lo, a.hi, b.hi), up(r.hi, a.lo, b.lo);
-      } else {
-        down(r.lo, a.lo, b.hi), up(r.hi, a.lo, b.lo);
-      }
+      if (b_nonnegative) ends(a.lo, b.hi, a.hi, b.lo);
+      else if (b_nonpositive) ends(a.hi, b.hi, a.lo, b.lo);
+      else ends(a.lo, b.hi, a.lo, b.lo);
     } else if (b_nonnegative) {
-      down(r.lo, a.lo, b.hi), up(r.hi, a.hi, b.hi);
+      ends(a.lo, b.hi, a.hi, b.hi);
     } else if (b_nonpositive) {
-      down(r.lo, a.hi, b.lo), up(r.hi, a.lo, b.lo);
-    } else {  // both contain zero inside
+      ends(a.hi, b.lo, a.lo, b.lo);
+    } else {  // both contain zero inside: two candidates for each end
       Number other;
       down(r.lo, a.lo, b.hi);
       down(other, a.hi, b.lo);
@@ -151,7 +148,11 @@ class FixedLimbWorkspace final : public IntervalCauchySums::Workspace {
       up(r.hi, a.lo, b.lo);
       up(other, a.hi, b.hi);
       if (less(r.hi, other)) r.hi = other;
+      normalise(r);
+      return;
     }
+    down(r.lo, *lo_a, *lo_b);
+    up(r.hi, *hi_a, *hi_b);
     normalise(r);
   }
 
