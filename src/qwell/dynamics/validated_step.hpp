@@ -45,9 +45,9 @@ struct StepEnclosure {
   Interval component(const std::vector<Interval>& c, std::size_t i, const Interval& s) const;
   // The observers ask for the same values several times in one step (the escape search's and the
   // maxima's ranges over [0, h], each monotonicity test, the middle and end points of the
-  // sub-intervals; q(s) and p(s) share s^n): q(s), p(s), energy_slope(S) and s^n are deterministic functions of their argument at
-  // the step's precision, so a kept value is the recomputed one, bit for bit. A step belongs to one
-  // flow (one thread).
+  // sub-intervals; q(s) and p(s) share s^n): q(s), p(s), energy_slope(S) and s^n are deterministic
+  // functions of their argument at the step's precision, so a kept value is the recomputed one, bit
+  // for bit. A step belongs to one flow (one thread).
   struct Kept {
     int what = -1;  // 0: q, 1: p, 2: energy_slope, 3: s^n
     Interval argument, value;
