@@ -2,18 +2,19 @@
 
 #include <stdexcept>
 
+#include "qwell/precision/interval_ends.hpp"
 #include "qwell/precision/interval_ops.hpp"
 
 namespace qwell {
 
 namespace {
 void require_energy(const Interval& xi) {
-  if (mpfr_sgn(&xi.backend().data()->left) < 0) throw std::domain_error("xi must be >= 0");
+  if (lower_end_sign(xi) < 0) throw std::domain_error("xi must be >= 0");
 }
 // xi^(p/4) for xi >= 0, enclosed; exact at xi = 0.
 Interval quarter_power(const Interval& xi, int p) {
   require_energy(xi);
-  if (mpfr_zero_p(&xi.backend().data()->right)) return Interval(0);
+  if (upper_end_is_zero(xi)) return Interval(0);
   Interval r = sqrt(sqrt(xi));
   Interval out(1);
   for (int i = 0; i < p; ++i) out *= r;

@@ -7,6 +7,7 @@
 #include "qwell/elliptic/nome_series.hpp"
 #include "qwell/model/constants.hpp"
 #include "qwell/model/well_parameters.hpp"
+#include "qwell/precision/interval_ends.hpp"
 
 namespace qwell {
 
@@ -22,7 +23,7 @@ Interval orbit_fourier_coefficient(long k, const Precision& precision) {
 Interval orbit_fourier_amplitude(long k, const Interval& xi, const Precision& precision) {
   require_energy_in_well(xi);
   const PrecisionScope scope(precision);
-  if (mpfr_zero_p(&xi.backend().data()->right)) return Interval(0);
+  if (upper_end_is_zero(xi)) return Interval(0);
   return orbit_fourier_coefficient(k, precision) * sqrt(sqrt(xi));
 }
 

@@ -8,6 +8,7 @@
 #include "qwell/model/mechanisms.hpp"
 #include "qwell/precision/certified_root.hpp"
 #include "qwell/precision/certify.hpp"
+#include "qwell/precision/interval_ends.hpp"
 #include "qwell/precision/interval_ops.hpp"
 #include "qwell/precision/working_precision.hpp"
 
@@ -62,7 +63,7 @@ LptEnd limiting_phase_trajectory_end(const Interval& Omega, const Interval& f, c
   const PrecisionScope scope(w.precision);
   require_positive(Omega, "Omega");
   require_nonnegative(f, "f");
-  if (mpfr_zero_p(&f.backend().data()->right)) return {Interval(0), Mechanism::none};
+  if (upper_end_is_zero(f)) return {Interval(0), Mechanism::none};
   const Interval f_s = critical_amplitude_saddle(Omega, w.beta, w.alpha);
   const Mechanism branch = certified_compare(f, f_s, "whether f lies below f_s(Omega)") < 0
                                ? Mechanism::maximum_pi

@@ -2,11 +2,13 @@
 
 #include <stdexcept>
 
+#include "qwell/precision/interval_ends.hpp"
+
 namespace qwell {
 
 namespace {
 void require_energy(const Interval& xi) {
-  if (mpfr_sgn(&xi.backend().data()->left) < 0) throw std::domain_error("xi must be >= 0");
+  if (lower_end_sign(xi) < 0) throw std::domain_error("xi must be >= 0");
 }
 }  // namespace
 

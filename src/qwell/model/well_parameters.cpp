@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "qwell/model/constants.hpp"
+#include "qwell/precision/interval_ends.hpp"
 #include "qwell/precision/working_precision.hpp"
 
 namespace qwell {
@@ -28,17 +29,16 @@ std::string mechanism_name(Mechanism m) {
 }
 
 void require_positive(const Interval& x, const char* name) {
-  if (!(mpfr_sgn(&x.backend().data()->left) > 0))
+  if (!(lower_end_sign(x) > 0))
     throw std::domain_error(std::string(name) + " must be > 0");
 }
 
 void require_nonnegative(const Interval& x, const char* name) {
-  if (mpfr_sgn(&x.backend().data()->left) < 0) throw std::domain_error(std::string(name) + " must be >= 0");
+  if (lower_end_sign(x) < 0) throw std::domain_error(std::string(name) + " must be >= 0");
 }
 
 void require_energy_in_well(const Interval& xi) {
-  const auto* v = xi.backend().data();
-  if (mpfr_sgn(&v->left) < 0 || mpfr_cmp_ui(&v->right, 1) > 0)
+  if (lower_end_sign(xi) < 0 || upper_end_above(xi, 1))
     throw std::domain_error("xi must lie in [0, 1]");
 }
 

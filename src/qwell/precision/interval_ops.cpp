@@ -212,4 +212,10 @@ bool same_ends(const Interval& a, const Interval& b) {
          mpfr_equal_p(&a.backend().data()->right, &b.backend().data()->right) != 0;
 }
 
+int lower_end_sign(const Interval& x) { return mpfr_sgn(&x.backend().data()->left); }
+
+bool upper_end_is_zero(const Interval& x) { return mpfr_zero_p(&x.backend().data()->right) != 0; }
+
+bool upper_end_above(const Interval& x, unsigned long n) { return mpfr_cmp_ui(&x.backend().data()->right, n) > 0; }
+
 }  // namespace qwell
