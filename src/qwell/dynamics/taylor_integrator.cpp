@@ -110,8 +110,9 @@ struct DoubleVariation {
 
 // Eq. (2)'s recurrences on the scaled series Q_k = q_k lambda^k, P_k = p_k lambda^k
 // (lambda = 2^-sigma, a power of two below the radius of convergence), in
-// fixed point (ScaledFixedPoint): every Cauchy sum exact, one rounding per
-// coefficient, absolute error ~2^(-F) with F >= the run's bits + 40.
+// fixed point (ScaledFixedPoint): every Cauchy sum unrounded (its products
+// short by what cannot reach 2^(-F), tapered further by `taper`), one rounding
+// per coefficient, absolute error ~2^(-F) with F >= the run's bits + 40.
 //   S_k = sum Q_i Q_(k-i),  C_k = sum S_i Q_(k-i),
 //   Q_(k+1) = lambda P_k / (k+1),  P_(k+1) = lambda (F_k lambda^k - 4 C_k) / (k+1).
 // The unscaled coefficients q_k = Q_k 2^(sigma k) are then rounded to the
@@ -170,7 +171,7 @@ struct FixedPointSeries {
       if (!x.store_sum(S(k))) return false;
       mpfr_mul(value, amplitude.backend().data(), cycle[static_cast<std::size_t>(k % 4)].backend().data(), MPFR_RNDN);
       if (!x.set(F(), value, -static_cast<long>(sigma) * k, scratch, integer)) return false;
-      x.clear_sum();  // P_(k+1) from the exact C_k
+      x.clear_sum();  // P_(k+1) from C_k, untapered
       for (int i = 0; i <= k; ++i) x.add_product(S(i), Q(k - i));
       x.drop_low_limbs(0);
       x.shift_sum(2);

@@ -2,8 +2,8 @@
 //
 // A number is m 2^(-F), F = 64 n - 6, in n limbs (|m| < 2^(64 n - 2): values
 // below 16 in size), sign and magnitude, on GMP's mpn layer. A sum of products sum a_i b_j is accumulated
-// exactly (every product in full, no rounding) and rounded once, to the
-// nearest multiple of 2^(-F), when it is stored. Meant for series scaled
+// without rounding, each product short by the limbs that cannot reach 2^(-F) (add_product), and rounded
+// once, to the nearest multiple of 2^(-F), when it is stored. Meant for series scaled
 // so that their coefficients are at most of order one (c_k lambda^k with
 // lambda below the radius of convergence): there an absolute error of
 // 2^(-F) per coefficient is worth a relative one of the same size in
@@ -11,8 +11,9 @@
 // saving over MPFR, whose additions align and round every term.
 //
 // Guaranteed: set and store_sum report an overflow (|value| >= 16) instead of
-// wrapping; every stored value is the exact result rounded to nearest (ties
-// away), with the divisions and shifts applied to the exact sum.
+// wrapping; every stored value is the accumulated sum rounded to nearest (ties
+// away), with the divisions and shifts applied to it; the accumulated sum is
+// within (terms) 2^(64 drop - F + kHeadroom + 2) of the exact one (add_product).
 #pragma once
 
 #include <gmp.h>
@@ -64,16 +65,14 @@ class ScaledFixedPoint {
     if (negative_[static_cast<std::size_t>(i)]) mpfr_neg(out, out, MPFR_RNDN);
   }
 
-  // The exact accumulator, 2 n + 1 limbs in units of 2^(-2 F).
+  // The accumulator, 2 n + 1 limbs in units of 2^(-2 F).
   void clear_sum() {
     for (auto& l : positive_sum_) l = 0;
     for (auto& l : negative_sum_) l = 0;
   }
-  // The products skip the numbers' high zero limbs (a scaled series' coefficients fall like lambda^k /
-  // rho^k, a few limbs of zeros at high order): the same exact sum, fewer limb products.
-  // Products to an absolute accuracy: of x_i (s_i limbs up to its highest nonzero one) only the limbs
-  // from n + drop - s_j up enter x_i x_j, and likewise for x_j, so that each left-out part times the
-  // other factor is below 2^(64 (n + drop) - 2 F) = 2^(64 drop - F + kHeadroom): an error below
+  // Products to an absolute accuracy, skipping the numbers' high zero limbs: of x_i (s_i limbs up to
+  // its highest nonzero one) only the limbs from n + drop - s_j up enter x_i x_j, and likewise for x_j,
+  // so that each left-out part times the other factor is below 2^(64 (n + drop) - 2 F) = 2^(64 drop - F + kHeadroom): an error below
   // 2^(64 drop - F + kHeadroom + 2) per product (drop = 0 included: the sums are no longer exact, their
   // error lies 40 - kHeadroom - 2 - log2(terms) bits below the run's precision). A scaled series'
   // coefficients fall like (lambda / rho)^k: at high order most of their limbs are left out.
