@@ -276,17 +276,7 @@ class FixedLimbSeries final : public LowerRunSeries {
 
 // The fixed-limb series for a run at `bits` (up to eight limbs), else none (the run keeps TaylorSeries).
 std::unique_ptr<LowerRunSeries> lower_run_series(int order, mpfr_prec_t bits) {
-  switch ((bits + 63) / 64) {
-    case 1: return std::make_unique<FixedLimbSeries<1>>(order, bits);
-    case 2: return std::make_unique<FixedLimbSeries<2>>(order, bits);
-    case 3: return std::make_unique<FixedLimbSeries<3>>(order, bits);
-    case 4: return std::make_unique<FixedLimbSeries<4>>(order, bits);
-    case 5: return std::make_unique<FixedLimbSeries<5>>(order, bits);
-    case 6: return std::make_unique<FixedLimbSeries<6>>(order, bits);
-    case 7: return std::make_unique<FixedLimbSeries<7>>(order, bits);
-    case 8: return std::make_unique<FixedLimbSeries<8>>(order, bits);
-    default: return nullptr;
-  }
+  return for_limb_count<LowerRunSeries, FixedLimbSeries>(bits, order, bits);
 }
 
 constexpr double kMaxStep = 1.0;        // the forcing's series is entire; keep steps bounded anyway

@@ -33,6 +33,7 @@
 
 #include <bit>
 #include <cstdint>
+#include <memory>
 
 namespace qwell {
 
@@ -352,5 +353,22 @@ class FixedLimbArithmetic {
   mpfr_prec_t precision_;
   int unused_;  // 64 N - p, in [0, 63]
 };
+
+// A Derived<N> for the limb count N that holds `bits` (1 to 8 limbs), built from args, as a Base;
+// nothing past eight limbs (the caller then keeps MPFR or MPFI).
+template <class Base, template <int> class Derived, class... Args>
+std::unique_ptr<Base> for_limb_count(mpfr_prec_t bits, const Args&... args) {
+  switch ((bits + 63) / 64) {
+    case 1: return std::make_unique<Derived<1>>(args...);
+    case 2: return std::make_unique<Derived<2>>(args...);
+    case 3: return std::make_unique<Derived<3>>(args...);
+    case 4: return std::make_unique<Derived<4>>(args...);
+    case 5: return std::make_unique<Derived<5>>(args...);
+    case 6: return std::make_unique<Derived<6>>(args...);
+    case 7: return std::make_unique<Derived<7>>(args...);
+    case 8: return std::make_unique<Derived<8>>(args...);
+    default: return nullptr;
+  }
+}
 
 }  // namespace qwell

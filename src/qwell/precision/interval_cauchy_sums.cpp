@@ -204,26 +204,12 @@ class FixedLimbWorkspace final : public IntervalCauchySums::Workspace {
   std::size_t next_ = 0;
 };
 
-std::unique_ptr<IntervalCauchySums::Workspace> workspace_for(mpfr_prec_t bits) {
-  switch ((bits + 63) / 64) {
-    case 1: return std::make_unique<FixedLimbWorkspace<1>>(bits);
-    case 2: return std::make_unique<FixedLimbWorkspace<2>>(bits);
-    case 3: return std::make_unique<FixedLimbWorkspace<3>>(bits);
-    case 4: return std::make_unique<FixedLimbWorkspace<4>>(bits);
-    case 5: return std::make_unique<FixedLimbWorkspace<5>>(bits);
-    case 6: return std::make_unique<FixedLimbWorkspace<6>>(bits);
-    case 7: return std::make_unique<FixedLimbWorkspace<7>>(bits);
-    case 8: return std::make_unique<FixedLimbWorkspace<8>>(bits);
-    default: return nullptr;
-  }
-}
-
 // The workspace for `out`'s precision, when scratch has it too and the fixed limbs reach it.
 IntervalCauchySums::Workspace* workspace(std::unique_ptr<IntervalCauchySums::Workspace>& w, const Interval& out,
                                          const Interval& scratch) {
   const mpfr_prec_t bits = mpfi_get_prec(out.backend().data());
   if (mpfi_get_prec(scratch.backend().data()) != bits) return nullptr;
-  if (!w || w->precision() != bits) w = workspace_for(bits);
+  if (!w || w->precision() != bits) w = for_limb_count<IntervalCauchySums::Workspace, FixedLimbWorkspace>(bits, bits);
   return w.get();
 }
 
