@@ -40,6 +40,8 @@ qwell_test(test_dynamics test_dynamics.cpp)
 # FixedLimbFloat (the lower reference run's Cauchy sums) bit for bit MPFR's products and sums (issue 19).
 qwell_test(test_fixed_limb_float test_fixed_limb_float.cpp)
 qwell_test(test_interval_cauchy_sums test_interval_cauchy_sums.cpp)
+# The recurrences' O(order) part in place and the kept forcing terms: the bits of the expressions (issue 19).
+qwell_test(test_forcing_terms test_forcing_terms.cpp)
 qwell_test(test_double_enclosures test_double_enclosures.cpp)
 qwell_test(test_averaged_energy test_averaged_energy.cpp)
 qwell_test(test_simulation_verdicts test_simulation_verdicts.cpp)

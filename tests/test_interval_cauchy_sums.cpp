@@ -2,8 +2,8 @@
 // then mpfi_add): both ends, zero signs included, for every sign pattern of the ends (positive, negative,
 // containing zero, zero ends, points, [0, 0]), at one to eight limbs and several spare-bit counts, k rising
 // from 0 as the recurrences call it; out of its reach it declines and leaves the result alone; and whole
-// interval Taylor series (with the first variation, about boxes and time intervals) are the same bits
-// with and without it. A fixed seed, so a failure reproduces.
+// interval Taylor series (with the first variation, about boxes and time intervals) and powers are the
+// same bits with and without it. A fixed seed, so a failure reproduces.
 #include <gtest/gtest.h>
 
 #include <mpfi.h>
@@ -212,6 +212,28 @@ TEST(IntervalCauchySums, DeclineOutsideTheirReach) {
   Interval expected;
   mpfi_convolve(1, a, a, expected, mpfi_get_prec(out.backend().data()));
   EXPECT_TRUE(identical(expected, out));
+}
+
+// Powers s^n (the remainder's [0,h]^n and s^n of the step's polynomials): the bits of n mpfi_mul from 1,
+// for every sign pattern, at one to eight limbs; through IntervalSeries::power as the step uses it.
+TEST(IntervalCauchySums, PowersAreMpfiLoopsBitForBit) {
+  RandomIntervals draw;
+  for (const mpfr_prec_t bits : {53, 64, 132, 200, 320, 512}) {
+    qwell::PrecisionScope scope(qwell::Precision::of_bits(bits));
+    qwell::IntervalSeries series;
+    series.resize(4, false);
+    for (int trial = 0; trial < 60; ++trial) {
+      const Interval x = draw.draw(trial % 2 == 0 ? 2 : 40);
+      for (const int n : {0, 1, 2, 3, 7, 38, 99}) {
+        Interval expected(1);
+        for (int i = 0; i < n; ++i) expected *= x;
+        const Interval got = series.power(x, n);
+        ASSERT_TRUE(identical(expected, got)) << "x = " << hex(x.backend().data()) << ", n = " << n << " at " << bits
+                                              << " bits: MPFI " << hex(expected.backend().data()) << ", fixed limbs "
+                                              << hex(got.backend().data());
+      }
+    }
+  }
 }
 
 // Whole series, the reference (fixed_limb_sums off: every sum by MPFI) against the default, and their

@@ -17,13 +17,6 @@ Interval unit_interval_times(const Interval& h) {  // [0, h] for h >= 0
   return out;
 }
 
-Interval power(const Interval& x, int n) {
-  Interval out;
-  mpfi_set_si(out.backend().data(), 1);
-  for (int i = 0; i < n; ++i) out *= x;
-  return out;
-}
-
 double magnitude(const Interval& x) {  // an estimate of max |x|, for step sizes only
   Real m;
   mpfi_mag(m.backend().data(), x.backend().data());
@@ -126,20 +119,20 @@ std::optional<IntervalVector2> remainder_coefficient_in_doubles(const IntervalFo
 }
 
 void IntervalSeries::compute(const IntervalForcing& forcing, const Interval& t0, const Interval& q0,
-                             const Interval& p0) {
+                             const Interval& p0, const ForcingTerms<Interval>* forcing_terms) {
   static const std::array<Interval, 4> identity{Interval(1), Interval(0), Interval(0), Interval(1)};
-  const Interval theta0 = forcing.Omega * t0 + forcing.phi;
+  const Interval theta0 = forcing_terms ? Interval(0) : Interval(forcing.Omega * t0 + forcing.phi);
   variation_is_double_ = false;
   if (!variational || !variation_in_double_intervals) {
-    TaylorSeries<Interval>::compute(forcing, theta0, q0, p0, variational ? &identity : nullptr);
+    TaylorSeries<Interval>::compute(forcing, theta0, q0, p0, variational ? &identity : nullptr, forcing_terms);
     return;
   }
   // q and p do not depend on the variation: their coefficients are the same bits either way.
   variational = false;
-  TaylorSeries<Interval>::compute(forcing, theta0, q0, p0, nullptr);
+  TaylorSeries<Interval>::compute(forcing, theta0, q0, p0, nullptr, forcing_terms);
   variational = true;
   variation_is_double_ = double_variation();
-  if (!variation_is_double_) TaylorSeries<Interval>::compute(forcing, theta0, q0, p0, &identity);
+  if (!variation_is_double_) TaylorSeries<Interval>::compute(forcing, theta0, q0, p0, &identity, &this->forcing_terms());
 }
 
 // (u, v)' = (v, -12 q^2 u), (k + 1) v_(k+1) = -12 sum_i (q^2)_i u_(k-i), (k + 1) u_(k+1) = v_k, as
@@ -176,6 +169,13 @@ Interval IntervalSeries::polynomial(const std::vector<Interval>& c, int degree, 
   Interval out = c[static_cast<std::size_t>(degree)];
   if (faster_horner(c, degree, s, out)) return out;
   return evaluate_interval_polynomial(c, degree, s);
+}
+
+Interval IntervalSeries::power(const Interval& s, int n) const {
+  Interval out(1);
+  if (faster_power(s, n, out)) return out;
+  for (int i = 0; i < n; ++i) out *= s;
+  return out;
 }
 
 IntervalMatrix2 IntervalSeries::polynomial_jacobian(const Interval& h, int degree) const {
@@ -224,7 +224,7 @@ std::optional<AprioriEnclosure> a_priori_enclosure(const IntervalForcing& forcin
     AprioriEnclosure out;
     out.h = point(h_value);
     const Interval range = unit_interval_times(out.h);
-    const Interval range_n = power(range, n);
+    const Interval range_n = at_box.power(range, n);
     const double envelope = log_envelope(at_box, h_value);
     IntervalVector2 polynomial, allowance;
     const std::array<const std::vector<Interval>*, 2> coefficients{&at_box.q, &at_box.p};

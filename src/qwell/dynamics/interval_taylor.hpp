@@ -43,13 +43,17 @@ using IntervalForcing = Forcing<Interval>;
 // rounded, still an enclosure of every exact coefficient over the box; 2.6 % of a certified run's time,
 // perf, where MPFI's took a fifth); in MPFI (u, v of TaylorSeries) only when a double end would overflow.
 struct IntervalSeries : TaylorSeries<Interval> {
-  // Coefficients 0..order about the time interval t0, for every state in (q0, p0).
-  void compute(const IntervalForcing& forcing, const Interval& t0, const Interval& q0, const Interval& p0);
+  // Coefficients 0..order about the time interval t0, for every state in (q0, p0); `forcing_terms`,
+  // when given, are the forcing's coefficients about t0 (another series' forcing_terms() at t0).
+  void compute(const IntervalForcing& forcing, const Interval& t0, const Interval& q0, const Interval& p0,
+               const ForcingTerms<Interval>* forcing_terms = nullptr);
   // The Jacobian of the degree-`degree` Taylor polynomial with respect to the state, over the box, at
   // the step h: (sum u_k h^k, sum v_k h^k) for the two columns, as IntervalMatrix2 (row-major).
   IntervalMatrix2 polynomial_jacobian(const Interval& h, int degree) const;
   // sum_{k<=degree} c[k] s^k for c = q or p of this series: evaluate_interval_polynomial's bits.
   Interval polynomial(const std::vector<Interval>& c, int degree, const Interval& s) const;
+  // s^n, the bits of n products (mpfi_mul) from 1.
+  Interval power(const Interval& s, int n) const;
 
   bool variation_in_double_intervals = true;  // false: in MPFI (tests compare the two)
 

@@ -39,6 +39,110 @@ inline void add_product(Interval& acc, const Interval& a, const Interval& b, Int
   mpfi_add(acc.backend().data(), acc.backend().data(), scratch.backend().data());
 }
 
+// The recurrences' O(order) operations in place, without a temporary per coefficient: out = a b,
+// out = a / d (d > 0) and out = a - 4 b (b overwritten with 4 b). Each is the operation, rounding and
+// result precision of the et_off expression it replaces (the larger operand precision; every MPFR and
+// MPFI operation is correctly rounded, so one operation has one result), hence the same bits; an `out`
+// of another precision takes the expression's.
+inline void multiply(double& out, double a, double b) { out = a * b; }
+inline void divide(double& out, double a, int d) { out = a / d; }
+inline void subtract_quadruple(double& out, double a, double& b) { out = a - 4 * b; }
+
+inline void multiply(Real& out, const Real& a, const Real& b) {
+  if (out.precision() != std::max(a.precision(), b.precision())) {
+    out = a * b;
+    return;
+  }
+  mpfr_mul(out.backend().data(), a.backend().data(), b.backend().data(), MPFR_RNDN);
+}
+inline void divide(Real& out, const Real& a, int d) {
+  if (out.precision() != a.precision()) {
+    out = a / d;
+    return;
+  }
+  mpfr_div_ui(out.backend().data(), a.backend().data(), static_cast<unsigned long>(d), MPFR_RNDN);
+}
+inline void subtract_quadruple(Real& out, const Real& a, Real& b) {
+  if (out.precision() != std::max(a.precision(), b.precision())) {
+    out = a - 4 * b;
+    return;
+  }
+  mpfr_mul_ui(b.backend().data(), b.backend().data(), 4, MPFR_RNDN);  // exact
+  mpfr_sub(out.backend().data(), a.backend().data(), b.backend().data(), MPFR_RNDN);
+}
+
+inline void multiply(Interval& out, const Interval& a, const Interval& b) {
+  if (out.precision() != std::max(a.precision(), b.precision())) {
+    out = a * b;
+    return;
+  }
+  mpfi_mul(out.backend().data(), a.backend().data(), b.backend().data());
+}
+inline void divide(Interval& out, const Interval& a, int d) {
+  if (out.precision() != a.precision()) {
+    out = a / d;
+    return;
+  }
+  mpfi_div_ui(out.backend().data(), a.backend().data(), static_cast<unsigned long>(d));
+}
+inline void subtract_quadruple(Interval& out, const Interval& a, Interval& b) {
+  if (out.precision() != std::max(a.precision(), b.precision())) {
+    out = a - 4 * b;
+    return;
+  }
+  mpfi_mul_ui(b.backend().data(), b.backend().data(), 4);  // exact
+  mpfi_sub(out.backend().data(), a.backend().data(), b.backend().data());
+}
+
+// Whether x and y hold the same value at the same precision (so that the same operations on them give
+// the same bits).
+inline bool same_value(double x, double y) { return x == y; }
+inline bool same_value(const Real& x, const Real& y) {
+  return x.precision() == y.precision() && mpfr_equal_p(x.backend().data(), y.backend().data());
+}
+inline bool same_value(const Interval& x, const Interval& y) {
+  return x.precision() == y.precision() && mpfr_equal_p(&x.backend().data()->left, &y.backend().data()->left) &&
+         mpfr_equal_p(&x.backend().data()->right, &y.backend().data()->right);
+}
+
+// The forcing's Taylor coefficients about the phase theta0 = Omega t0 + phi, k < count:
+// f Omega^k / k! g^(k)(theta0), g^(k) cycling with period 4 (cos -> c, -s, -c, s; sin -> s, c, -s, -c).
+// The amplitudes f Omega^k / k! do not depend on theta0: they are kept while f and Omega hold the same
+// values at the same precisions, and computed by the same operations as anew, so the same bits. Two
+// series expanded at the same phase (a step's box and center) can share one (TaylorSeries::compute).
+template <class S>
+class ForcingTerms {
+ public:
+  void compute(const Forcing<S>& forcing, const S& theta0, int count) {
+    using std::cos;
+    using std::sin;
+    const S c0 = cos(theta0), s0 = sin(theta0);
+    const std::array<S, 4> cycle = forcing.phase == ForcingPhase::cosine ? std::array<S, 4>{c0, -s0, -c0, s0}
+                                                                          : std::array<S, 4>{s0, c0, -s0, -c0};
+    const auto size = static_cast<std::size_t>(count);
+    if (amplitudes_.empty() || !same_value(f_, forcing.f) || !same_value(Omega_, forcing.Omega)) {
+      f_ = forcing.f;
+      Omega_ = forcing.Omega;
+      amplitudes_.assign(1, forcing.f);
+    }
+    for (std::size_t k = amplitudes_.size(); k < size; ++k) {  // f Omega^k / k! = (f Omega^(k-1) / (k-1)!) Omega / k
+      S next = amplitudes_.back() * forcing.Omega;
+      divide(next, next, static_cast<int>(k));
+      amplitudes_.push_back(std::move(next));
+    }
+    if (terms_.size() < size) terms_.resize(size, S(0));
+    for (std::size_t k = 0; k < size; ++k) multiply(terms_[k], amplitudes_[k], cycle[k % 4]);
+    count_ = count;
+  }
+  int count() const { return count_; }
+  const S& operator[](int k) const { return terms_[static_cast<std::size_t>(k)]; }
+
+ private:
+  S f_{}, Omega_{};
+  std::vector<S> amplitudes_, terms_;
+  int count_ = 0;
+};
+
 // The right-hand side of Eq. (2) as a policy of the recurrences below:
 // the k-th Taylor coefficient of p' = -4 q^3 + f g(Omega t + phi) from
 // q_0..q_k, and of the first variation's (dp'/dq) u = -12 q^2 u. Its
@@ -54,25 +158,33 @@ struct QuarticWellRightHandSide {
   // show that (tests).
   bool fixed_limb_sums = true;
 
-  void resize_right_hand_side(std::size_t size) { square.assign(size, S(0)); }
+  // At the thread's working precision: the sums' scratch values too, so that a series made at one
+  // precision and resized at another rounds every sum at the new one.
+  void resize_right_hand_side(std::size_t size) {
+    square.assign(size, S(0));
+    scratch_ = S(0);
+    cube_ = S(0);
+    acc_ = S(0);
+  }
 
-  // Once per expansion about the phase theta0 = Omega t0 + phi.
-  void start(const Forcing<S>& forcing, const S& theta0) {
-    using std::cos;
-    using std::sin;
-    const S c0 = cos(theta0), s0 = sin(theta0);
-    // g^(k)(theta0) cycles with period 4: cos -> (c, -s, -c, s), sin -> (s, c, -s, -c).
-    cycle_ = forcing.phase == ForcingPhase::cosine ? std::array<S, 4>{c0, -s0, -c0, s0}
-                                                   : std::array<S, 4>{s0, c0, -s0, -c0};
-    amplitude_ = forcing.f;  // f Omega^k / k!
+  // Once per expansion about the phase theta0 = Omega t0 + phi, for coefficients k < order; `shared`,
+  // when given, holds the forcing's coefficients about theta0 already (a series at the same phase).
+  void start(const Forcing<S>& forcing, const S& theta0, int order, const ForcingTerms<S>* shared = nullptr) {
+    if (shared) {
+      forcing_terms_ = shared;
+    } else {
+      own_forcing_terms_.compute(forcing, theta0, order);
+      forcing_terms_ = &own_forcing_terms_;
+    }
     if constexpr (std::is_same_v<S, Interval>) faster_sums_.restart();
     scratch_ = 0;
     cube_ = 0;
     acc_ = 0;
   }
+  const ForcingTerms<S>& forcing_terms() const { return *forcing_terms_; }
 
-  // (k+1) p_(k+1): the k-th coefficient of -4 q^3 + f g(Omega t + phi).
-  S acceleration(const Forcing<S>& forcing, int k, const std::vector<S>& q) {
+  // out = (k+1) p_(k+1): the k-th coefficient of -4 q^3 + f g(Omega t + phi).
+  void acceleration(int k, const std::vector<S>& q, S& out) {
     // square[k] = sum_{i=0}^{k} q_i q_(k-i), using the symmetry of the sum.
     acc_ = 0;
     if (!faster_square(k, q)) {
@@ -82,9 +194,7 @@ struct QuarticWellRightHandSide {
     }
     square[k] = acc_;
     convolve(cube_, k, square, q);
-    const S forcing_k = amplitude_ * cycle_[static_cast<std::size_t>(k % 4)];
-    amplitude_ = amplitude_ * forcing.Omega / (k + 1);
-    return forcing_k - 4 * cube_;
+    subtract_quadruple(out, (*forcing_terms_)[k], cube_);
   }
 
   // For Interval: sum_{j<=degree} c[j] s^j by Horner in the fixed limbs, the bits of
@@ -93,6 +203,13 @@ struct QuarticWellRightHandSide {
   bool faster_horner([[maybe_unused]] const std::vector<S>& c, [[maybe_unused]] int degree,
                      [[maybe_unused]] const S& s, [[maybe_unused]] S& out) const {
     if constexpr (std::is_same_v<S, Interval>) return fixed_limb_sums && faster_sums_.horner(c, degree, s, out);
+    return false;
+  }
+
+  // For Interval: x^n in the fixed limbs, the bits of n products into out (holding 1); false when
+  // they do not reach.
+  bool faster_power([[maybe_unused]] const S& x, [[maybe_unused]] int n, [[maybe_unused]] S& out) const {
+    if constexpr (std::is_same_v<S, Interval>) return fixed_limb_sums && faster_sums_.power(x, n, out);
     return false;
   }
 
@@ -117,8 +234,9 @@ struct QuarticWellRightHandSide {
   // Mutable: its mirrors are a cache of the series' own coefficients (one flow, one thread).
   [[no_unique_address]] mutable std::conditional_t<std::is_same_v<S, Interval>, IntervalCauchySums, NoFasterSums> faster_sums_;
 
-  std::array<S, 4> cycle_{};
-  S amplitude_{}, scratch_{}, cube_{}, acc_{};
+  ForcingTerms<S> own_forcing_terms_;
+  const ForcingTerms<S>* forcing_terms_ = &own_forcing_terms_;
+  S scratch_{}, cube_{}, acc_{};
 };
 
 // The recurrences of a second-order system q' = p, p' = F(t, q) and of its
@@ -146,23 +264,24 @@ struct TaylorSeries : RightHandSide {
 
   // Coefficients about the point where the forcing's phase is theta0 =
   // Omega t0 + phi and the state is (q0, p0); `variation` holds the 2x2
-  // first variation there, by columns (u0, v0, u1, v1).
+  // first variation there, by columns (u0, v0, u1, v1). `forcing_terms`, when
+  // given, are the forcing's coefficients about theta0 (another series'
+  // forcing_terms() at the same phase): not computed again.
   void compute(const typename RightHandSide::Parameters& parameters, const S& theta0, const S& q0, const S& p0,
-               const std::array<S, 4>* variation = nullptr) {
+               const std::array<S, 4>* variation = nullptr, const ForcingTerms<S>* forcing_terms = nullptr) {
     q[0] = q0;
     p[0] = p0;
-    this->start(parameters, theta0);
+    this->start(parameters, theta0, order, forcing_terms);
     if (variational && variation) {
       u[0][0] = (*variation)[0];
       v[0][0] = (*variation)[1];
       u[1][0] = (*variation)[2];
       v[1][0] = (*variation)[3];
     }
-    // (The policy's coefficients are divided as the temporaries they are:
-    // no copy of a multiprecision number per coefficient.)
     for (int k = 0; k < order; ++k) {
-      p[k + 1] = this->acceleration(parameters, k, q) / (k + 1);
-      q[k + 1] = p[k] / (k + 1);
+      this->acceleration(k, q, p[k + 1]);
+      divide(p[k + 1], p[k + 1], k + 1);
+      divide(q[k + 1], p[k], k + 1);
       if (variational) {
         for (int c = 0; c < 2; ++c) {
           v[c][k + 1] = this->variation(k, u[c]) / (k + 1);

@@ -10,16 +10,6 @@
 
 namespace qwell {
 
-namespace {
-
-Interval power(const Interval& x, int n) {
-  Interval out(1);
-  for (int i = 0; i < n; ++i) out *= x;
-  return out;
-}
-
-}  // namespace
-
 Interval StepEnclosure::q(const Interval& s) const { return component(at_box->q, 0, s); }
 Interval StepEnclosure::p(const Interval& s) const { return component(at_box->p, 1, s); }
 
@@ -43,7 +33,7 @@ Interval StepEnclosure::component(const std::vector<Interval>& c, std::size_t i,
   if (const Interval* kept = find_kept(what, s)) return *kept;
   const int n = at_box->order;
   const Interval* kept_power = find_kept(3, s);  // s^n, the same for q(s) and p(s)
-  const Interval& s_n = kept_power ? *kept_power : keep(3, s, power(s, n));
+  const Interval& s_n = kept_power ? *kept_power : keep(3, s, at_box->power(s, n));
   Interval direct = at_box->polynomial(c, n - 1, s) + apriori.remainder_coefficient[i] * s_n;
   return keep(what, s, boost::multiprecision::intersect(direct, apriori.enclosure[i]));
 }
@@ -118,8 +108,8 @@ const StepEnclosure* TaylorStepMap::step(const LohnerSet& set, const Interval* e
   step.last = last && !(step.h < h_trial);
   // The image of the set's center, T(c) + R, and the Jacobian of the Taylor
   // polynomial over the hull (the first variation's series about the box).
-  at_center_.compute(forcing_, t, set.center[0], set.center[1]);
-  const Interval hn = power(apriori->h, n);
+  at_center_.compute(forcing_, t, set.center[0], set.center[1], &at_box_.forcing_terms());  // the same t0
+  const Interval hn = at_box_.power(apriori->h, n);
   step.image.h = apriori->h;
   step.image.image_of_center = {
       at_center_.polynomial(at_center_.q, n - 1, apriori->h) + apriori->remainder_coefficient[0] * hn,

@@ -12,6 +12,7 @@ struct IntervalCauchySums::Workspace {
   virtual bool convolve(int k, const std::vector<Interval>& a, const std::vector<Interval>& b, mpfi_ptr out) = 0;
   virtual bool symmetric_square(int k, const std::vector<Interval>& q, mpfi_ptr out) = 0;
   virtual bool horner(const std::vector<Interval>& c, int degree, mpfi_srcptr s, mpfi_ptr out) = 0;
+  virtual bool power(mpfi_srcptr x, int n, mpfi_ptr out) = 0;
   virtual void restart() = 0;
 };
 
@@ -84,6 +85,21 @@ class FixedLimbWorkspace final : public IntervalCauchySums::Workspace {
       multiply(product, value, x);
       value = product;
       add(value, a[j]);
+    }
+    return store(out, value);
+  }
+
+  [[gnu::flatten]] bool power(mpfi_srcptr x, int n, mpfi_ptr out) override {
+    arithmetic_.out_of_range = false;
+    Ends base, value, product;
+    arithmetic_.from_mpfr(base.lo, &x->left);
+    arithmetic_.from_mpfr(base.hi, &x->right);
+    arithmetic_.from_mpfr(value.lo, &out->left);  // 1
+    arithmetic_.from_mpfr(value.hi, &out->right);
+    if (arithmetic_.out_of_range) return false;
+    for (int i = 0; i < n; ++i) {
+      multiply(product, value, base);
+      value = product;
     }
     return store(out, value);
   }
@@ -232,6 +248,11 @@ bool IntervalCauchySums::convolve(int k, const std::vector<Interval>& a, const s
 bool IntervalCauchySums::horner(const std::vector<Interval>& c, int degree, const Interval& s, Interval& out) {
   Workspace* w = workspace(workspace_, out, out);
   return w && w->horner(c, degree, s.backend().data(), out.backend().data());
+}
+
+bool IntervalCauchySums::power(const Interval& x, int n, Interval& out) {
+  Workspace* w = workspace(workspace_, out, x);
+  return w && w->power(x.backend().data(), n, out.backend().data());
 }
 
 void IntervalCauchySums::restart() {

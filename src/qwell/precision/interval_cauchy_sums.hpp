@@ -1,5 +1,6 @@
 // The Cauchy sums of the interval Taylor recurrences (dynamics/taylor_series.hpp: the coefficients of
-// q^2, q^3 and of the first variation's q^2 u) in fixed limbs, with the bits of the loops they replace.
+// q^2, q^3 and of the first variation's q^2 u), and the Horner sums and powers of the step's
+// polynomials, in fixed limbs, with the bits of the loops they replace.
 //
 // Guarantee: out holds exactly the interval the loop `out = 0; for each term: scratch = a_i b_j
 // (mpfi_mul), out = out + scratch (mpfi_add)` leaves in it, both ends bit for bit. MPFI's ends are
@@ -42,6 +43,9 @@ class IntervalCauchySums {
   // out and c at one precision. c[0..degree] is mirrored as for the sums, so it must not change until
   // restart().
   bool horner(const std::vector<Interval>& c, int degree, const Interval& s, Interval& out);
+  // out = x^n as the loop `out = 1; n times: out = out x (mpfi_mul)` leaves it, with out (holding 1) and
+  // x at one precision.
+  bool power(const Interval& x, int n, Interval& out);
   // The vectors mirrored have changed (a new expansion): forget every mirror.
   void restart();
 
