@@ -14,7 +14,8 @@
 #                                              to T = 300, Fig. 14 (t ~ 109), Fig. 13 (late escape, t ~ 1820); medians
 #                                              of ROUNDS (default 5) interleaved rounds, Fig. 13 one round (its
 #                                              certified run takes minutes; FIG13_ROUNDS to change), with the
-#                                              ratio certified/reference (target <= 3), the certified part alone
+#                                              ratio certified/reference (target <= 3), the median of the rounds' own
+#                                              ratios (robust to a machine whose speed drifts), the certified part alone
 #                                              (certified - reference) over the reference, and the load average
 #                                              around each class. LONG=1 adds no escape to T = 2000 (minutes).
 #   bench/certified_escape.sh QWELL quick    - the bench without Fig. 13
@@ -56,10 +57,14 @@ print(f\"reference {j['class']} at {j['digits_used']} digits, certified {j['cert
     "$(median "${refs[@]}")" "$(median "${certs[@]}")" "${refs[*]}" "${certs[*]}" <<'PY'
 import sys
 cls, W, f, T, rounds, l0, l1, verdict = sys.argv[1:9]
+import statistics
 ref, cert = float(sys.argv[9]), float(sys.argv[10])
+# Each round runs the two side by side: the median of the rounds' own ratios follows a machine whose
+# speed drifts between rounds (a shared VM) better than the ratio of the two medians.
+paired = statistics.median(c / r for r, c in zip(map(float, sys.argv[11].split()), map(float, sys.argv[12].split())))
 print(f"{cls:18s} Omega={W} f={f} T={T}: reference {ref:7.2f} s, --certify {cert:7.2f} s CPU; "
-      f"ratio {cert / ref:5.2f} ({'<=' if cert <= 3 * ref else 'ABOVE'} 3), certified part {(cert - ref) / ref:5.2f}x; "
-      f"median of {rounds} round{'s' if rounds != '1' else ''}, load {l0} -> {l1}")
+      f"ratio {cert / ref:5.2f} ({'<=' if cert <= 3 * ref else 'ABOVE'} 3), per-round ratio {paired:5.2f}, "
+      f"certified part {(cert - ref) / ref:5.2f}x; median of {rounds} round{'s' if rounds != '1' else ''}, load {l0} -> {l1}")
 print(f"{'':18s} {verdict}; rounds (s): reference {sys.argv[11]}; --certify {sys.argv[12]}")
 PY
 }

@@ -170,18 +170,16 @@ struct QuarticWellRightHandSide {
   // Once per expansion about the phase theta0 = Omega t0 + phi, for coefficients k < order; `shared`,
   // when given, holds the forcing's coefficients about theta0 already (a series at the same phase).
   void start(const Forcing<S>& forcing, const S& theta0, int order, const ForcingTerms<S>* shared = nullptr) {
-    if (shared) {
-      forcing_terms_ = shared;
-    } else {
-      own_forcing_terms_.compute(forcing, theta0, order);
-      forcing_terms_ = &own_forcing_terms_;
-    }
+    shared_forcing_terms_ = shared == &own_forcing_terms_ ? nullptr : shared;
+    if (!shared) own_forcing_terms_.compute(forcing, theta0, order);
     if constexpr (std::is_same_v<S, Interval>) faster_sums_.restart();
     scratch_ = 0;
     cube_ = 0;
     acc_ = 0;
   }
-  const ForcingTerms<S>& forcing_terms() const { return *forcing_terms_; }
+  const ForcingTerms<S>& forcing_terms() const {
+    return shared_forcing_terms_ ? *shared_forcing_terms_ : own_forcing_terms_;
+  }
 
   // out = (k+1) p_(k+1): the k-th coefficient of -4 q^3 + f g(Omega t + phi).
   void acceleration(int k, const std::vector<S>& q, S& out) {
@@ -194,7 +192,7 @@ struct QuarticWellRightHandSide {
     }
     square[k] = acc_;
     convolve(cube_, k, square, q);
-    subtract_quadruple(out, (*forcing_terms_)[k], cube_);
+    subtract_quadruple(out, forcing_terms()[k], cube_);
   }
 
   // For Interval: sum_{j<=degree} c[j] s^j by Horner in the fixed limbs, the bits of
@@ -235,7 +233,7 @@ struct QuarticWellRightHandSide {
   [[no_unique_address]] mutable std::conditional_t<std::is_same_v<S, Interval>, IntervalCauchySums, NoFasterSums> faster_sums_;
 
   ForcingTerms<S> own_forcing_terms_;
-  const ForcingTerms<S>* forcing_terms_ = &own_forcing_terms_;
+  const ForcingTerms<S>* shared_forcing_terms_ = nullptr;  // another series' (start), for this expansion
   S scratch_{}, cube_{}, acc_{};
 };
 
