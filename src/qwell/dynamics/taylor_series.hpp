@@ -184,8 +184,8 @@ struct QuarticWellRightHandSide {
   // out = (k+1) p_(k+1): the k-th coefficient of -4 q^3 + f g(Omega t + phi).
   void acceleration(int k, const std::vector<S>& q, S& out) {
     // square[k] = sum_{i=0}^{k} q_i q_(k-i), using the symmetry of the sum.
-    acc_ = 0;
     if (!faster_square(k, q)) {
+      acc_ = 0;
       for (int i = 0; 2 * i < k; ++i) add_product(acc_, q[i], q[k - i], scratch_);
       acc_ *= 2;
       if (k % 2 == 0) add_product(acc_, q[k / 2], q[k / 2], scratch_);
@@ -220,9 +220,9 @@ struct QuarticWellRightHandSide {
  private:
   // out = sum_{i=0}^{k} a_i b_(k-i).
   void convolve(S& out, int k, const std::vector<S>& a, const std::vector<S>& b) {
-    out = 0;
     if constexpr (std::is_same_v<S, Interval>)
       if (fixed_limb_sums && faster_sums_.convolve(k, a, b, out, scratch_)) return;
+    out = 0;
     for (int i = 0; i <= k; ++i) add_product(out, a[i], b[k - i], scratch_);
   }
   bool faster_square([[maybe_unused]] int k, [[maybe_unused]] const std::vector<S>& q) {

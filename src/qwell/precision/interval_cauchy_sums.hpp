@@ -32,7 +32,8 @@ class IntervalCauchySums {
 
   // out = sum_{i=0}^{k} a[i] b[k-i], the terms in rising i. The operands are mirrored in fixed limbs as k
   // rises: between a call with k = 0 (which starts over) and the next, a[0..k] and b[0..k] of the vectors
-  // passed must not change. `out` must have been set to 0 at the precision the loop would round it to.
+  // passed must not change. `out` must be at the precision the loop would round it to (its value is not
+  // read: the loop's starts at 0).
   bool convolve(int k, const std::vector<Interval>& a, const std::vector<Interval>& b, Interval& out,
                 const Interval& scratch);
   // out = 2 sum_{2i<k} q[i] q[k-i], then + q[k/2] q[k/2] for even k (the symmetric sum of q^2).
