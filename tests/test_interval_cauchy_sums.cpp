@@ -218,8 +218,9 @@ TEST(IntervalCauchySums, DeclineOutsideTheirReach) {
 // for every sign pattern, at one to eight limbs; through IntervalSeries::power as the step uses it.
 TEST(IntervalCauchySums, PowersAreMpfiLoopsBitForBit) {
   RandomIntervals draw;
-  for (const mpfr_prec_t bits : {53, 64, 132, 200, 320, 512}) {
+  for (const mpfr_prec_t bits : {53, 64, 132, 200, 320, 500}) {  // (of_bits rounds up: 500 stays in 8 limbs)
     qwell::PrecisionScope scope(qwell::Precision::of_bits(bits));
+    qwell::IntervalCauchySums sums;
     qwell::IntervalSeries series;
     series.resize(4, false);
     for (int trial = 0; trial < 60; ++trial) {
@@ -227,6 +228,9 @@ TEST(IntervalCauchySums, PowersAreMpfiLoopsBitForBit) {
       for (const int n : {0, 1, 2, 3, 7, 38, 99}) {
         Interval expected(1);
         for (int i = 0; i < n; ++i) expected *= x;
+        Interval direct(1);
+        ASSERT_TRUE(sums.power(x, n, direct)) << "declined at " << bits << " bits";
+        ASSERT_TRUE(identical(expected, direct)) << "x = " << hex(x.backend().data()) << ", n = " << n << " at " << bits << " bits";
         const Interval got = series.power(x, n);
         ASSERT_TRUE(identical(expected, got)) << "x = " << hex(x.backend().data()) << ", n = " << n << " at " << bits
                                               << " bits: MPFI " << hex(expected.backend().data()) << ", fixed limbs "
