@@ -145,4 +145,19 @@ TEST(ForcingTerms, APrecisionChangeRecomputesTheAmplitudes) {
   }
 }
 
+// Shared terms of a lower order than the series asks for are not used: the series computes its own.
+TEST(ForcingTerms, TooFewSharedTermsAreNotUsed) {
+  qwell::PrecisionScope scope(qwell::Precision::for_digits(30));
+  const Forcing<Real> forcing{Real("1.115"), Real("0.219"), Real(0), ForcingPhase::cosine};
+  qwell::TaylorSeries<Real> short_series, series;
+  short_series.resize(10, false);
+  series.resize(40, false);
+  short_series.compute(forcing, Real("0.3"), Real("0.5"), Real("0.25"));
+  series.compute(forcing, Real("0.3"), Real("0.5"), Real("0.25"), nullptr, &short_series.forcing_terms());
+  std::vector<Real> q, p;
+  expression_series(forcing, Real("0.3"), Real("0.5"), Real("0.25"), 40, q, p);
+  for (int k = 0; k <= 40; ++k)
+    ASSERT_TRUE(identical(series.p[static_cast<std::size_t>(k)], p[static_cast<std::size_t>(k)])) << "p_" << k;
+}
+
 }  // namespace

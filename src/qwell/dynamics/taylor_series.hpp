@@ -43,7 +43,8 @@ inline void add_product(Interval& acc, const Interval& a, const Interval& b, Int
 // out = a / d (d > 0) and out = a - 4 b (b overwritten with 4 b). Each is the operation, rounding and
 // result precision of the et_off expression it replaces (the larger operand precision; every MPFR and
 // MPFI operation is correctly rounded, so one operation has one result), hence the same bits; an `out`
-// of another precision takes the expression's.
+// of another precision takes the expression's. multiply's a and b are distinct numbers (Boost squares
+// a * a, which can be narrower than mpfi_mul's product).
 inline void multiply(double& out, double a, double b) { out = a * b; }
 inline void divide(double& out, double a, int d) { out = a / d; }
 inline void subtract_quadruple(double& out, double a, double& b) { out = a - 4 * b; }
@@ -170,6 +171,7 @@ struct QuarticWellRightHandSide {
   // Once per expansion about the phase theta0 = Omega t0 + phi, for coefficients k < order; `shared`,
   // when given, holds the forcing's coefficients about theta0 already (a series at the same phase).
   void start(const Forcing<S>& forcing, const S& theta0, int order, const ForcingTerms<S>* shared = nullptr) {
+    if (shared && shared->count() < order) shared = nullptr;  // too few terms: this series' own
     shared_forcing_terms_ = shared == &own_forcing_terms_ ? nullptr : shared;
     if (!shared) own_forcing_terms_.compute(forcing, theta0, order);
     if constexpr (std::is_same_v<S, Interval>) faster_sums_.restart();
