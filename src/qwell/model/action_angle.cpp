@@ -1,19 +1,15 @@
 #include "qwell/model/action_angle.hpp"
 
-#include <stdexcept>
-
+#include "qwell/model/well_parameters.hpp"
 #include "qwell/precision/interval_ends.hpp"
 #include "qwell/precision/interval_ops.hpp"
 
 namespace qwell {
 
 namespace {
-void require_energy(const Interval& xi) {
-  if (lower_end_sign(xi) < 0) throw std::domain_error("xi must be >= 0");
-}
 // xi^(p/4) for xi >= 0, enclosed; exact at xi = 0.
 Interval quarter_power(const Interval& xi, int p) {
-  require_energy(xi);
+  require_nonnegative(xi, "xi");
   if (upper_end_is_zero(xi)) return Interval(0);
   Interval r = sqrt(sqrt(xi));
   Interval out(1);

@@ -1,16 +1,8 @@
 #include "qwell/model/mechanisms.hpp"
 
-#include <stdexcept>
-
-#include "qwell/precision/interval_ends.hpp"
+#include "qwell/model/well_parameters.hpp"
 
 namespace qwell {
-
-namespace {
-void require_energy(const Interval& xi) {
-  if (lower_end_sign(xi) < 0) throw std::domain_error("xi must be >= 0");
-}
-}  // namespace
 
 Interval saddle_energy(const Interval& Omega, const Interval& beta) {
   Interval x = 2 * beta * Omega / 3;
@@ -25,7 +17,7 @@ Interval critical_amplitude_saddle(const Interval& Omega, const Interval& beta, 
 
 Interval critical_amplitude_maximum_zero(const Interval& Omega, const Interval& xi, const Interval& beta,
                                          const Interval& alpha) {
-  require_energy(xi);
+  require_nonnegative(xi, "xi");
   Interval half = sqrt(xi);
   Interval three_quarter = half * sqrt(half);
   return 2 * (three_quarter - beta * Omega * half) / alpha;
