@@ -2,7 +2,7 @@
 // must: the Jacobian of the Taylor polynomial over a box holds the Jacobian at points of the box
 // (computed at 200 digits, by MPFI, about each point), and the a priori enclosure's remainder coefficient
 // x_n(W, t + [0, h]) holds x_n at points of W and times of the step. Plus the outward rounding itself:
-// one ulp out of round-to-nearest, at zero, subnormals, overflow.
+// one ulp out of round-to-nearest, at zero, subnormals, overflow; and cos, sin over an interval.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -56,6 +56,23 @@ TEST(DoubleInterval, RoundsOutwardByOneUlp) {
   EXPECT_FALSE((big * big).finite());
   EXPECT_TRUE((DoubleInterval::point(1e-300) * DoubleInterval::point(1e-300)).finite());
   EXPECT_LT((DoubleInterval::point(1e-300) * DoubleInterval::point(1e-300)).lo, 0);  // 0 is not the lower end
+}
+
+// cos and sin over a double interval hold the 200-digit values at its ends and inside it, across a
+// maximum of cos (0) and of sin (pi / 2).
+TEST(DoubleInterval, CosAndSinHoldTheirPoints) {
+  using qwell::DoubleInterval;
+  qwell::PrecisionScope exact(qwell::Precision::of_bits(200));
+  for (const DoubleInterval x : {DoubleInterval{1.0, 1.0 + 0x1p-40}, DoubleInterval{-0.25, 0.5}, DoubleInterval{1.5, 1.625},
+                                 DoubleInterval::point(1820.5)}) {
+    const DoubleInterval c = cos(x), s = sin(x);
+    for (const double point : {x.lo, x.hi, (x.lo + x.hi) / 2, 0.0, 1.5707963267948966}) {
+      if (point < x.lo || point > x.hi) continue;
+      const Interval at = between(point, point);
+      EXPECT_TRUE(contains(between(c.lo, c.hi), cos(at))) << "cos at " << point;
+      EXPECT_TRUE(contains(between(s.lo, s.hi), sin(at))) << "sin at " << point;
+    }
+  }
 }
 
 // A box about a point of Fig. 13's trajectory's range, a time interval, both forcings.

@@ -68,54 +68,41 @@ long diameter_exponent(const Interval& x) {
 
 }  // namespace
 
-// In DoubleInterval: the recurrences of taylor_series.hpp (q^2, q^3 by Cauchy products; the forcing's
-// f Omega^k / k! g^(k)(theta), g^(k)(theta) enclosed by MPFI) with every operation rounded outward.
-// Nothing when an end overflows. The remainder x_n(W) [0,h]^n is ~10^-digits of the step's range and as
-// wide as itself (W spans the whole step), so 53 bits hold it as tightly as the working precision does.
+// TaylorSeries<DoubleInterval>: the recurrences of taylor_series.hpp with every operation widened
+// outward, the forcing's g(theta), g'(theta) enclosed by MPFI at 64 bits from the exact inputs'
+// enclosures (enough for doubles). Nothing when a value is not finite: products and sums of finite ends
+// are finite or infinite, never NaN, and the first infinite end lands in a kept coefficient (a square,
+// q_k, p_k or a forcing term), so a scan of them all catches every overflow. The remainder x_n(W)
+// [0,h]^n is ~10^-digits of the step's range and as wide as itself (W spans the whole step), so 53 bits
+// hold it as tightly as the working precision does.
 std::optional<IntervalVector2> remainder_coefficient_in_doubles(const IntervalForcing& forcing, const Interval& t,
                                                                 const IntervalVector2& W, int n) {
-  // g(theta) and g'(theta) at 64 bits (outward, from the exact inputs' enclosures): enough for doubles.
   mpfi_t theta, g;
   mpfi_init2(theta, 64);
   mpfi_init2(g, 64);
   mpfi_mul(theta, forcing.Omega.backend().data(), t.backend().data());
   mpfi_add(theta, theta, forcing.phi.backend().data());
   mpfi_cos(g, theta);
-  const DoubleInterval c{mpfr_get_d(&g->left, MPFR_RNDD), mpfr_get_d(&g->right, MPFR_RNDU)};
+  const DoubleInterval c = DoubleInterval::enclosing(g);
   mpfi_sin(g, theta);
-  const DoubleInterval s{mpfr_get_d(&g->left, MPFR_RNDD), mpfr_get_d(&g->right, MPFR_RNDU)};
+  const DoubleInterval s = DoubleInterval::enclosing(g);
   mpfi_clear(theta);
   mpfi_clear(g);
-  const DoubleInterval minus_c{-c.hi, -c.lo}, minus_s{-s.hi, -s.lo};
-  // g^(k)(theta) cycles with period 4: cos -> (c, -s, -c, s), sin -> (s, c, -s, -c).
-  const std::array<DoubleInterval, 4> cycle =
-      forcing.phase == ForcingPhase::cosine ? std::array<DoubleInterval, 4>{c, minus_s, minus_c, s}
-                                            : std::array<DoubleInterval, 4>{s, c, minus_s, minus_c};
-  const DoubleInterval Omega = DoubleInterval::enclosing(forcing.Omega);
-  DoubleInterval amplitude = DoubleInterval::enclosing(forcing.f);  // f Omega^k / k!
-  const auto size = static_cast<std::size_t>(n + 1);
-  std::vector<DoubleInterval> q(size), p(size), square(size);
-  q[0] = DoubleInterval::enclosing(W[0]);
-  p[0] = DoubleInterval::enclosing(W[1]);
-  if (!q[0].finite() || !p[0].finite()) return std::nullopt;
-  for (int k = 0; k < n; ++k) {
-    const auto uk = static_cast<std::size_t>(k);
-    DoubleInterval acc;
-    for (std::size_t i = 0; 2 * i < uk; ++i) acc = acc + q[i] * q[uk - i];
-    acc = acc * 2.0;
-    if (k % 2 == 0) acc = acc + q[uk / 2] * q[uk / 2];
-    square[uk] = acc;
-    DoubleInterval cube;
-    for (std::size_t i = 0; i <= uk; ++i) cube = cube + square[i] * q[uk - i];
-    const DoubleInterval forcing_k = amplitude * cycle[uk % 4];
-    amplitude = amplitude * Omega / (k + 1);
-    p[uk + 1] = (forcing_k + cube * -4.0) / (k + 1);
-    q[uk + 1] = p[uk] / (k + 1);
-    // Products and sums of finite ends are finite or infinite, never NaN: stopping at the first
-    // infinite end (every value of this round is tested) keeps 0 inf out of every product.
-    if (!square[uk].finite() || !p[uk + 1].finite() || !q[uk + 1].finite() || !amplitude.finite()) return std::nullopt;
+  const Forcing<DoubleInterval> in_doubles{DoubleInterval::enclosing(forcing.Omega), DoubleInterval::enclosing(forcing.f),
+                                           DoubleInterval::enclosing(forcing.phi), forcing.phase};
+  ForcingTerms<DoubleInterval> terms;
+  terms.compute_from(in_doubles, c, s, n);
+  TaylorSeries<DoubleInterval> series;
+  series.resize(n, false);
+  series.compute(in_doubles, DoubleInterval{}, DoubleInterval::enclosing(W[0]), DoubleInterval::enclosing(W[1]), nullptr,
+                 &terms);
+  for (int k = 0; k <= n; ++k) {
+    const auto i = static_cast<std::size_t>(k);
+    if (!series.q[i].finite() || !series.p[i].finite() || (k < n && (!series.square[i].finite() || !terms[k].finite())))
+      return std::nullopt;
   }
-  return IntervalVector2{q[static_cast<std::size_t>(n)].to_interval(W[0]), p[static_cast<std::size_t>(n)].to_interval(W[1])};
+  const auto last = static_cast<std::size_t>(n);
+  return IntervalVector2{series.q[last].to_interval(W[0]), series.p[last].to_interval(W[1])};
 }
 
 void IntervalSeries::compute(const IntervalForcing& forcing, const Interval& t0, const Interval& q0,

@@ -3,8 +3,9 @@
 // and of its first variation (u, v)' = (v, -12 q^2 u), about one point, by the
 // exact recurrences: q^2 and q^3 by Cauchy products, the forcing's Taylor
 // coefficients in closed form, f Omega^k / k! g^(k)(theta0). One template over
-// the scalar type: double, qwell::Real at the thread's working precision, or
-// qwell::Interval (outward rounding: enclosures of the exact coefficients).
+// the scalar type: double, qwell::Real at the thread's working precision,
+// qwell::Interval (outward rounding: enclosures of the exact coefficients), or
+// qwell::DoubleInterval (widened outward: enclosures too, at 53 bits).
 // Nothing here rounds beyond the scalar's own arithmetic.
 #pragma once
 
@@ -13,7 +14,9 @@
 #include <type_traits>
 #include <vector>
 
+#include "qwell/precision/double_interval.hpp"
 #include "qwell/precision/interval_cauchy_sums.hpp"
+#include "qwell/precision/interval_ends.hpp"
 #include "qwell/precision/types.hpp"
 
 namespace qwell {
@@ -32,6 +35,11 @@ inline void add_product(Real& acc, const Real& a, const Real& b, Real& scratch) 
   mpfr_mul(scratch.backend().data(), a.backend().data(), b.backend().data(), MPFR_RNDN);
   mpfr_add(acc.backend().data(), acc.backend().data(), scratch.backend().data(), MPFR_RNDN);
 }
+// For DoubleInterval, each operation widened outward (the a priori remainder's coefficient,
+// interval_taylor.hpp).
+inline void add_product(DoubleInterval& acc, const DoubleInterval& a, const DoubleInterval& b, DoubleInterval&) {
+  acc = acc + a * b;
+}
 // For Interval, rounded outward: the certified escape's coefficients enclose
 // the exact ones (interval_taylor.hpp).
 inline void add_product(Interval& acc, const Interval& a, const Interval& b, Interval& scratch) {
@@ -48,6 +56,10 @@ inline void add_product(Interval& acc, const Interval& a, const Interval& b, Int
 inline void multiply(double& out, double a, double b) { out = a * b; }
 inline void divide(double& out, double a, int d) { out = a / d; }
 inline void subtract_quadruple(double& out, double a, double& b) { out = a - 4 * b; }
+
+inline void multiply(DoubleInterval& out, const DoubleInterval& a, const DoubleInterval& b) { out = a * b; }
+inline void divide(DoubleInterval& out, const DoubleInterval& a, int d) { out = a / d; }
+inline void subtract_quadruple(DoubleInterval& out, const DoubleInterval& a, DoubleInterval& b) { out = a + b * -4.0; }
 
 inline void multiply(Real& out, const Real& a, const Real& b) {
   if (out.precision() != std::max(a.precision(), b.precision())) {
@@ -98,13 +110,9 @@ inline void subtract_quadruple(Interval& out, const Interval& a, Interval& b) {
 // Whether x and y hold the same value at the same precision (so that the same operations on them give
 // the same bits).
 inline bool same_value(double x, double y) { return x == y; }
-inline bool same_value(const Real& x, const Real& y) {
-  return x.precision() == y.precision() && mpfr_equal_p(x.backend().data(), y.backend().data());
-}
-inline bool same_value(const Interval& x, const Interval& y) {
-  return x.precision() == y.precision() && mpfr_equal_p(&x.backend().data()->left, &y.backend().data()->left) &&
-         mpfr_equal_p(&x.backend().data()->right, &y.backend().data()->right);
-}
+inline bool same_value(const DoubleInterval& x, const DoubleInterval& y) { return x.lo == y.lo && x.hi == y.hi; }
+inline bool same_value(const Real& x, const Real& y) { return x.precision() == y.precision() && x == y; }
+inline bool same_value(const Interval& x, const Interval& y) { return x.precision() == y.precision() && same_ends(x, y); }
 
 // The forcing's Taylor coefficients about the phase theta0 = Omega t0 + phi, k < count:
 // f Omega^k / k! g^(k)(theta0), g^(k) cycling with period 4 (cos -> c, -s, -c, s; sin -> s, c, -s, -c).
@@ -117,7 +125,10 @@ class ForcingTerms {
   void compute(const Forcing<S>& forcing, const S& theta0, int count) {
     using std::cos;
     using std::sin;
-    const S c0 = cos(theta0), s0 = sin(theta0);
+    compute_from(forcing, cos(theta0), sin(theta0), count);
+  }
+  // The same from c0 = cos(theta0) and s0 = sin(theta0) (enclosures of them, for intervals).
+  void compute_from(const Forcing<S>& forcing, const S& c0, const S& s0, int count) {
     const std::array<S, 4> cycle = forcing.phase == ForcingPhase::cosine ? std::array<S, 4>{c0, -s0, -c0, s0}
                                                                           : std::array<S, 4>{s0, c0, -s0, -c0};
     const auto size = static_cast<std::size_t>(count);

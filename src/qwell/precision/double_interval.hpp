@@ -29,11 +29,17 @@ inline double next_up(double x) { return -next_down(-x); }
 struct DoubleInterval {
   double lo = 0, hi = 0;
 
+  DoubleInterval() = default;
+  DoubleInterval(double lower, double upper) : lo(lower), hi(upper) {}
+  DoubleInterval(int x) : lo(x), hi(x) {}  // NOLINT: exact, as the recurrences' S(0) and `= 0`
+
   static DoubleInterval point(double x) { return {x, x}; }
-  // The smallest double interval holding x.
-  static DoubleInterval enclosing(const Interval& x) {
-    return {mpfr_get_d(&x.backend().data()->left, MPFR_RNDD), mpfr_get_d(&x.backend().data()->right, MPFR_RNDU)};
+  // The smallest double interval holding an MPFI interval of any precision.
+  static DoubleInterval enclosing(mpfi_srcptr x) {
+    return {mpfr_get_d(&x->left, MPFR_RNDD), mpfr_get_d(&x->right, MPFR_RNDU)};
   }
+  // The smallest double interval holding x.
+  static DoubleInterval enclosing(const Interval& x) { return enclosing(x.backend().data()); }
   // The same interval at `like`'s precision (exact: it has at least a double's 53 bits).
   Interval to_interval(const Interval& like) const {
     Interval out = like;
@@ -55,9 +61,32 @@ inline DoubleInterval operator*(const DoubleInterval& a, double c) {
   const double x = a.lo * c, y = a.hi * c;
   return {next_down(std::min(x, y)), next_up(std::max(x, y))};
 }
+inline DoubleInterval operator*(double c, const DoubleInterval& a) { return a * c; }
+inline DoubleInterval& operator*=(DoubleInterval& a, double c) { return a = a * c; }
 inline DoubleInterval operator/(const DoubleInterval& a, int d) {
   const double x = a.lo / d, y = a.hi / d;
   return {next_down(x), next_up(y)};
+}
+inline DoubleInterval operator-(const DoubleInterval& a) { return {-a.hi, -a.lo}; }  // exact
+
+// cos and sin over x: MPFI's enclosure at 64 bits from x's exact ends, rounded outward.
+inline DoubleInterval cos(const DoubleInterval& x) {
+  mpfi_t t;
+  mpfi_init2(t, 64);
+  mpfi_interv_d(t, x.lo, x.hi);
+  mpfi_cos(t, t);
+  const DoubleInterval out = DoubleInterval::enclosing(t);
+  mpfi_clear(t);
+  return out;
+}
+inline DoubleInterval sin(const DoubleInterval& x) {
+  mpfi_t t;
+  mpfi_init2(t, 64);
+  mpfi_interv_d(t, x.lo, x.hi);
+  mpfi_sin(t, t);
+  const DoubleInterval out = DoubleInterval::enclosing(t);
+  mpfi_clear(t);
+  return out;
 }
 
 }  // namespace qwell
