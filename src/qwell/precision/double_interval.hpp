@@ -69,24 +69,18 @@ inline DoubleInterval operator/(const DoubleInterval& a, int d) {
 }
 inline DoubleInterval operator-(const DoubleInterval& a) { return {-a.hi, -a.lo}; }  // exact
 
-// cos and sin over x: MPFI's enclosure at 64 bits from x's exact ends, rounded outward.
-inline DoubleInterval cos(const DoubleInterval& x) {
+// f over x (an MPFI function: mpfi_cos, mpfi_sin), MPFI's enclosure at 64 bits from x's exact ends,
+// rounded outward.
+inline DoubleInterval through_mpfi(int (*f)(mpfi_ptr, mpfi_srcptr), const DoubleInterval& x) {
   mpfi_t t;
   mpfi_init2(t, 64);
   mpfi_interv_d(t, x.lo, x.hi);
-  mpfi_cos(t, t);
+  f(t, t);
   const DoubleInterval out = DoubleInterval::enclosing(t);
   mpfi_clear(t);
   return out;
 }
-inline DoubleInterval sin(const DoubleInterval& x) {
-  mpfi_t t;
-  mpfi_init2(t, 64);
-  mpfi_interv_d(t, x.lo, x.hi);
-  mpfi_sin(t, t);
-  const DoubleInterval out = DoubleInterval::enclosing(t);
-  mpfi_clear(t);
-  return out;
-}
+inline DoubleInterval cos(const DoubleInterval& x) { return through_mpfi(mpfi_cos, x); }
+inline DoubleInterval sin(const DoubleInterval& x) { return through_mpfi(mpfi_sin, x); }
 
 }  // namespace qwell
